@@ -1,0 +1,2 @@
+# estimator: calibration and north seeking; links only Eigen and GeographicLib.
+# (filled in by the estimator work)

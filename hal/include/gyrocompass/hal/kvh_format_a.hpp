@@ -1,0 +1,34 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+
+namespace gyrocompass::hal {
+
+/// KVH 1750 "Format A" binary message (36 bytes, big-endian), see docs/conventions.md.
+inline constexpr std::size_t kFormatASize = 36;
+inline constexpr std::array<std::uint8_t, 4> kFormatAHeader{0xFE, 0x81, 0xFF, 0x55};
+
+/// Raw frame fields exactly as the device sends them.
+struct KvhFrame {
+  std::array<float, 3> gyro{};     ///< delta angle [rad] (default) or rate [rad/s] (=ROTFMT,RATE)
+  std::array<float, 3> accel_g{};  ///< specific force [g]
+  std::uint8_t status = 0x77;      ///< validity bits (see kStatusAllValid)
+  std::uint8_t sequence = 0;       ///< 0..127
+  std::int16_t temperature = 0;    ///< [degC] with the device default =TEMPUNITS,C
+};
+
+/// CRC-32/MPEG-2 (poly 0x04C11DB7, init 0xFFFFFFFF, no reflection, xorout 0).
+[[nodiscard]] std::uint32_t crc32_mpeg2(std::span<const std::uint8_t> bytes) noexcept;
+
+/// Serialises a frame, CRC included.
+[[nodiscard]] std::array<std::uint8_t, kFormatASize> encode_format_a(const KvhFrame& frame) noexcept;
+
+/// Parses one 36-byte message; nullopt if the header or the CRC is wrong.
+[[nodiscard]] std::optional<KvhFrame> parse_format_a(
+    std::span<const std::uint8_t, kFormatASize> bytes) noexcept;
+
+}  // namespace gyrocompass::hal

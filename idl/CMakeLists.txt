@@ -1,0 +1,1 @@
+# idl: topic types, generated with idlc_generate. (filled in by the component work)
