@@ -10,4 +10,4 @@ bash scripts/setup.sh
 build_dir=${GYROCOMPASS_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$build_dir" -j"$(nproc 2>/dev/null || echo 2)" --target gyrocompass
-exec "$build_dir/component/gyrocompass" run "$@"
+exec "$build_dir/bin/gyrocompass" run "$@"
