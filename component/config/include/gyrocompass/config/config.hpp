@@ -9,7 +9,8 @@
 namespace gyrocompass::config {
 
 /// Thrown by load_config()/validate(): the message names the file, the key, the bad value and
-/// what is allowed, e.g. "config.yaml: position.latitude_deg = 95: must be in [-90, 90] deg".
+/// what is allowed, e.g. "site.yaml: position.latitude_deg = 95: out of range, allowed [-89, 89] deg
+/// (line 3, column 17)". Errors found in a YAML text end with the line and column of the value.
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -36,11 +37,32 @@ struct Config {
 [[nodiscard]] Config parse_config(const std::string& yaml_text, const std::string& origin);
 
 /// Range checks on a Config assembled in code or after CLI overrides; throws ConfigError naming
-/// the key as it is spelled in YAML.
+/// the key as it is spelled in YAML, in the YAML key's unit (noise in datasheet units).
 void validate(const Config& config);
+/// Same; messages start with "<origin>: " (e.g. "command line").
+void validate(const Config& config, const std::string& origin);
+
+/// Sets one key from its YAML text, e.g. set_key(c, "alignment.window_s", "60") or
+/// set_key(c, "bias.gyro_rad_s", "[1e-6, 0, 0]"): the same type and range checks as a file, for
+/// `--set KEY=VALUE` style CLI overrides. Checks across keys (block_s <= window_s) are left to
+/// validate(), to be called once after all overrides. @throws ConfigError naming origin and key.
+void set_key(Config& config, const std::string& key, const std::string& yaml_value,
+             const std::string& origin = "command line");
+
+/// set_key() from "KEY=VALUE" (split at the first '='; spaces around KEY are ignored).
+void apply_override(Config& config, const std::string& assignment,
+                    const std::string& origin = "command line");
+
+/// The configuration as commented YAML, every key present (e.g. to persist captured biases);
+/// parse_config(to_yaml(c), ...) == c for any valid c whose noise values came from datasheet units.
+[[nodiscard]] std::string to_yaml(const Config& config);
 
 /// The default configuration as commented YAML (what `gyrocompass config --print-default` shows,
-/// and what docs/configuration.md lists).
+/// what component/config/gyrocompass.example.yaml holds and docs/configuration.md lists).
+/// parse_config(default_config_yaml(), ...) == Config{}.
 [[nodiscard]] std::string default_config_yaml();
+
+/// Field-by-field exact comparison (doubles compared with ==).
+[[nodiscard]] bool operator==(const Config& a, const Config& b) noexcept;
 
 }  // namespace gyrocompass::config

@@ -1,0 +1,375 @@
+#include "schema_table.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+#include "gyrocompass/estimator/noise_model.hpp"
+
+namespace gyrocompass::config::detail {
+namespace {
+
+using estimator::NoiseModel;
+
+bool sensor_id_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.' || c == '-';
+}
+
+// Noise is stored in SI units (NoiseModel) but configured in datasheet units. Setting goes through
+// NoiseModel::from_datasheet; reading back divides by the SI value of one datasheet unit, so the
+// conversion constants live in one place (the estimator).
+double gyro_arw_deg_sqrt_h(const Config& c) {
+  return c.alignment.noise.gyro_arw_rad_sqrt_s /
+         NoiseModel::from_datasheet(1.0, 1.0).gyro_arw_rad_sqrt_s;
+}
+void set_gyro_arw_deg_sqrt_h(Config& c, double v) {
+  c.alignment.noise.gyro_arw_rad_sqrt_s = NoiseModel::from_datasheet(v, 1.0).gyro_arw_rad_sqrt_s;
+}
+double accel_noise_mg_sqrt_hz(const Config& c) {
+  return c.alignment.noise.accel_vrw_m_s_sqrt_s /
+         NoiseModel::from_datasheet(1.0, 1.0).accel_vrw_m_s_sqrt_s;
+}
+void set_accel_noise_mg_sqrt_hz(Config& c, double v) {
+  c.alignment.noise.accel_vrw_m_s_sqrt_s = NoiseModel::from_datasheet(1.0, v).accel_vrw_m_s_sqrt_s;
+}
+
+constexpr Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false}; }
+
+// Accessor pairs for a plain member of Config; `member` is an expression on `c`.
+#define GC_NUMBER(member)                                        \
+  .get_number = [](const Config& c) -> double { return member; }, \
+  .set_number = [](Config& c, double v) { member = v; }
+#define GC_VECTOR(member)                                                   \
+  .get_vector = [](const Config& c) -> Eigen::Vector3d { return member; },  \
+  .set_vector = [](Config& c, const Eigen::Vector3d& v) { member = v; }
+
+// THE schema. Order = order in files and docs; keep the keys of a section together.
+const std::array kEntries = {
+    Entry{.key = "sensor_id",
+          .kind = Kind::kString,
+          .bounds = closed(1, 64),
+          .description = "key of every published sample (the DDS instance key)",
+          .charset = "A-Za-z0-9_.-",
+          .char_ok = &sensor_id_char,
+          .get_string = [](const Config& c) { return c.sensor_id; },
+          .set_string = [](Config& c, const std::string& v) { c.sensor_id = v; }},
+    Entry{.key = "source",
+          .kind = Kind::kString,
+          .bounds = closed(1, 1024),
+          .description = "IMU source URI, parsed by the HAL (sim://, file:///run.kvh, ...)",
+          .get_string = [](const Config& c) { return c.source; },
+          .set_string = [](Config& c, const std::string& v) { c.source = v; }},
+    Entry{.key = "position.latitude_deg",
+          .bounds = closed(-89, 89),
+          .unit = "deg",
+          .description = "geodetic latitude (WGS84); north seeking degrades as sec(latitude)",
+          GC_NUMBER(c.latitude_deg)},
+    Entry{.key = "position.height_m",
+          .bounds = closed(-12000, 20000),
+          .unit = "m",
+          .description = "height above the WGS84 ellipsoid",
+          GC_NUMBER(c.height_m)},
+    Entry{.key = "alignment.window_s",
+          .bounds = closed(1, 3600),
+          .unit = "s",
+          .description = "averaging time until ALIGNED, then the length of the sliding window",
+          GC_NUMBER(c.alignment.window_s)},
+    Entry{.key = "alignment.block_s",
+          .bounds = closed(0.01, 1),
+          .unit = "s",
+          .description = "block length of the motion check and the sliding window",
+          GC_NUMBER(c.alignment.block_s),
+          .at_most_key = "alignment.window_s"},
+    Entry{.key = "alignment.motion_k_sigma",
+          .bounds = closed(3, 100),
+          .description = "a block mean this many predicted sigmas from the window mean is motion",
+          GC_NUMBER(c.alignment.motion_k_sigma)},
+    Entry{.key = "alignment.motion_gyro_floor_rad_s",
+          .bounds = closed(0, 1),
+          .unit = "rad/s",
+          .description = "smallest gyro step called motion",
+          GC_NUMBER(c.alignment.motion_gyro_floor_rad_s)},
+    Entry{.key = "alignment.motion_accel_floor_m_s2",
+          .bounds = closed(0, 10),
+          .unit = "m/s^2",
+          .description = "smallest accelerometer step called motion",
+          GC_NUMBER(c.alignment.motion_accel_floor_m_s2)},
+    Entry{.key = "alignment.gravity_tolerance",
+          .bounds = left_open(0, 1),
+          .description = "allowed relative difference of |mean accel| from normal gravity",
+          GC_NUMBER(c.alignment.gravity_tolerance)},
+    Entry{.key = "noise.gyro_arw_deg_sqrt_h",
+          .bounds = left_open(0, 10),
+          .unit = "deg/sqrt(h)",
+          .description = "gyro angle random walk (datasheet units; stored in rad/sqrt(s))",
+          .get_number = &gyro_arw_deg_sqrt_h,
+          .set_number = &set_gyro_arw_deg_sqrt_h},
+    Entry{.key = "noise.accel_noise_mg_sqrt_hz",
+          .bounds = left_open(0, 100),
+          .unit = "mg/sqrt(Hz)",
+          .description = "accelerometer noise density (datasheet units; stored in m/s^2/sqrt(Hz))",
+          .get_number = &accel_noise_mg_sqrt_hz,
+          .set_number = &set_accel_noise_mg_sqrt_hz},
+    Entry{.key = "bias.gyro_rad_s",
+          .kind = Kind::kVector3,
+          .bounds = closed(-0.01, 0.01),
+          .unit = "rad/s",
+          .description = "gyro bias (x, y, z), subtracted from every sample",
+          GC_VECTOR(c.alignment.gyro_bias_rad_s)},
+    Entry{.key = "bias.accel_m_s2",
+          .kind = Kind::kVector3,
+          .bounds = closed(-1, 1),
+          .unit = "m/s^2",
+          .description = "accelerometer bias (x, y, z), subtracted from every sample",
+          GC_VECTOR(c.alignment.accel_bias_m_s2)},
+    Entry{.key = "publish.heading_rate_hz",
+          .bounds = closed(0.1, 100),
+          .unit = "Hz",
+          .description = "Heading and Attitude publish rate",
+          GC_NUMBER(c.heading_rate_hz)},
+    Entry{.key = "publish.health_rate_hz",
+          .bounds = closed(0.01, 10),
+          .unit = "Hz",
+          .description = "Health publish rate",
+          GC_NUMBER(c.health_rate_hz)},
+    Entry{.key = "dds.domain_id",
+          .kind = Kind::kInteger,
+          .bounds = closed(0, 232),
+          .description = "DDS domain",
+          .get_number = [](const Config& c) -> double { return c.domain_id; },
+          .set_number = [](Config& c, double v) { c.domain_id = static_cast<std::uint32_t>(v); }},
+};
+
+#undef GC_NUMBER
+#undef GC_VECTOR
+
+const std::array kSections = {
+    Section{"position", "where the IMU is"},
+    Section{"alignment", "static alignment: averaging window and motion check"},
+    Section{"noise", "IMU white noise, in datasheet units (KVH 1750 defaults)"},
+    Section{"bias", "sensor biases, e.g. captured at start-up and persisted"},
+    Section{"publish", "DDS publish rates"},
+    Section{"dds", "DDS participant"},
+};
+
+std::string_view parent_of(std::string_view key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string_view::npos ? std::string_view{} : key.substr(0, dot);
+}
+
+std::string_view leaf_of(std::string_view key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string_view::npos ? key : key.substr(dot + 1);
+}
+
+// "%.*g" output made tidy: "2e-05" -> "2e-5", "1e+20" -> "1e+20".
+std::string tidy_exponent(std::string s) {
+  const auto e = s.find('e');
+  if (e == std::string::npos) return s;
+  std::size_t digits = e + 1;
+  if (digits < s.size() && (s[digits] == '+' || s[digits] == '-')) ++digits;
+  std::size_t first = digits;
+  while (first + 1 < s.size() && s[first] == '0') ++first;
+  s.erase(digits, first - digits);
+  return s;
+}
+
+std::string with_precision(double x, int precision) {
+  std::array<char, 64> buf{};
+  const int n = std::snprintf(buf.data(), buf.size(), "%.*g", precision, x);
+  return tidy_exponent(std::string(buf.data(), static_cast<std::size_t>(n)));
+}
+
+double read_back(const std::string& s) {
+  double v = 0.0;
+  std::from_chars(s.data(), s.data() + s.size(), v);
+  return v;
+}
+
+// Shortest text t with get(set(config, t)) == get(config).
+std::string shortest_for(const Entry& e, const Config& config) {
+  const double x = e.get_number(config);
+  if (!std::isfinite(x)) return format_number(x);
+  for (int p = 1; p <= 17; ++p) {
+    const double candidate = read_back(with_precision(x, p));
+    Config copy = config;
+    e.set_number(copy, candidate);
+    if (e.get_number(copy) == x) return format_number(candidate);  // "30", not "3e+1"
+  }
+  return format_number(x);
+}
+
+// "49" -> "49.0", "2e-5" -> "2.0e-5"; "0.5", "inf", "nan" unchanged.
+std::string add_point(std::string s) {
+  if (s.find('.') != std::string::npos || s.find_first_of("in") != std::string::npos) return s;
+  const auto e = s.find('e');
+  return e == std::string::npos ? s + ".0" : s.insert(e, ".0");
+}
+
+}  // namespace
+
+std::string bounds_text(const Bounds& b) {
+  return std::string(b.min_open ? "(" : "[") + format_number(b.min) + ", " + format_number(b.max) +
+         (b.max_open ? ")" : "]");
+}
+
+std::span<const Entry> entries() { return kEntries; }
+std::span<const Section> sections() { return kSections; }
+
+const Entry* find_entry(std::string_view key) {
+  for (const Entry& e : kEntries) {
+    if (e.key == key) return &e;
+  }
+  return nullptr;
+}
+
+const Section* find_section(std::string_view key) {
+  for (const Section& s : kSections) {
+    if (s.key == key) return &s;
+  }
+  return nullptr;
+}
+
+std::string child_names(std::string_view section) {
+  std::string out;
+  auto add = [&out](std::string_view name) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  };
+  // Children in file order: leaf keys and sub-sections, each once.
+  std::string_view last;
+  for (const Entry& e : kEntries) {
+    std::string_view path = e.key;
+    // Walk up until the direct child of `section`.
+    while (parent_of(path) != section && !parent_of(path).empty()) path = parent_of(path);
+    if (parent_of(path) != section) continue;
+    const std::string_view name = leaf_of(path);
+    if (name != last) add(name);
+    last = name;
+  }
+  return out;
+}
+
+std::string type_name(const Entry& e) {
+  switch (e.kind) {
+    case Kind::kString: return "string";
+    case Kind::kNumber: return "number";
+    case Kind::kInteger: return "integer";
+    case Kind::kVector3: return "list of 3 numbers";
+  }
+  return "?";
+}
+
+std::string range_text(const Entry& e, bool with_unit) {
+  std::string r;
+  switch (e.kind) {
+    case Kind::kString:
+      r = format_number(e.bounds.min) + ".." + format_number(e.bounds.max) + " chars";
+      if (!e.charset.empty()) r += " of [" + std::string(e.charset) + "]";
+      return r;
+    case Kind::kVector3: r = "each in " + bounds_text(e.bounds); break;
+    case Kind::kNumber:
+    case Kind::kInteger: r = bounds_text(e.bounds); break;
+  }
+  if (with_unit && !e.unit.empty()) r += " " + std::string(e.unit);
+  if (!e.at_most_key.empty()) r += ", <= " + std::string(e.at_most_key);
+  return r;
+}
+
+std::string format_number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::array<char, 64> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  if (ec != std::errc{}) return with_precision(x, 17);
+  return tidy_exponent(std::string(buf.data(), end));
+}
+
+std::string format_yaml_float(double x) { return add_point(format_number(x)); }
+
+std::string quote(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          std::array<char, 8> buf{};
+          std::snprintf(buf.data(), buf.size(), "\\x%02x", static_cast<unsigned char>(c));
+          out += buf.data();
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string value_yaml(const Entry& e, const Config& config) {
+  switch (e.kind) {
+    case Kind::kString: return quote(e.get_string(config));
+    case Kind::kInteger: return format_number(e.get_number(config));
+    case Kind::kNumber: return add_point(shortest_for(e, config));
+    case Kind::kVector3: {
+      const Eigen::Vector3d v = e.get_vector(config);
+      return "[" + format_yaml_float(v.x()) + ", " + format_yaml_float(v.y()) + ", " +
+             format_yaml_float(v.z()) + "]";
+    }
+  }
+  return {};
+}
+
+std::string value_display(const Entry& e, const Config& config) {
+  switch (e.kind) {
+    case Kind::kNumber: return shortest_for(e, config);
+    case Kind::kVector3: {
+      const Eigen::Vector3d v = e.get_vector(config);
+      return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " +
+             format_number(v.z()) + "]";
+    }
+    case Kind::kString:
+    case Kind::kInteger: return value_yaml(e, config);
+  }
+  return {};
+}
+
+std::optional<std::string> check_number(const Entry& e, double x) {
+  const Bounds& b = e.bounds;
+  const bool above_min = b.min_open ? x > b.min : x >= b.min;
+  const bool below_max = b.max_open ? x < b.max : x <= b.max;
+  if (above_min && below_max) return std::nullopt;  // false for NaN
+  std::string allowed = bounds_text(b);
+  if (!e.unit.empty()) allowed += " " + std::string(e.unit);
+  return "out of range, allowed " + allowed;
+}
+
+std::optional<std::string> check_string(const Entry& e, const std::string& s) {
+  const auto length = static_cast<double>(s.size());
+  const std::string allowed = "allowed " + range_text(e, false);
+  if (s.empty()) return "empty, " + allowed;
+  if (length < e.bounds.min || length > e.bounds.max) {
+    return std::string(length < e.bounds.min ? "too short" : "too long") + " (" +
+           std::to_string(s.size()) + " chars), " + allowed;
+  }
+  if (e.char_ok != nullptr) {
+    for (const char c : s) {
+      if (!e.char_ok(c)) {
+        std::string shown = quote(std::string_view(&c, 1));
+        shown.front() = '\'';
+        shown.back() = '\'';
+        return "character " + shown + " not allowed, " + allowed;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace gyrocompass::config::detail
