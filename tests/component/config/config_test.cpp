@@ -1,0 +1,573 @@
+// Specification of the YAML configuration loader (gyrocompass::config).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "gyrocompass/config/config.hpp"
+#include "gyrocompass/config/schema.hpp"
+
+namespace gyrocompass::config {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+// Independent unit conversions (not through NoiseModel::from_datasheet).
+double arw_rad_sqrt_s(double deg_sqrt_h) { return deg_sqrt_h * std::numbers::pi / 180.0 / 60.0; }
+double accel_si(double mg_sqrt_hz) { return mg_sqrt_hz * 1e-3 * 9.80665; }
+
+void expect_rel_near(double actual, double expected) {
+  EXPECT_NEAR(actual, expected, 1e-14 * std::abs(expected)) << "expected " << expected;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Each test gets its own temporary directory for the YAML files it writes.
+class ConfigFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    dir_ = fs::temp_directory_path() /
+           ("gyrocompass_config_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  /// Writes `text` to <tmp>/<name> and returns the path.
+  std::string write(const std::string& text, const std::string& name = "site.yaml") const {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path.string();
+  }
+  /// The ConfigError message of loading `text` from a file; fails the test if it loads.
+  std::string load_error(const std::string& text) const {
+    const std::string path = write(text);
+    try {
+      (void)load_config(path);
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_THAT(what, StartsWith(path + ": ")) << "the message names the file first";
+      return what;
+    }
+    ADD_FAILURE() << "loaded without error:\n" << text;
+    return {};
+  }
+
+  fs::path dir_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Good files
+
+TEST_F(ConfigFileTest, GivenAFullFileWhenLoadedThenEveryKeyIsTaken) {
+  const std::string path = write(R"(# every key, none at its default
+sensor_id: fog-2.rov_7
+source: "file:///data/run1.kvh?rate=1000&speed=max"
+position:
+  latitude_deg: -33.5
+  height_m: -1500
+alignment:
+  window_s: 120
+  block_s: 0.2
+  motion_k_sigma: 12
+  motion_gyro_floor_rad_s: 3.5e-5
+  motion_accel_floor_m_s2: 0.01
+  gravity_tolerance: 0.1
+noise:
+  gyro_arw_deg_sqrt_h: 0.02
+  accel_noise_mg_sqrt_hz: 0.3
+bias:
+  gyro_rad_s: [1.0e-6, -2.0e-6, 3.0e-6]
+  accel_m_s2: [0.01, -0.02, 0.03]
+publish:
+  heading_rate_hz: 50
+  health_rate_hz: 0.5
+dds:
+  domain_id: 42
+)");
+  const Config c = load_config(path);
+  EXPECT_EQ(c.sensor_id, "fog-2.rov_7");
+  EXPECT_EQ(c.source, "file:///data/run1.kvh?rate=1000&speed=max");
+  EXPECT_EQ(c.latitude_deg, -33.5);
+  EXPECT_EQ(c.height_m, -1500.0);
+  EXPECT_EQ(c.alignment.window_s, 120.0);
+  EXPECT_EQ(c.alignment.block_s, 0.2);
+  EXPECT_EQ(c.alignment.motion_k_sigma, 12.0);
+  EXPECT_EQ(c.alignment.motion_gyro_floor_rad_s, 3.5e-5);
+  EXPECT_EQ(c.alignment.motion_accel_floor_m_s2, 0.01);
+  EXPECT_EQ(c.alignment.gravity_tolerance, 0.1);
+  expect_rel_near(c.alignment.noise.gyro_arw_rad_sqrt_s, arw_rad_sqrt_s(0.02));
+  expect_rel_near(c.alignment.noise.accel_vrw_m_s_sqrt_s, accel_si(0.3));
+  EXPECT_EQ(c.alignment.gyro_bias_rad_s, Eigen::Vector3d(1.0e-6, -2.0e-6, 3.0e-6));
+  EXPECT_EQ(c.alignment.accel_bias_m_s2, Eigen::Vector3d(0.01, -0.02, 0.03));
+  EXPECT_EQ(c.heading_rate_hz, 50.0);
+  EXPECT_EQ(c.health_rate_hz, 0.5);
+  EXPECT_EQ(c.domain_id, 42U);
+  EXPECT_NO_THROW(validate(c));
+}
+
+TEST_F(ConfigFileTest, GivenAPartialFileWhenLoadedThenOtherKeysKeepTheirDefaults) {
+  const Config c = load_config(write("position:\n  latitude_deg: 10\nnoise:\n"
+                                     "  accel_noise_mg_sqrt_hz: 0.5\n"));
+  Config expected;
+  expected.latitude_deg = 10.0;
+  expected.alignment.noise.accel_vrw_m_s_sqrt_s =
+      estimator::NoiseModel::from_datasheet(0.012, 0.5).accel_vrw_m_s_sqrt_s;
+  EXPECT_TRUE(c == expected) << to_yaml(c);
+  // The untouched half of the noise model is exactly the default.
+  EXPECT_EQ(c.alignment.noise.gyro_arw_rad_sqrt_s, Config{}.alignment.noise.gyro_arw_rad_sqrt_s);
+}
+
+TEST_F(ConfigFileTest, GivenAnEmptyFileWhenLoadedThenAllDefaults) {
+  EXPECT_TRUE(load_config(write("")) == Config{});
+  EXPECT_TRUE(load_config(write("# nothing but a comment\n\n")) == Config{});
+  EXPECT_TRUE(load_config(write("---\n")) == Config{});
+  // A section whose keys are all commented out is empty, not an error.
+  EXPECT_TRUE(load_config(write("alignment:\n  # window_s: 60\n")) == Config{});
+}
+
+TEST(ConfigDefaults, GivenTheKvh1750DatasheetWhenConvertedThenSiUnits) {
+  // 0.012 deg/sqrt(h) = 0.012 * pi/180 / 60 rad/sqrt(s); 0.12 mg/sqrt(Hz) = 0.12e-3 * g0.
+  const Config c;
+  expect_rel_near(c.alignment.noise.gyro_arw_rad_sqrt_s, 0.012 * std::numbers::pi / 180.0 / 60.0);
+  expect_rel_near(c.alignment.noise.accel_vrw_m_s_sqrt_s, 0.12e-3 * 9.80665);
+  const Config parsed = parse_config("noise:\n  gyro_arw_deg_sqrt_h: 0.012\n"
+                                     "  accel_noise_mg_sqrt_hz: 0.12\n",
+                                     "kvh.yaml");
+  expect_rel_near(parsed.alignment.noise.gyro_arw_rad_sqrt_s, 3.490658503988659e-6);
+  expect_rel_near(parsed.alignment.noise.accel_vrw_m_s_sqrt_s, 1.176798e-3);
+}
+
+TEST(ConfigDefaults, GivenNumbersInYamlSpellingsWhenParsedThenTheSameValue) {
+  const auto lat = [](const std::string& v) {
+    return parse_config("position:\n  latitude_deg: " + v + "\n", "t.yaml").latitude_deg;
+  };
+  EXPECT_EQ(lat("45"), 45.0);
+  EXPECT_EQ(lat("+45"), 45.0);
+  EXPECT_EQ(lat("4.5e1"), 45.0);
+  EXPECT_EQ(lat("-4.5E+1"), -45.0);
+  EXPECT_EQ(lat("!!float 45"), 45.0);
+  EXPECT_EQ(parse_config("dds:\n  domain_id: +7\n", "t.yaml").domain_id, 7U);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors: every message names the file, the full dotted key, the value and what is allowed.
+
+TEST_F(ConfigFileTest, GivenAnOutOfRangeValueThenTheKeyValueAndRangeAreNamed) {
+  EXPECT_THAT(load_error("position:\n  latitude_deg: 95\n"),
+              AllOf(HasSubstr("site.yaml: position.latitude_deg = 95: out of range, allowed "
+                              "[-89, 89] deg"),
+                    HasSubstr("(line 2, column 17)")));
+  EXPECT_THAT(load_error("noise:\n  gyro_arw_deg_sqrt_h: 0\n"),
+              HasSubstr("noise.gyro_arw_deg_sqrt_h = 0: out of range, allowed (0, 10] "
+                        "deg/sqrt(h)"));
+  EXPECT_THAT(load_error("alignment:\n  gravity_tolerance: 1.5\n"),
+              HasSubstr("alignment.gravity_tolerance = 1.5: out of range, allowed (0, 1]"));
+  EXPECT_THAT(load_error("dds:\n  domain_id: 233\n"),
+              HasSubstr("dds.domain_id = 233: out of range, allowed [0, 232]"));
+  EXPECT_THAT(load_error("dds:\n  domain_id: -1\n"),
+              HasSubstr("dds.domain_id = -1: out of range, allowed [0, 232]"));
+  EXPECT_THAT(load_error("position:\n  height_m: 1e999\n"),
+              HasSubstr("position.height_m = 1e999: out of range, allowed [-12000, 20000] m"));
+}
+
+TEST_F(ConfigFileTest, GivenAMisspeltKeyThenTheNearestKeyAndTheSiblingsAreSuggested) {
+  EXPECT_THAT(load_error("alignment:\n  windw_s: 30\n"),
+              AllOf(HasSubstr("site.yaml: unknown key 'alignment.windw_s' (did you mean "
+                              "'alignment.window_s'? known keys in alignment: window_s, block_s, "
+                              "motion_k_sigma, motion_gyro_floor_rad_s, motion_accel_floor_m_s2, "
+                              "gravity_tolerance)"),
+                    HasSubstr("(line 2, column 3)")));
+  // Wrong unit suffix.
+  EXPECT_THAT(load_error("position:\n  latitude_rad: 0.8\n"),
+              HasSubstr("unknown key 'position.latitude_rad' (did you mean "
+                        "'position.latitude_deg'?"));
+  // Right name, wrong section.
+  EXPECT_THAT(load_error("window_s: 30\n"),
+              HasSubstr("unknown key 'window_s' (did you mean 'alignment.window_s'? known "
+                        "top-level keys: sensor_id, source, position, alignment, noise, bias, "
+                        "publish, dds)"));
+  EXPECT_THAT(load_error("positon:\n  latitude_deg: 3\n"),
+              HasSubstr("unknown key 'positon' (did you mean 'position'?"));
+  // Nothing close: no guess, but the list.
+  EXPECT_THAT(load_error("colour: blue\n"),
+              HasSubstr("unknown key 'colour' (known top-level keys: sensor_id,"));
+}
+
+TEST_F(ConfigFileTest, GivenTextWhereANumberIsExpectedThenExpectedANumber) {
+  EXPECT_THAT(load_error("noise:\n  gyro_arw_deg_sqrt_h: abc\n"),
+              HasSubstr("site.yaml: noise.gyro_arw_deg_sqrt_h = \"abc\": expected a number in "
+                        "(0, 10] deg/sqrt(h)"));
+  EXPECT_THAT(load_error("noise:\n  gyro_arw_deg_sqrt_h: \"abc\"\n"),
+              HasSubstr("noise.gyro_arw_deg_sqrt_h = \"abc\": expected a number"));
+  // Quoted numbers are strings in YAML: refused, with the reason.
+  EXPECT_THAT(load_error("alignment:\n  window_s: \"60\"\n"),
+              HasSubstr("alignment.window_s = \"60\": expected a number in [1, 3600] s, got a "
+                        "quoted string"));
+  EXPECT_THAT(load_error("position:\n  latitude_deg: 12 deg\n"),
+              HasSubstr("position.latitude_deg = \"12 deg\": expected a number"));
+  EXPECT_THAT(load_error("position:\n  latitude_deg: .nan\n"),
+              HasSubstr("position.latitude_deg = .nan: expected a number in [-89, 89] deg, got a "
+                        "non-finite number"));
+  EXPECT_THAT(load_error("position:\n  latitude_deg: nan\n"),
+              HasSubstr("position.latitude_deg = nan: expected a number in [-89, 89] deg, got a "
+                        "non-finite number"));
+}
+
+TEST_F(ConfigFileTest, GivenTheWrongKindOfNodeThenWhatWasExpectedAndWhatCame) {
+  EXPECT_THAT(load_error("position:\n  latitude_deg: {deg: 49}\n"),
+              HasSubstr("position.latitude_deg = {deg: 49}: expected a number in [-89, 89] deg, "
+                        "got a map"));
+  EXPECT_THAT(load_error("position:\n  latitude_deg: [49]\n"),
+              HasSubstr("position.latitude_deg = [49]: expected a number in [-89, 89] deg, got a "
+                        "list"));
+  EXPECT_THAT(load_error("position:\n  latitude_deg:\n"),
+              AllOf(HasSubstr("position.latitude_deg: expected a number in [-89, 89] deg, got no "
+                              "value"),
+                    HasSubstr("(line 2, column 3)")));
+  EXPECT_THAT(load_error("position: 49\n"),
+              HasSubstr("position = 49: expected a map of keys (known keys in position: "
+                        "latitude_deg, height_m), got a single value"));
+  EXPECT_THAT(load_error("sensor_id: [a, b]\n"),
+              HasSubstr("sensor_id = [a, b]: expected a string of 1..64 chars of "
+                        "[A-Za-z0-9_.-], got a list"));
+  EXPECT_THAT(load_error("- position\n- alignment\n"),
+              HasSubstr("expected a map of keys at the top level, got a list"));
+}
+
+TEST_F(ConfigFileTest, GivenAListOfTheWrongLengthOrContentThenTheElementIsNamed) {
+  EXPECT_THAT(load_error("bias:\n  gyro_rad_s: [0, 0]\n"),
+              HasSubstr("site.yaml: bias.gyro_rad_s = [0, 0]: expected a list of 3 numbers, each "
+                        "in [-0.01, 0.01] rad/s, got 2 items"));
+  EXPECT_THAT(load_error("bias:\n  accel_m_s2: [0, 0, 0, 0]\n"),
+              HasSubstr("bias.accel_m_s2 = [0, 0, 0, 0]: expected a list of 3 numbers, each in "
+                        "[-1, 1] m/s^2, got 4 items"));
+  EXPECT_THAT(load_error("bias:\n  gyro_rad_s: 0\n"),
+              HasSubstr("bias.gyro_rad_s = 0: expected a list of 3 numbers"));
+  EXPECT_THAT(load_error("bias:\n  gyro_rad_s: [0, x, 0]\n"),
+              AllOf(HasSubstr("bias.gyro_rad_s[1] = \"x\": expected a number in [-0.01, 0.01] "
+                              "rad/s"),
+                    HasSubstr("(line 2, column 19)")));
+  EXPECT_THAT(load_error("bias:\n  gyro_rad_s:\n    - 0\n    - 0\n    - 0.5\n"),
+              AllOf(HasSubstr("bias.gyro_rad_s[2] = 0.5: out of range, allowed [-0.01, 0.01] "
+                              "rad/s"),
+                    HasSubstr("(line 5, column 7)")));
+}
+
+TEST_F(ConfigFileTest, GivenAFractionForAnIntegerKeyThenExpectedAnInteger) {
+  EXPECT_THAT(load_error("dds:\n  domain_id: 1.5\n"),
+              HasSubstr("site.yaml: dds.domain_id = 1.5: expected an integer in [0, 232], got a "
+                        "fraction"));
+  EXPECT_THAT(load_error("dds:\n  domain_id: 1.0\n"),
+              HasSubstr("dds.domain_id = 1.0: expected an integer in [0, 232] (written without a "
+                        "decimal point or exponent)"));
+  EXPECT_THAT(load_error("dds:\n  domain_id: 1e1\n"),
+              HasSubstr("dds.domain_id = 1e1: expected an integer in [0, 232]"));
+}
+
+TEST_F(ConfigFileTest, GivenAYamlSyntaxErrorThenItsLineAndColumn) {
+  EXPECT_THAT(load_error("position:\n  latitude_deg: 49\n  height_m: [0, 1\n"),
+              HasSubstr("site.yaml: YAML syntax error at line 4, column 1: end of sequence flow "
+                        "not found"));
+  EXPECT_THAT(load_error("position:\n  latitude_deg: 49\n height_m: 0\n"),
+              HasSubstr("site.yaml: YAML syntax error at line 3, column"));
+}
+
+TEST_F(ConfigFileTest, GivenDuplicateKeysOrSeveralDocumentsThenRefused) {
+  EXPECT_THAT(load_error("position:\n  latitude_deg: 1\n  latitude_deg: 2\n"),
+              HasSubstr("duplicate key 'position.latitude_deg' (first given at line 2) (line 3, "
+                        "column 3)"));
+  EXPECT_THAT(load_error("sensor_id: a\n---\nsensor_id: b\n"),
+              HasSubstr("2 YAML documents, expected one"));
+  EXPECT_THAT(load_error("position.latitude_deg: 3\n"),
+              HasSubstr("key 'position.latitude_deg': dotted keys are for the command line"));
+}
+
+TEST_F(ConfigFileTest, GivenABadSensorIdThenTheCharacterOrLengthIsNamed) {
+  EXPECT_THAT(load_error("sensor_id: \"gyro compass\"\n"),
+              HasSubstr("sensor_id = \"gyro compass\": character ' ' not allowed, allowed 1..64 "
+                        "chars of [A-Za-z0-9_.-]"));
+  EXPECT_THAT(load_error("sensor_id: \"\"\n"), HasSubstr("sensor_id = \"\": empty, allowed 1..64"));
+  EXPECT_THAT(load_error("sensor_id: " + std::string(65, 'a') + "\n"),
+              HasSubstr("too long (65 chars), allowed 1..64 chars"));
+  EXPECT_THAT(load_error("source: \"\"\n"), HasSubstr("source = \"\": empty, allowed 1..1024 chars"));
+}
+
+TEST_F(ConfigFileTest, GivenAFileThatCannotBeOpenedThenTheSystemErrorText) {
+  const std::string missing = (dir_ / "missing.yaml").string();
+  try {
+    (void)load_config(missing);
+    FAIL() << "loaded a missing file";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open: " + std::strerror(ENOENT));
+  }
+  try {
+    (void)load_config(dir_.string());
+    FAIL() << "loaded a directory";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), dir_.string() + ": cannot read: " + std::strerror(EISDIR));
+  }
+}
+
+TEST(ConfigParse, GivenTextWithAnOriginThenMessagesUseTheOrigin) {
+  try {
+    (void)parse_config("alignment:\n  window_s: 0.5\n", "inline.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), StartsWith("inline.yaml: alignment.window_s = 0.5: out of range, "
+                                     "allowed [1, 3600] s"));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// validate(): the same table and YAML names for a Config built in code or after CLI overrides.
+
+std::string validate_error(const Config& c, const std::string& origin = {}) {
+  try {
+    if (origin.empty()) {
+      validate(c);
+    } else {
+      validate(c, origin);
+    }
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "validated:\n" << to_yaml(c);
+  return {};
+}
+
+TEST(ConfigValidate, GivenDefaultsThenValid) { EXPECT_NO_THROW(validate(Config{})); }
+
+TEST(ConfigValidate, GivenAnOutOfRangeFieldThenTheYamlKeyIsNamed) {
+  Config c;
+  c.latitude_deg = 95.0;
+  EXPECT_EQ(validate_error(c), "position.latitude_deg = 95: out of range, allowed [-89, 89] deg");
+  EXPECT_EQ(validate_error(c, "command line"),
+            "command line: position.latitude_deg = 95: out of range, allowed [-89, 89] deg");
+
+  c = Config{};
+  c.alignment.window_s = std::nan("");
+  EXPECT_EQ(validate_error(c), "alignment.window_s = nan: out of range, allowed [1, 3600] s");
+
+  c = Config{};
+  c.domain_id = 300;
+  EXPECT_EQ(validate_error(c), "dds.domain_id = 300: out of range, allowed [0, 232]");
+
+  c = Config{};
+  c.alignment.accel_bias_m_s2.z() = -2.0;
+  EXPECT_EQ(validate_error(c), "bias.accel_m_s2[2] = -2: out of range, allowed [-1, 1] m/s^2");
+
+  c = Config{};
+  c.sensor_id = "a/b";
+  EXPECT_EQ(validate_error(c),
+            "sensor_id = \"a/b\": character '/' not allowed, allowed 1..64 chars of "
+            "[A-Za-z0-9_.-]");
+}
+
+TEST(ConfigValidate, GivenAnSiNoiseModelOutOfRangeThenTheMessageIsInDatasheetUnits) {
+  Config c;
+  // 20 deg/sqrt(h) in SI: above the 10 deg/sqrt(h) limit.
+  c.alignment.noise.gyro_arw_rad_sqrt_s = arw_rad_sqrt_s(20.0);
+  EXPECT_EQ(validate_error(c),
+            "noise.gyro_arw_deg_sqrt_h = 20: out of range, allowed (0, 10] deg/sqrt(h)");
+  c = Config{};
+  c.alignment.noise.accel_vrw_m_s_sqrt_s = 0.0;
+  EXPECT_EQ(validate_error(c),
+            "noise.accel_noise_mg_sqrt_hz = 0: out of range, allowed (0, 100] mg/sqrt(Hz)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// CLI overrides
+
+TEST(ConfigOverride, GivenKeyValueAssignmentsThenTheKeysAreSet) {
+  Config c;
+  apply_override(c, "alignment.window_s=60");
+  apply_override(c, " position.latitude_deg =-12.5");
+  apply_override(c, "bias.gyro_rad_s=[1e-6, 0, -1e-6]");
+  apply_override(c, "dds.domain_id=3");
+  apply_override(c, "noise.gyro_arw_deg_sqrt_h=0.02");
+  // Strings verbatim: a URI with '&' and '?' needs no YAML quoting on a shell.
+  apply_override(c, "source=sim://?heading=45&seed=3");
+  EXPECT_EQ(c.alignment.window_s, 60.0);
+  EXPECT_EQ(c.latitude_deg, -12.5);
+  EXPECT_EQ(c.alignment.gyro_bias_rad_s, Eigen::Vector3d(1e-6, 0, -1e-6));
+  EXPECT_EQ(c.domain_id, 3U);
+  expect_rel_near(c.alignment.noise.gyro_arw_rad_sqrt_s, arw_rad_sqrt_s(0.02));
+  EXPECT_EQ(c.source, "sim://?heading=45&seed=3");
+  EXPECT_NO_THROW(validate(c, "command line"));
+}
+
+TEST(ConfigOverride, GivenBadOverridesThenTheSameMessagesAsAFile) {
+  const auto error = [](const std::string& assignment) -> std::string {
+    Config c;
+    try {
+      apply_override(c, assignment);
+    } catch (const ConfigError& e) {
+      EXPECT_TRUE(c == Config{}) << "a failed override leaves the config as it was";
+      return e.what();
+    }
+    ADD_FAILURE() << assignment << " accepted";
+    return {};
+  };
+  EXPECT_EQ(error("alignment.window_s=0.5"),
+            "command line: alignment.window_s = 0.5: out of range, allowed [1, 3600] s");
+  EXPECT_EQ(error("dds.domain_id=2.5"),
+            "command line: dds.domain_id = 2.5: expected an integer in [0, 232], got a fraction");
+  EXPECT_THAT(error("alignment.windw_s=60"),
+              HasSubstr("command line: unknown key 'alignment.windw_s' (did you mean "
+                        "'alignment.window_s'?"));
+  EXPECT_THAT(error("alignmnt.window_s=60"),
+              HasSubstr("unknown key 'alignmnt.window_s' (did you mean 'alignment.window_s'?"));
+  EXPECT_THAT(error("alignment=60"), HasSubstr("'alignment' is a section, not a key"));
+  EXPECT_THAT(error("window_s"), HasSubstr("expected KEY=VALUE"));
+  EXPECT_THAT(error("bias.gyro_rad_s=[0, 0"), HasSubstr("bias.gyro_rad_s = \"[0, 0\": not a YAML "
+                                                        "value"));
+  EXPECT_THAT(error("position.latitude_deg="),
+              HasSubstr("position.latitude_deg: expected a number in [-89, 89] deg, got no value"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Generated text: default_config_yaml(), to_yaml(), the example file and the doc table.
+
+TEST(ConfigYaml, GivenTheDefaultYamlWhenParsedThenTheDefaults) {
+  const Config parsed = parse_config(default_config_yaml(), "default");
+  EXPECT_TRUE(parsed == Config{}) << to_yaml(parsed);
+}
+
+TEST(ConfigYaml, GivenAModifiedConfigWhenWrittenAndParsedThenTheSame) {
+  Config c;
+  c.sensor_id = "rov-7";
+  c.source = "file:///data/run \"1\".kvh";
+  c.latitude_deg = 1.0 / 3.0;
+  c.height_m = -0.1;
+  c.alignment.window_s = 45.0;
+  c.alignment.motion_gyro_floor_rad_s = 1.2345678901234567e-5;
+  c.alignment.noise = estimator::NoiseModel::from_datasheet(0.0351, 0.07);
+  c.alignment.gyro_bias_rad_s = Eigen::Vector3d(1e-7, -3.3e-6, 0.0);
+  c.domain_id = 232;
+  const std::string yaml = to_yaml(c);
+  const Config parsed = parse_config(yaml, "round-trip");
+  EXPECT_TRUE(parsed == c) << yaml << "\n---\n" << to_yaml(parsed);
+}
+
+TEST(ConfigYaml, GivenTheDefaultYamlThenEveryKeyWithItsRangeAndUnit) {
+  const std::string yaml = default_config_yaml();
+  EXPECT_THAT(yaml, HasSubstr("  latitude_deg: 49.0\n"));
+  EXPECT_THAT(yaml, HasSubstr("  motion_gyro_floor_rad_s: 2.0e-5\n"));
+  EXPECT_THAT(yaml, HasSubstr("  gyro_arw_deg_sqrt_h: 0.012\n"));
+  EXPECT_THAT(yaml, HasSubstr("  accel_noise_mg_sqrt_hz: 0.12\n"));
+  EXPECT_THAT(yaml, HasSubstr("[-89, 89] deg\n"));
+  for (const KeyInfo& k : schema()) {
+    const std::string leaf = k.key.substr(k.key.rfind('.') + 1);
+    EXPECT_THAT(yaml, HasSubstr(leaf + ": " + k.default_value + "\n")) << k.key;
+  }
+}
+
+// The committed copies must be what the library generates; GYROCOMPASS_UPDATE_GENERATED=1
+// rewrites them.
+bool update_generated() {
+  const char* v = std::getenv("GYROCOMPASS_UPDATE_GENERATED");
+  return v != nullptr && std::string(v) == "1";
+}
+
+TEST(ConfigGenerated, GivenTheExampleFileThenItIsTheDefaultYaml) {
+  const fs::path path = GYROCOMPASS_EXAMPLE_CONFIG;
+  if (update_generated()) std::ofstream(path, std::ios::binary) << default_config_yaml();
+  EXPECT_EQ(read_file(path), default_config_yaml())
+      << path << " is stale: rerun this test with GYROCOMPASS_UPDATE_GENERATED=1";
+  EXPECT_TRUE(load_config(path.string()) == Config{});
+}
+
+TEST(ConfigGenerated, GivenTheConfigurationDocThenItHoldsTheSchemaTable) {
+  const fs::path path = GYROCOMPASS_CONFIGURATION_DOC;
+  const std::string begin = "<!-- schema table: generated by gyrocompass::config::schema_markdown() -->\n";
+  const std::string end = "<!-- end of schema table -->\n";
+  std::string doc = read_file(path);
+  const auto b = doc.find(begin);
+  const auto e = doc.find(end);
+  ASSERT_NE(b, std::string::npos) << path << " lacks the line " << begin;
+  ASSERT_NE(e, std::string::npos) << path << " lacks the line " << end;
+  ASSERT_LT(b, e);
+  const std::string table = doc.substr(b + begin.size(), e - b - begin.size());
+  if (update_generated() && table != schema_markdown()) {
+    doc.replace(b + begin.size(), e - b - begin.size(), schema_markdown());
+    std::ofstream(path, std::ios::binary) << doc;
+    return;
+  }
+  EXPECT_EQ(table, schema_markdown())
+      << path << " is stale: rerun this test with GYROCOMPASS_UPDATE_GENERATED=1";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The schema table itself: every key is parsed, range-checked and settable.
+
+TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
+  const std::vector<KeyInfo> keys = schema();
+  ASSERT_EQ(keys.size(), 17U);
+  std::set<std::string> seen;
+  for (const KeyInfo& k : keys) {
+    EXPECT_TRUE(seen.insert(k.key).second) << "duplicate " << k.key;
+    EXPECT_FALSE(k.type.empty()) << k.key;
+    EXPECT_FALSE(k.default_value.empty()) << k.key;
+    EXPECT_FALSE(k.range.empty()) << k.key;
+    EXPECT_FALSE(k.description.empty()) << k.key;
+    // Setting each key to its documented default keeps the defaults.
+    Config c;
+    set_key(c, k.key, k.type == "string" ? k.default_value.substr(1, k.default_value.size() - 2)
+                                         : k.default_value);
+    EXPECT_TRUE(c == Config{}) << k.key;
+  }
+  EXPECT_EQ(keys[5].key, "alignment.block_s");
+  EXPECT_EQ(keys[5].range, "[0.01, 1], <= alignment.window_s");
+}
+
+TEST(ConfigSchema, GivenAValueJustOutsideEachNumericRangeThenRefusedNamingTheKey) {
+  for (const KeyInfo& k : schema()) {
+    if (k.type == "string") continue;
+    // The range text is "[lo, hi]" or "(lo, hi]", or "each in ..." for lists.
+    const std::string range = k.range.substr(k.range.find_first_of("[("));
+    const double hi = std::stod(range.substr(range.find(',') + 1));
+    const std::string too_big = std::to_string(hi + 1.0);
+    const std::string value = k.type == "list of 3 numbers" ? "[0, 0, " + too_big + "]"
+                              : k.type == "integer"         ? std::to_string(static_cast<long>(hi) + 1)
+                                                            : too_big;
+    Config c;
+    try {
+      set_key(c, k.key, value, "test");
+      ADD_FAILURE() << k.key << " = " << value << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), AllOf(StartsWith("test: " + k.key), HasSubstr("out of range")))
+          << k.key;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gyrocompass::config
