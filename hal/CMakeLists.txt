@@ -1,3 +1,44 @@
 # hal: IMU backends. gyrocompass::hal links only the OS; the simulator (gyrocompass::hal_sim)
 # additionally needs GeographicLib/Eigen for its physics; gyrocompass::sources is the URI factory.
-# (filled in by the HAL work)
+#
+#   gyrocompass::sources -> gyrocompass::hal_sim -> gyrocompass::hal -> Threads
+#                        \------------------------------^   (+ Eigen, GeographicLib for hal_sim)
+
+# gyrocompass_hal_check_links(<target> <allowed>...): fails the configure if <target> links
+# anything else, so that the dependency direction cannot erode silently.
+function(gyrocompass_hal_check_links target)
+  get_target_property(links ${target} LINK_LIBRARIES)
+  get_target_property(interface_links ${target} INTERFACE_LINK_LIBRARIES)
+  foreach(lib IN LISTS links interface_links)
+    if(lib AND NOT lib IN_LIST ARGN)
+      message(FATAL_ERROR "${target} must link only '${ARGN}', not '${lib}'")
+    endif()
+  endforeach()
+endfunction()
+
+add_library(gyrocompass_hal
+  src/crc32_mpeg2.cpp
+  src/csv_file_source.cpp
+  src/file_channel.cpp
+  src/kvh_decoder.cpp
+  src/kvh_format_a.cpp
+  src/kvh_stream_source.cpp
+  src/option_values.cpp
+  src/pacer.cpp
+  src/playback_speed.cpp
+  src/recording_format.cpp
+  src/recording_writers.cpp
+  src/rotation_format.cpp
+  src/source_uri.cpp)
+add_library(gyrocompass::hal ALIAS gyrocompass_hal)
+target_include_directories(gyrocompass_hal PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(gyrocompass_hal PUBLIC cxx_std_20)
+target_link_libraries(gyrocompass_hal PUBLIC Threads::Threads)
+set_target_properties(gyrocompass_hal PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME hal)
+gyrocompass_warnings(gyrocompass_hal)
+gyrocompass_hal_check_links(gyrocompass_hal Threads::Threads)
+
+add_subdirectory(sim)
+add_subdirectory(sources)

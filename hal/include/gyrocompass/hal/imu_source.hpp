@@ -1,20 +1,13 @@
 #pragma once
 
 #include <chrono>
-#include <stdexcept>
 #include <string>
 
 #include "gyrocompass/hal/imu_sample.hpp"
+#include "gyrocompass/hal/source_error.hpp"
 #include "gyrocompass/hal/source_health.hpp"
 
 namespace gyrocompass::hal {
-
-/// Thrown at construction/configuration time only (bad URI, missing file, bad option).
-/// The message names the offending value and what is allowed.
-class SourceError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Outcome of one read().
 enum class ReadStatus {

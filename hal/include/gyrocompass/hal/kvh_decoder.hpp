@@ -7,46 +7,69 @@
 
 #include "gyrocompass/hal/imu_sample.hpp"
 #include "gyrocompass/hal/kvh_format_a.hpp"
+#include "gyrocompass/hal/rotation_format.hpp"
 #include "gyrocompass/hal/source_health.hpp"
 
 namespace gyrocompass::hal {
 
-/// What the gyro fields of the stream hold (device =ROTFMT).
-enum class RotationFormat { kDelta, kRate };
-
+/// How to interpret a Format A stream.
 struct KvhDecoderConfig {
-  double rate_hz = 1000.0;                         ///< output data rate [Hz], (0, 10000]
-  RotationFormat rotation = RotationFormat::kDelta;
+  double rate_hz = 1000.0;  ///< output data rate [Hz], (0, 10000]; the device =DR setting
+  RotationFormat rotation = RotationFormat::kDelta;  ///< device =ROTFMT setting
 };
 
-/// Streaming Format A decoder: bytes in, ImuSamples out.
-/// - hunts for the header, checks the CRC; after garbage or a bad CRC it resumes one byte past
-///   the failed header, so the next good frame is never lost;
+/// Streaming Format A decoder: bytes in, ImuSamples out. Transport-agnostic: file, simulator,
+/// and later serial/CAN channels all feed bytes here.
+/// - hunts for the header FE 81 FF 55 and checks the CRC; after garbage or a bad CRC it resumes
+///   one byte past the failed header start, so a good frame inside/after a broken one is kept;
 /// - counts 7-bit sequence gaps and advances t_ns by the missing frames;
-/// - converts delta angles to rates (delta * rate_hz), g to m/s^2;
+/// - converts delta angles to rates (delta * rate_hz) and g to m/s^2 (x kStandardGravity_m_s2);
 /// - counts per-axis invalid status bits.
-/// No allocation after construction; nothing throws.
+///
+/// Counter semantics (counters()):
+/// - frames_ok: frames decoded; crc_errors: header found, CRC wrong;
+/// - resyncs: number of hunts, i.e. runs of skipped bytes between two decoded frames (a hunt
+///   that meets several broken frames counts once);
+/// - bytes_discarded: bytes skipped while hunting (a broken frame costs its header start byte
+///   plus the bytes after it that do not start a header);
+/// - sequence_gaps: sum of (seq - last_seq - 1) mod 128 over consecutive decoded frames;
+/// - truncated_bytes: bytes left in the buffer at finish();
+/// - axis_invalid[i]: frames with status bit i clear (gyro X,Y,Z = bits 0-2, accel = bits 4-6).
+/// Every byte fed ends up in exactly one of 36 * frames_ok, bytes_discarded, truncated_bytes
+/// (after finish()). The decoder never touches last_error.
+/// No allocation after construction; nothing throws. Not thread-safe.
 class KvhDecoder {
  public:
+  /// `config.rate_hz` must be in (0, 10000] (asserted; callers validate user input first).
   explicit KvhDecoder(KvhDecoderConfig config = {}) noexcept;
 
   /// Free space to read into (compacts the buffer first). Fill it, then commit(n).
+  /// Empty only if 64 KiB are buffered without next() being called.
   [[nodiscard]] std::span<std::uint8_t> write_area() noexcept;
+  /// Marks `bytes` (<= the last write_area().size()) of the write area as filled.
   void commit(std::size_t bytes) noexcept;
   /// Copies as many bytes as fit; returns how many were taken.
   std::size_t feed(std::span<const std::uint8_t> bytes) noexcept;
 
   /// Decodes the next sample from buffered bytes; false when more bytes are needed.
   [[nodiscard]] bool next(ImuSample& sample) noexcept;
-  /// End of stream: bytes left over are counted as truncated.
+  /// End of stream: bytes left over are counted as truncated and dropped. Feeding may resume
+  /// afterwards (the sequence/time line continues).
   void finish() noexcept;
 
-  /// Counters (frames_ok, crc_errors, resyncs, bytes_discarded, sequence_gaps, ...).
+  /// Counters (see the class comment).
   [[nodiscard]] const SourceHealth& counters() const noexcept { return counters_; }
   [[nodiscard]] const KvhDecoderConfig& config() const noexcept { return config_; }
 
  private:
   static constexpr std::size_t kBufferSize = 64 * 1024;
+
+  /// Offset (from begin_) of the first byte that starts the header or, at the end of the
+  /// buffer, a prefix of it; the buffered size if there is none.
+  [[nodiscard]] std::size_t find_header_candidate() const noexcept;
+  void discard(std::size_t bytes) noexcept;
+  void decode(const KvhFrame& frame, ImuSample& sample) noexcept;
+
   KvhDecoderConfig config_;
   SourceHealth counters_;
   std::array<std::uint8_t, kBufferSize> buffer_{};

@@ -15,6 +15,7 @@ struct SourceHealth {
   std::uint64_t sequence_gaps = 0;     ///< frames missing according to the 7-bit sequence counter
   std::uint64_t truncated_bytes = 0;   ///< bytes of an incomplete frame at the end of the stream
   std::uint64_t parse_errors = 0;      ///< text lines that could not be parsed (CSV)
+  std::uint64_t io_errors = 0;         ///< transport read failures (ReadStatus::kError)
   /// Frames whose status byte flagged an axis invalid: gyro X,Y,Z then accel X,Y,Z.
   std::array<std::uint64_t, 6> axis_invalid{};
   std::string last_error;              ///< most recent error text, empty if none

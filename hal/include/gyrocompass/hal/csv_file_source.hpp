@@ -1,0 +1,82 @@
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "gyrocompass/hal/imu_source.hpp"
+#include "gyrocompass/hal/pacer.hpp"
+#include "gyrocompass/hal/playback_speed.hpp"
+
+namespace gyrocompass::hal {
+
+/// Settings of a CSV playback.
+struct CsvSourceOptions {
+  double nominal_rate_hz = 1000.0;  ///< reported by nominal_rate_hz() [Hz], (0, 10000]
+  PlaybackSpeed speed = PlaybackSpeed::max();
+};
+
+/// Plays back a text recording with columns `t_s,gx,gy,gz,ax,ay,az`
+/// (time [s], angular rate [rad/s], specific force [m/s^2], body axes).
+/// - an optional header line (first non-comment line starting with a letter) is skipped, as are
+///   lines starting with '#' and blank lines; CR LF line ends are accepted;
+/// - t_ns = round((t_s - t_s of the first sample) * 1e9); t_s must increase strictly;
+/// - status is all valid, sequence counts 0..127, temperature_c is NaN (not recorded);
+/// - a bad line is skipped: parse_errors++, last_error = "line N: <what is wrong>".
+/// read() is called from one thread; health() may be called from another.
+class CsvFileSource final : public ImuSource {
+ public:
+  /// Opens `path`. Throws SourceError "cannot open IMU recording '<path>': <reason>", or for
+  /// options out of range.
+  explicit CsvFileSource(std::filesystem::path path, CsvSourceOptions options = {});
+
+  [[nodiscard]] ReadStatus read(ImuSample& sample,
+                                std::chrono::milliseconds timeout) noexcept override;
+  [[nodiscard]] SourceHealth health() const override;
+  /// "csv file '<path>' @ 1000 Hz, speed max".
+  [[nodiscard]] std::string describe() const override;
+  [[nodiscard]] double nominal_rate_hz() const noexcept override {
+    return options_.nominal_rate_hz;
+  }
+
+ private:
+  struct FileCloser {
+    void operator()(std::FILE* file) const noexcept { std::fclose(file); }
+  };
+  struct LineBufferFree {
+    void operator()(char* buffer) const noexcept;
+  };
+
+  /// Reads lines until one parses into pending_; false with `status` set at end/error.
+  bool fill_pending(ReadStatus& status) noexcept;
+  /// Splits one content line into t_s,gx,gy,gz,ax,ay,az; on failure returns false and sets
+  /// `error`.
+  static bool parse_line(std::string_view line, std::array<double, 7>& values,
+                         std::string& error);
+
+  std::filesystem::path path_;
+  CsvSourceOptions options_;
+  std::unique_ptr<std::FILE, FileCloser> file_;
+  std::unique_ptr<char, LineBufferFree> line_buffer_;
+  std::size_t line_capacity_ = 0;
+  std::uint64_t line_number_ = 0;
+  bool seen_content_ = false;  // a header is only accepted before any other content line
+  bool have_first_time_ = false;
+  double first_t_s_ = 0.0;
+  double last_t_s_ = 0.0;
+  std::uint64_t samples_ = 0;
+  Pacer pacer_;
+  ImuSample pending_{};
+  bool have_pending_ = false;
+  bool ended_ = false;
+  mutable std::mutex mutex_;  // guards health_
+  SourceHealth health_;
+};
+
+}  // namespace gyrocompass::hal

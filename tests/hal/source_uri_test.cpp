@@ -1,0 +1,110 @@
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gyrocompass/hal/source_error.hpp"
+#include "gyrocompass/hal/source_uri.hpp"
+
+namespace gyrocompass::hal {
+namespace {
+
+std::string error_of(std::string_view uri) {
+  try {
+    (void)parse_source_uri(uri);
+  } catch (const SourceError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(SourceUri, KnownSchemesAreFileThenSim) {
+  EXPECT_EQ(SourceUri::known_schemes(), (std::vector<std::string>{"file", "sim"}));
+}
+
+TEST(SourceUri, AbsoluteFilePathWithOptions) {
+  const auto uri = parse_source_uri("file:///data/run1.kvh?rate=1000&speed=max");
+  EXPECT_EQ(uri.scheme, "file");
+  EXPECT_EQ(uri.path, "/data/run1.kvh");
+  EXPECT_EQ(uri.options, (std::map<std::string, std::string>{{"rate", "1000"}, {"speed", "max"}}));
+}
+
+TEST(SourceUri, RelativeFilePathIsEverythingAfterTheSeparator) {
+  const auto uri = parse_source_uri("file://captures/day1/run.kvh");
+  EXPECT_EQ(uri.path, "captures/day1/run.kvh");
+  EXPECT_TRUE(uri.options.empty());
+}
+
+TEST(SourceUri, SchemeAndKeysAreLowerCasedValuesAreNot) {
+  const auto uri = parse_source_uri("SIM://?Heading=45&ROTFMT=Rate");
+  EXPECT_EQ(uri.scheme, "sim");
+  EXPECT_EQ(uri.options.at("heading"), "45");
+  EXPECT_EQ(uri.options.at("rotfmt"), "Rate");
+}
+
+TEST(SourceUri, BareSimAndEmptyQuery) {
+  const auto bare = parse_source_uri("sim://");
+  EXPECT_EQ(bare.scheme, "sim");
+  EXPECT_TRUE(bare.path.empty());
+  EXPECT_TRUE(bare.options.empty());
+  EXPECT_TRUE(parse_source_uri("sim://?").options.empty());
+}
+
+TEST(SourceUri, PercentEscapesAreDecodedAfterSplitting) {
+  const auto uri = parse_source_uri("file:///tmp/my%20run%2Bx.kvh?note=a%26b%3Dc&k%5F1=%2f");
+  EXPECT_EQ(uri.path, "/tmp/my run+x.kvh");
+  EXPECT_EQ(uri.options.at("note"), "a&b=c");
+  EXPECT_EQ(uri.options.at("k_1"), "/");
+}
+
+TEST(SourceUri, EmptyValueIsKeptForTheBackendToJudge) {
+  EXPECT_EQ(parse_source_uri("sim://?seed=").options.at("seed"), "");
+}
+
+TEST(SourceUri, ValueMayContainEqualsAndCommas) {
+  const auto uri = parse_source_uri("sim://?gyro_bias=1,2,3&x=a=b");
+  EXPECT_EQ(uri.options.at("gyro_bias"), "1,2,3");
+  EXPECT_EQ(uri.options.at("x"), "a=b");
+}
+
+TEST(SourceUri, UnknownSchemeListsTheKnownOnes) {
+  EXPECT_EQ(error_of("xyz://a"), "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
+  EXPECT_EQ(error_of("Serial:///dev/ttyUSB0"),
+            "unknown source scheme 'serial' in 'Serial:///dev/ttyUSB0'; known schemes: file, sim");
+}
+
+TEST(SourceUri, MalformedUrisAreRejectedWithTheReason) {
+  struct Case {
+    const char* uri;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {"", "missing '://'"},
+      {"/data/run.kvh", "missing '://'"},
+      {"file:/data/run.kvh", "missing '://'"},
+      {"://x", "empty scheme"},
+      {"1file://x", "malformed"},
+      {"fi le://x", "malformed"},
+      {"sim://?heading", "has no '='"},
+      {"sim://?=45", "empty key"},
+      {"sim://?heading=1&heading=2", "duplicate option 'heading'"},
+      {"sim://?Heading=1&heading=2", "duplicate option 'heading'"},
+      {"sim://?a=1&&b=2", "empty option"},
+      {"sim://?a=1&", "empty option"},
+      {"sim://?&a=1", "empty option"},
+      {"file://", "empty file path"},
+      {"file://?rate=5", "empty file path"},
+      {"file:///a%zzb", "bad percent-escape '%zz'"},
+      {"file:///a%2", "bad percent-escape"},
+      {"sim://?seed=%", "bad percent-escape"},
+      {"sim://foo", "sim:// takes no path"},
+  };
+  for (const auto& c : cases) {
+    const std::string message = error_of(c.uri);
+    EXPECT_NE(message.find(c.reason), std::string::npos) << c.uri << " -> " << message;
+    EXPECT_NE(message.find(std::string("'") + c.uri + "'"), std::string::npos)
+        << "message should quote the URI: " << message;
+  }
+}
+
+}  // namespace
+}  // namespace gyrocompass::hal
