@@ -1,0 +1,22 @@
+# gyrocompass::hal_sim: a static KVH 1750 on the WGS84 earth, emitting Format A bytes.
+add_library(gyrocompass_hal_sim
+  src/sim_channel.cpp
+  src/sim_config.cpp
+  src/sim_frame_generator.cpp
+  src/sim_options.cpp
+  src/sim_source.cpp
+  src/sim_truth.cpp
+  src/write_simulation.cpp)
+add_library(gyrocompass::hal_sim ALIAS gyrocompass_hal_sim)
+target_include_directories(gyrocompass_hal_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# Eigen is public (SimTruth holds Eigen types); GeographicLib stays an implementation detail.
+target_link_libraries(gyrocompass_hal_sim
+  PUBLIC gyrocompass::hal Eigen3::Eigen
+  PRIVATE GeographicLib::GeographicLib)
+set_target_properties(gyrocompass_hal_sim PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME hal_sim)
+gyrocompass_warnings(gyrocompass_hal_sim)
+gyrocompass_hal_check_links(gyrocompass_hal_sim
+  gyrocompass::hal Eigen3::Eigen GeographicLib::GeographicLib
+  "$<LINK_ONLY:GeographicLib::GeographicLib>")

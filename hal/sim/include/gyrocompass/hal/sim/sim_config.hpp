@@ -1,0 +1,59 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "gyrocompass/hal/option_values.hpp"
+#include "gyrocompass/hal/playback_speed.hpp"
+#include "gyrocompass/hal/rotation_format.hpp"
+
+namespace gyrocompass::hal::sim {
+
+/// Allowed ranges, shared by validate() and the sim:// option parser.
+inline constexpr NumberRange kHeadingRange{-360.0, 360.0, false, false, "deg"};
+inline constexpr NumberRange kPitchRange{-90.0, 90.0, false, false, "deg"};
+inline constexpr NumberRange kRollRange{-180.0, 180.0, false, false, "deg"};
+inline constexpr NumberRange kLatitudeRange{-90.0, 90.0, false, false, "deg"};
+inline constexpr NumberRange kHeightRange{-12000.0, 50000.0, false, false, "m"};
+inline constexpr NumberRange kArwRange{0.0, 10.0, false, false, "deg/sqrt(h)"};
+inline constexpr NumberRange kAccelNoiseRange{0.0, 100.0, false, false, "mg/sqrt(Hz)"};
+inline constexpr NumberRange kGyroBiasRange{-36000.0, 36000.0, false, false, "deg/h"};
+inline constexpr NumberRange kAccelBiasRange{-1000.0, 1000.0, false, false, "mg"};
+inline constexpr NumberRange kDurationRange{0.0, 1e7, false, false, "s (0 = unlimited)"};
+inline constexpr NumberRange kRateRange{0.0, 10000.0, true, false, "Hz"};
+inline constexpr NumberRange kTemperatureRange{-40.0, 85.0, false, false, "degC"};
+
+/// A static KVH 1750 on the WGS84 earth: error-free earth rate and normal gravity in the body
+/// frame plus white noise and constant biases, emitted as Format A frames.
+/// Attitude: ZYX Euler angles (heading about down, then pitch about the new y, then roll about
+/// the new x) of the body (= IMU case axes) with respect to NED, R_nb = Rz(heading) Ry(pitch)
+/// Rx(roll) maps body vectors to NED.
+struct SimConfig {
+  double heading_deg = 0.0;  ///< heading (yaw) [deg], [-360, 360], clockwise from north
+  double pitch_deg = 0.0;    ///< pitch [deg], [-90, 90], nose up positive
+  double roll_deg = 0.0;     ///< roll [deg], [-180, 180], right side down positive
+  double lat_deg = 49.0;     ///< geodetic latitude [deg], [-90, 90]
+  double height_m = 0.0;     ///< height above the WGS84 ellipsoid [m], [-12000, 50000]
+  double arw_deg_sqrt_h = 0.012;          ///< gyro angle random walk [deg/sqrt(h)], [0, 10]
+  double accel_noise_mg_sqrt_hz = 0.12;   ///< accel white-noise density [mg/sqrt(Hz)], [0, 100]
+  std::array<double, 3> gyro_bias_deg_h{};  ///< constant gyro bias, body X/Y/Z [deg/h], each
+                                            ///< in [-36000, 36000]
+  std::array<double, 3> accel_bias_mg{};    ///< constant accel bias, body X/Y/Z [mg], each in
+                                            ///< [-1000, 1000] (1 mg = 1e-3 standard gravity)
+  std::uint64_t seed = 1;    ///< std::mt19937_64 seed; same seed, same stream
+  double duration_s = 60.0;  ///< emits round(duration_s * rate_hz) frames, then ends;
+                             ///< 0 = unlimited; [0, 1e7] s
+  double rate_hz = 1000.0;   ///< output data rate [Hz], (0, 10000]
+  RotationFormat rotation = RotationFormat::kDelta;  ///< gyro fields: delta angle or rate
+  PlaybackSpeed speed = PlaybackSpeed::realtime();   ///< live device by default; tests use max
+  double temperature_c = 40.0;  ///< reported temperature [degC], [-40, 85], rounded to 1 degC
+};
+
+/// Throws SourceError naming the first field out of range (or a duration shorter than one
+/// frame).
+void validate(const SimConfig& config);
+
+/// Frames the simulation emits: round(duration_s * rate_hz); 0 = unlimited.
+[[nodiscard]] std::uint64_t frame_limit(const SimConfig& config) noexcept;
+
+}  // namespace gyrocompass::hal::sim

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "gyrocompass/hal/kvh_format_a.hpp"
+#include "gyrocompass/hal/sim/sim_config.hpp"
+
+namespace gyrocompass::hal::sim {
+
+/// Produces the Format A frames of a SimConfig: per frame, truth + bias + white noise
+/// (rate std ARW * sqrt(rate_hz), accel std density * sqrt(rate_hz)), gyro as delta angle
+/// (rate / rate_hz) or rate, accel in g, all axes valid, sequence 0..127 wrapping.
+/// Per-frame constants are precomputed; next() only draws six normals (none if noise is off).
+class SimFrameGenerator {
+ public:
+  /// Throws SourceError if `config` is invalid (see validate()).
+  explicit SimFrameGenerator(const SimConfig& config);
+
+  /// True when the configured duration has been emitted (never for duration 0).
+  [[nodiscard]] bool finished() const noexcept {
+    return frame_limit_ != 0 && frames_ >= frame_limit_;
+  }
+  /// The next frame; keeps producing past finished() if asked.
+  [[nodiscard]] KvhFrame next() noexcept;
+
+  /// Frames produced so far.
+  [[nodiscard]] std::uint64_t frames() const noexcept { return frames_; }
+  /// round(duration_s * rate_hz); 0 = unlimited.
+  [[nodiscard]] std::uint64_t frame_limit() const noexcept { return frame_limit_; }
+  [[nodiscard]] const SimConfig& config() const noexcept { return config_; }
+
+ private:
+  SimConfig config_;
+  std::array<double, 3> gyro_mean_{};   // output units (rad per frame or rad/s)
+  std::array<double, 3> accel_mean_g_{};
+  double gyro_sigma_ = 0.0;             // output units
+  double accel_sigma_g_ = 0.0;
+  std::int16_t temperature_ = 0;
+  std::uint64_t frame_limit_ = 0;
+  std::uint64_t frames_ = 0;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace gyrocompass::hal::sim

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "gyrocompass/hal/sim/sim_config.hpp"
+#include "gyrocompass/hal/source_uri.hpp"
+
+namespace gyrocompass::hal::sim {
+
+/// sim:// query keys -> SimConfig fields (defaults as in SimConfig):
+/// heading, pitch, roll [deg]; lat [deg]; height [m]; arw [deg/sqrt(h)];
+/// accel_noise [mg/sqrt(Hz)]; gyro_bias [deg/h] and accel_bias [mg] (one number for all axes
+/// or x,y,z); seed (integer); duration [s] (0 = unlimited); rate [Hz];
+/// rotfmt (delta|rate); speed (max|realtime|factor).
+[[nodiscard]] std::span<const std::string_view> sim_option_keys() noexcept;
+
+/// Builds and validates a SimConfig from sim:// options. Throws SourceError naming the key, the
+/// value and the allowed range; an unknown key gets the list of allowed keys.
+[[nodiscard]] SimConfig sim_config_from_options(const std::map<std::string, std::string>& options);
+
+/// Same, from a parsed URI; throws SourceError unless the scheme is "sim" and the path empty.
+[[nodiscard]] SimConfig sim_config_from_uri(const SourceUri& uri);
+
+}  // namespace gyrocompass::hal::sim
