@@ -1,4 +1,4 @@
-# gyrocompass configuration, the defaults (gyrocompass config --print-default).
+# gyrocompass configuration: the defaults (config::default_config_yaml()).
 # Every key is optional: a key left out keeps the default shown here. Units are
 # part of the key names; each value is checked at load against the range given
 # (docs/configuration.md).

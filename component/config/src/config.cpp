@@ -129,11 +129,16 @@ std::string unknown_key_message(std::string_view path) {
 
 std::string kind_of(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "no value";
-    case YAML::NodeType::Scalar: return "a single value";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Null:
+      return "no value";
+    case YAML::NodeType::Scalar:
+      return "a single value";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "nothing";
 }
@@ -188,11 +193,13 @@ std::string a_number(const Entry& e) {
 
 std::string expected(const Entry& e) {
   switch (e.kind) {
-    case Kind::kString: return "expected a string of " + detail::range_text(e, false);
+    case Kind::kString:
+      return "expected a string of " + detail::range_text(e, false);
     case Kind::kVector3:
       return "expected a list of 3 numbers, " + detail::range_text(e, true);
     case Kind::kNumber:
-    case Kind::kInteger: return "expected " + a_number(e);
+    case Kind::kInteger:
+      return "expected " + a_number(e);
   }
   return {};
 }
@@ -205,8 +212,9 @@ class Parser {
   void document(const YAML::Node& doc) {
     if (doc.IsNull()) return;  // empty file or only comments: all defaults
     if (!doc.IsMap()) {
-      fail(origin_, "expected a map of keys at the top level, got " + kind_of(doc) +
-                        " (known top-level keys: " + detail::child_names("") + ")",
+      fail(origin_,
+           "expected a map of keys at the top level, got " + kind_of(doc) +
+               " (known top-level keys: " + detail::child_names("") + ")",
            at(doc));
     }
     walk(doc, "");
@@ -221,8 +229,8 @@ class Parser {
     switch (e.kind) {
       case Kind::kString: {
         if (!value.IsScalar()) {
-          fail(origin_, key + " = " + render(value) + ": " + expected(e) + ", got " + kind_of(value),
-               loc);
+          fail(origin_,
+               key + " = " + render(value) + ": " + expected(e) + ", got " + kind_of(value), loc);
         }
         if (auto why = detail::check_string(e, value.Scalar())) {
           fail(origin_, key + " = " + detail::quote(value.Scalar()) + ": " + *why, loc);
@@ -231,18 +239,19 @@ class Parser {
         return;
       }
       case Kind::kNumber:
-      case Kind::kInteger: e.set_number(config_, number(e, key, value)); return;
+      case Kind::kInteger:
+        e.set_number(config_, number(e, key, value));
+        return;
       case Kind::kVector3: {
         if (!value.IsSequence() || value.size() != 3) {
-          const std::string got = value.IsSequence() ? std::to_string(value.size()) + " items"
-                                                     : kind_of(value);
+          const std::string got =
+              value.IsSequence() ? std::to_string(value.size()) + " items" : kind_of(value);
           fail(origin_, key + " = " + render(value) + ": " + expected(e) + ", got " + got, loc);
         }
         Eigen::Vector3d v;
         for (std::size_t i = 0; i < 3; ++i) {
           const YAML::Node element = value[i];
-          v[static_cast<Eigen::Index>(i)] =
-              number(e, key + "[" + std::to_string(i) + "]", element);
+          v[static_cast<Eigen::Index>(i)] = number(e, key + "[" + std::to_string(i) + "]", element);
         }
         e.set_vector(config_, v);
         return;
@@ -313,10 +322,10 @@ class Parser {
       } else if (detail::find_section(path) != nullptr) {
         if (value.IsNull()) continue;  // a section with every key commented out
         if (!value.IsMap()) {
-          fail(origin_,
-               path + " = " + render(value) + ": expected a map of keys (known keys in " + path +
-                   ": " + detail::child_names(path) + "), got " + kind_of(value),
-               at(value));
+          std::string text = path + " = " + render(value);
+          text += ": expected a map of keys (known keys in " + path + ": ";
+          text += detail::child_names(path) + "), got " + kind_of(value);
+          fail(origin_, text, at(value));
         }
         walk(value, path);
       } else {
@@ -343,8 +352,10 @@ class Parser {
     const std::string& text = n.Scalar();
     double x = 0.0;
     switch (parse_double(text, x)) {
-      case Parsed::kOk: break;
-      case Parsed::kNotANumber: fail(origin_, key + " = " + shown + ": " + want, loc);
+      case Parsed::kOk:
+        break;
+      case Parsed::kNotANumber:
+        fail(origin_, key + " = " + shown + ": " + want, loc);
       case Parsed::kNotFinite:
         fail(origin_, key + " = " + shown + ": " + want + ", got a non-finite number", loc);
       case Parsed::kOverflow:
@@ -362,7 +373,8 @@ class Parser {
              loc);
       }
     }
-    if (auto why = detail::check_number(e, x)) fail(origin_, key + " = " + shown + ": " + *why, loc);
+    if (auto why = detail::check_number(e, x))
+      fail(origin_, key + " = " + shown + ": " + *why, loc);
     return x;
   }
 
@@ -384,17 +396,17 @@ Config parse_config(const std::string& yaml_text, const std::string& origin) {
     if (!e.mark.is_null()) loc = {e.mark.line, e.mark.column};
     std::string text = "YAML syntax error";
     if (loc.line >= 0) {
-      text += " at line " + std::to_string(loc.line + 1) + ", column " +
-              std::to_string(loc.column + 1);
+      text +=
+          " at line " + std::to_string(loc.line + 1) + ", column " + std::to_string(loc.column + 1);
     }
     fail(origin, text + ": " + e.msg);
   }
   if (docs.size() > 1) {
     const YAML::Mark m = docs[1].Mark();
-    fail(origin, std::to_string(docs.size()) + " YAML documents, expected one" +
-                     (m.is_null() ? std::string{}
-                                  : " (the second starts at line " + std::to_string(m.line + 1) +
-                                        ")"));
+    fail(origin,
+         std::to_string(docs.size()) + " YAML documents, expected one" +
+             (m.is_null() ? std::string{}
+                          : " (the second starts at line " + std::to_string(m.line + 1) + ")"));
   }
   Parser parser(origin, true, Config{});
   if (!docs.empty()) parser.document(docs.front());
@@ -409,7 +421,7 @@ Config load_config(const std::string& path) {
     fail(path, "cannot open: " + std::generic_category().message(err));
   }
   std::string text;
-  std::vector<char> buf(64 * 1024);
+  std::vector<char> buf(std::size_t{64} * 1024);
   std::size_t n = 0;
   while ((n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0) {
     text.append(buf.data(), n);
@@ -432,9 +444,13 @@ void validate(const Config& config, const std::string& origin) {
     const std::string key(e.key);
     std::optional<std::string> why;
     switch (e.kind) {
-      case Kind::kString: why = detail::check_string(e, e.get_string(config)); break;
+      case Kind::kString:
+        why = detail::check_string(e, e.get_string(config));
+        break;
       case Kind::kNumber:
-      case Kind::kInteger: why = detail::check_number(e, e.get_number(config)); break;
+      case Kind::kInteger:
+        why = detail::check_number(e, e.get_number(config));
+        break;
       case Kind::kVector3: {
         const Eigen::Vector3d v = e.get_vector(config);
         for (Eigen::Index i = 0; i < 3; ++i) {
@@ -481,7 +497,8 @@ void set_key(Config& config, const std::string& key, const std::string& yaml_val
 void apply_override(Config& config, const std::string& assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos) {
-    fail(origin, "expected KEY=VALUE (e.g. alignment.window_s=60), got " + detail::quote(assignment));
+    fail(origin,
+         "expected KEY=VALUE (e.g. alignment.window_s=60), got " + detail::quote(assignment));
   }
   std::string key = assignment.substr(0, eq);
   const auto first = key.find_first_not_of(" \t");

@@ -107,11 +107,12 @@ std::string to_yaml(const Config& config) {
 }
 
 std::string default_config_yaml() {
-  return write_yaml(Config{},
-                    "# gyrocompass configuration, the defaults (gyrocompass config --print-default).\n"
-                    "# Every key is optional: a key left out keeps the default shown here. Units are\n"
-                    "# part of the key names; each value is checked at load against the range given\n"
-                    "# (docs/configuration.md).\n");
+  return write_yaml(
+      Config{},
+      "# gyrocompass configuration: the defaults (config::default_config_yaml()).\n"
+      "# Every key is optional: a key left out keeps the default shown here. Units are\n"
+      "# part of the key names; each value is checked at load against the range given\n"
+      "# (docs/configuration.md).\n");
 }
 
 }  // namespace gyrocompass::config

@@ -40,12 +40,12 @@ constexpr Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
 constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false}; }
 
 // Accessor pairs for a plain member of Config; `member` is an expression on `c`.
-#define GC_NUMBER(member)                                        \
-  .get_number = [](const Config& c) -> double { return member; }, \
-  .set_number = [](Config& c, double v) { member = v; }
-#define GC_VECTOR(member)                                                   \
-  .get_vector = [](const Config& c) -> Eigen::Vector3d { return member; },  \
-  .set_vector = [](Config& c, const Eigen::Vector3d& v) { member = v; }
+#define GC_NUMBER(member)                                           \
+  .get_number = [](const Config& c) -> double { return (member); }, \
+  .set_number = [](Config& c, double v) { (member) = v; }
+#define GC_VECTOR(member)                                                    \
+  .get_vector = [](const Config& c) -> Eigen::Vector3d { return (member); }, \
+  .set_vector = [](Config& c, const Eigen::Vector3d& v) { (member) = v; }
 
 // THE schema. Order = order in files and docs; keep the keys of a section together.
 const std::array kEntries = {
@@ -256,10 +256,14 @@ std::string child_names(std::string_view section) {
 
 std::string type_name(const Entry& e) {
   switch (e.kind) {
-    case Kind::kString: return "string";
-    case Kind::kNumber: return "number";
-    case Kind::kInteger: return "integer";
-    case Kind::kVector3: return "list of 3 numbers";
+    case Kind::kString:
+      return "string";
+    case Kind::kNumber:
+      return "number";
+    case Kind::kInteger:
+      return "integer";
+    case Kind::kVector3:
+      return "list of 3 numbers";
   }
   return "?";
 }
@@ -271,9 +275,13 @@ std::string range_text(const Entry& e, bool with_unit) {
       r = format_number(e.bounds.min) + ".." + format_number(e.bounds.max) + " chars";
       if (!e.charset.empty()) r += " of [" + std::string(e.charset) + "]";
       return r;
-    case Kind::kVector3: r = "each in " + bounds_text(e.bounds); break;
+    case Kind::kVector3:
+      r = "each in " + bounds_text(e.bounds);
+      break;
     case Kind::kNumber:
-    case Kind::kInteger: r = bounds_text(e.bounds); break;
+    case Kind::kInteger:
+      r = bounds_text(e.bounds);
+      break;
   }
   if (with_unit && !e.unit.empty()) r += " " + std::string(e.unit);
   if (!e.at_most_key.empty()) r += ", <= " + std::string(e.at_most_key);
@@ -295,11 +303,21 @@ std::string quote(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           std::array<char, 8> buf{};
@@ -315,9 +333,12 @@ std::string quote(std::string_view s) {
 
 std::string value_yaml(const Entry& e, const Config& config) {
   switch (e.kind) {
-    case Kind::kString: return quote(e.get_string(config));
-    case Kind::kInteger: return format_number(e.get_number(config));
-    case Kind::kNumber: return add_point(shortest_for(e, config));
+    case Kind::kString:
+      return quote(e.get_string(config));
+    case Kind::kInteger:
+      return format_number(e.get_number(config));
+    case Kind::kNumber:
+      return add_point(shortest_for(e, config));
     case Kind::kVector3: {
       const Eigen::Vector3d v = e.get_vector(config);
       return "[" + format_yaml_float(v.x()) + ", " + format_yaml_float(v.y()) + ", " +
@@ -329,14 +350,16 @@ std::string value_yaml(const Entry& e, const Config& config) {
 
 std::string value_display(const Entry& e, const Config& config) {
   switch (e.kind) {
-    case Kind::kNumber: return shortest_for(e, config);
+    case Kind::kNumber:
+      return shortest_for(e, config);
     case Kind::kVector3: {
       const Eigen::Vector3d v = e.get_vector(config);
       return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " +
              format_number(v.z()) + "]";
     }
     case Kind::kString:
-    case Kind::kInteger: return value_yaml(e, config);
+    case Kind::kInteger:
+      return value_yaml(e, config);
   }
   return {};
 }
@@ -365,7 +388,11 @@ std::optional<std::string> check_string(const Entry& e, const std::string& s) {
         std::string shown = quote(std::string_view(&c, 1));
         shown.front() = '\'';
         shown.back() = '\'';
-        return "character " + shown + " not allowed, " + allowed;
+        std::string text = "character ";
+        text += shown;
+        text += " not allowed, ";
+        text += allowed;
+        return text;
       }
     }
   }

@@ -45,7 +45,7 @@ struct Entry {
 };
 
 struct Section {
-  std::string_view key;          ///< dotted path of the map
+  std::string_view key;               ///< dotted path of the map
   std::string_view description = {};  ///< one line, no trailing period
 };
 

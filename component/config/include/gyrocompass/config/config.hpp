@@ -9,8 +9,8 @@
 namespace gyrocompass::config {
 
 /// Thrown by load_config()/validate(): the message names the file, the key, the bad value and
-/// what is allowed, e.g. "site.yaml: position.latitude_deg = 95: out of range, allowed [-89, 89] deg
-/// (line 3, column 17)". Errors found in a YAML text end with the line and column of the value.
+/// what is allowed, e.g. "site.yaml: position.latitude_deg = 95: out of range, allowed [-89, 89]
+/// deg (line 3, column 17)". Errors found in a YAML text end with the line and column of the value.
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -18,15 +18,16 @@ class ConfigError : public std::runtime_error {
 
 /// Everything `gyrocompass run` and `align` need. Defaults are the embedded defaults.
 struct Config {
-  std::string sensor_id = "gyrocompass";  ///< key of every published sample; 1..64 chars [A-Za-z0-9_.-]
-  std::string source = "sim://";          ///< IMU source URI (see hal/source_uri.hpp)
-  double latitude_deg = 49.0;             ///< geodetic latitude [deg], [-89, 89]
-  double height_m = 0.0;                  ///< height above WGS84 ellipsoid [m], [-12000, 20000]
+  /// Key of every published sample; 1..64 chars of [A-Za-z0-9_.-].
+  std::string sensor_id = "gyrocompass";
+  std::string source = "sim://";  ///< IMU source URI (see hal/source_uri.hpp); 1..1024 chars
+  double latitude_deg = 49.0;     ///< geodetic latitude [deg], [-89, 89]
+  double height_m = 0.0;          ///< height above WGS84 ellipsoid [m], [-12000, 20000]
   /// Averaging window, motion check and noise model. Noise in SI units (NoiseModel).
   estimator::AlignerConfig alignment;
-  double heading_rate_hz = 10.0;          ///< Heading + Attitude publish rate [Hz], [0.1, 100]
-  double health_rate_hz = 1.0;            ///< Health publish rate [Hz], [0.01, 10]
-  std::uint32_t domain_id = 0;            ///< DDS domain, [0, 232]
+  double heading_rate_hz = 10.0;  ///< Heading + Attitude publish rate [Hz], [0.1, 100]
+  double health_rate_hz = 1.0;    ///< Health publish rate [Hz], [0.01, 10]
+  std::uint32_t domain_id = 0;    ///< DDS domain, [0, 232]
 };
 
 /// Loads and validates a YAML file (schema in docs/configuration.md). Keys not given keep the
@@ -57,7 +58,7 @@ void apply_override(Config& config, const std::string& assignment,
 /// parse_config(to_yaml(c), ...) == c for any valid c whose noise values came from datasheet units.
 [[nodiscard]] std::string to_yaml(const Config& config);
 
-/// The default configuration as commented YAML (what `gyrocompass config --print-default` shows,
+/// The default configuration as commented YAML (a starting file to print or copy; it is
 /// what component/config/gyrocompass.example.yaml holds and docs/configuration.md lists).
 /// parse_config(default_config_yaml(), ...) == Config{}.
 [[nodiscard]] std::string default_config_yaml();
