@@ -8,7 +8,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <memory>
 #include <optional>
@@ -163,8 +162,11 @@ Parsed parse_double(std::string_view s, double& out) {
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
   if (end != digits.data() + digits.size()) return Parsed::kNotANumber;
   if (ec == std::errc::result_out_of_range) {
-    // Too small (-> 0 or a denormal, maybe in range) or too large (-> +-HUGE_VAL).
-    out = std::strtod(std::string(digits).c_str(), nullptr);
+    // Too small for a double (-> 0 or a denormal, maybe in range) or too large (-> inf, out of
+    // every range): decided in long double, locale-independent unlike strtod.
+    long double wide = HUGE_VALL;
+    std::from_chars(digits.data(), digits.data() + digits.size(), wide);
+    out = static_cast<double>(wide);
     return std::isfinite(out) ? Parsed::kOk : Parsed::kOverflow;
   }
   if (ec != std::errc{}) return Parsed::kNotANumber;

@@ -178,6 +178,10 @@ TEST(ConfigDefaults, GivenNumbersInYamlSpellingsWhenParsedThenTheSameValue) {
   EXPECT_EQ(lat("-4.5E+1"), -45.0);
   EXPECT_EQ(lat("!!float 45"), 45.0);
   EXPECT_EQ(parse_config("dds:\n  domain_id: +7\n", "t.yaml").domain_id, 7U);
+  // Below the smallest double: zero, which is in range here.
+  EXPECT_EQ(parse_config("alignment:\n  motion_gyro_floor_rad_s: 1e-400\n", "t.yaml")
+                .alignment.motion_gyro_floor_rad_s,
+            0.0);
 }
 
 // ---------------------------------------------------------------------------------------------
