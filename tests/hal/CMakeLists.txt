@@ -15,3 +15,20 @@ gyrocompass_add_gtest(gyrocompass_hal_tests
     source_uri_test.cpp
   LIBS gyrocompass::hal
   LABELS hal)
+
+# Independent truth in the simulator tests comes straight from GeographicLib.
+gyrocompass_add_gtest(gyrocompass_hal_sim_tests
+  SOURCES
+    sim_channel_test.cpp
+    sim_noise_test.cpp
+    sim_options_test.cpp
+    sim_source_test.cpp
+    sim_truth_test.cpp
+    write_simulation_test.cpp
+  LIBS gyrocompass::hal_sim GeographicLib::GeographicLib
+  LABELS hal)
+
+gyrocompass_add_gtest(gyrocompass_hal_sources_tests
+  SOURCES open_source_test.cpp
+  LIBS gyrocompass::sources
+  LABELS hal)

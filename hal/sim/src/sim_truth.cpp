@@ -33,9 +33,11 @@ SimTruth sim_truth(const SimConfig& config) {
 
   double gamma_north = 0.0;
   double gamma_up = 0.0;
-  truth.gravity_m_s2 = GeographicLib::NormalGravity::WGS84().Gravity(
-      config.lat_deg, config.height_m, gamma_north, gamma_up);
+  // Gravity() returns the normal potential U; the acceleration comes out in the arguments.
+  (void)GeographicLib::NormalGravity::WGS84().Gravity(config.lat_deg, config.height_m,
+                                                      gamma_north, gamma_up);
   truth.g_n = Eigen::Vector3d(gamma_north, 0.0, -gamma_up);  // gamma_up < 0: g_n points down
+  truth.gravity_m_s2 = truth.g_n.norm();
 
   truth.gyro_rad_s = truth.R_nb.transpose() * truth.omega_ie_n;
   truth.accel_m_s2 = -(truth.R_nb.transpose() * truth.g_n);
