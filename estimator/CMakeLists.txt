@@ -1,2 +1,29 @@
-# estimator: calibration and north seeking; links only Eigen and GeographicLib.
-# (filled in by the estimator work)
+# estimator: calibration and north seeking; links only Eigen (PUBLIC, it is in the API) and
+# GeographicLib (PRIVATE, an implementation detail of EarthModel). No I/O, no DDS, no logging.
+add_library(gyrocompass_estimator STATIC
+  src/earth_model.cpp
+  src/noise_model.cpp
+  src/triad.cpp
+  src/heading_uncertainty.cpp
+  src/static_aligner.cpp)
+add_library(gyrocompass::estimator ALIAS gyrocompass_estimator)
+
+target_include_directories(gyrocompass_estimator
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+target_link_libraries(gyrocompass_estimator
+  PUBLIC Eigen3::Eigen
+  PRIVATE GeographicLib::GeographicLib)
+target_compile_features(gyrocompass_estimator PUBLIC cxx_std_20)
+set_target_properties(gyrocompass_estimator PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME estimator)
+gyrocompass_warnings(gyrocompass_estimator)
+
+include(GNUInstallDirs)
+install(TARGETS gyrocompass_estimator
+  EXPORT gyrocompassTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
