@@ -1,0 +1,13 @@
+# Estimator specifications: simulated static scenarios with independent truth (no hal layer).
+gyrocompass_add_gtest(gyrocompass_estimator_tests
+  SOURCES
+    test_earth_model.cpp
+    test_noise_and_uncertainty.cpp
+    test_triad.cpp
+    test_static_aligner.cpp
+    test_aligner_timing.cpp
+    test_heading_sigma.cpp
+    alloc_counter.cpp
+  LIBS gyrocompass::estimator
+  LABELS estimator)
+target_include_directories(gyrocompass_estimator_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
