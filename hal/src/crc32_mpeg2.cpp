@@ -41,8 +41,8 @@ constexpr std::uint32_t crc_of(const std::uint8_t* data, std::size_t size) noexc
   for (; size >= 4; data += 4, size -= 4) {
     crc ^= (std::uint32_t{data[0]} << 24) | (std::uint32_t{data[1]} << 16) |
            (std::uint32_t{data[2]} << 8) | std::uint32_t{data[3]};
-    crc = kTables[3][crc >> 24] ^ kTables[2][(crc >> 16) & 0xFFu] ^
-          kTables[1][(crc >> 8) & 0xFFu] ^ kTables[0][crc & 0xFFu];
+    crc = kTables[3][crc >> 24] ^ kTables[2][(crc >> 16) & 0xFFu] ^ kTables[1][(crc >> 8) & 0xFFu] ^
+          kTables[0][crc & 0xFFu];
   }
   for (; size > 0; ++data, --size) {
     crc = (crc << 8) ^ kTables[0][((crc >> 24) ^ *data) & 0xFFu];

@@ -1,12 +1,12 @@
 #include "gyrocompass/hal/csv_file_source.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <utility>
-
-#include <sys/stat.h>
 
 #include "gyrocompass/hal/source_error.hpp"
 #include "text_util.hpp"
@@ -105,8 +105,7 @@ bool CsvFileSource::fill_pending(ReadStatus& status) noexcept {
       std::string error;
       if (parse_line(line, values, error) && have_first_time_ && !(values[0] > last_t_s_)) {
         error = "time " + detail::format_number(values[0]) +
-                " s is not after the previous sample's " + detail::format_number(last_t_s_) +
-                " s";
+                " s is not after the previous sample's " + detail::format_number(last_t_s_) + " s";
       }
       if (!error.empty()) {
         const std::lock_guard lock(mutex_);

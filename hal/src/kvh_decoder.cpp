@@ -73,9 +73,8 @@ bool KvhDecoder::next(ImuSample& sample) noexcept {
       continue;
     }
     if (end_ - begin_ < kFormatASize) return false;  // header (or its prefix) waits for the rest
-    const auto frame =
-        parse_format_a(std::span<const std::uint8_t, kFormatASize>(buffer_.data() + begin_,
-                                                                   kFormatASize));
+    const auto frame = parse_format_a(
+        std::span<const std::uint8_t, kFormatASize>(buffer_.data() + begin_, kFormatASize));
     if (!frame) {
       ++counters_.crc_errors;
       discard(1);  // resume one byte past the header start: a good frame inside is kept
@@ -103,8 +102,8 @@ void KvhDecoder::decode(const KvhFrame& frame, ImuSample& sample) noexcept {
   last_sequence_ = frame.sequence;
   ++counters_.frames_ok;
 
-  sample.t_ns = std::llround(static_cast<double>(frame_index_) * kNanosecondsPerSecond /
-                             config_.rate_hz);
+  sample.t_ns =
+      std::llround(static_cast<double>(frame_index_) * kNanosecondsPerSecond / config_.rate_hz);
   const double gyro_scale = config_.rotation == RotationFormat::kDelta ? config_.rate_hz : 1.0;
   for (std::size_t axis = 0; axis < 3; ++axis) {
     sample.gyro_rad_s[axis] = static_cast<double>(frame.gyro[axis]) * gyro_scale;

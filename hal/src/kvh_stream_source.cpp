@@ -33,8 +33,7 @@ KvhStreamSource::KvhStreamSource(std::unique_ptr<ByteChannel> channel, KvhDecode
                  std::string(to_string(config.rotation)) + ", speed " + to_string(speed);
 }
 
-bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline,
-                                   ReadStatus& status) noexcept {
+bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept {
   for (;;) {
     {
       const std::lock_guard lock(mutex_);

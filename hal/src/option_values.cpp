@@ -31,8 +31,7 @@ std::string to_string(const NumberRange& range) {
   return text;
 }
 
-double parse_number_option(std::string_view key, std::string_view value,
-                           const NumberRange& range) {
+double parse_number_option(std::string_view key, std::string_view value, const NumberRange& range) {
   const auto number = detail::parse_double(value);
   if (!number || !range.contains(*number)) {
     throw_bad_value(key, value, "a number in " + to_string(range));
@@ -74,13 +73,13 @@ void check_option_keys(std::string_view scheme, const std::map<std::string, std:
                        std::span<const std::string_view> allowed) {
   for (const auto& [key, value] : options) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string list;
-    for (const auto name : allowed) {
-      if (!list.empty()) list += ", ";
-      list += name;
+    std::string message = "unknown option '" + key + "' for ";
+    message.append(scheme).append(":// sources; allowed options: ");
+    for (std::size_t i = 0; i < allowed.size(); ++i) {
+      if (i > 0) message += ", ";
+      message += allowed[i];
     }
-    throw SourceError("unknown option '" + key + "' for " + std::string(scheme) +
-                      ":// sources; allowed options: " + list);
+    throw SourceError(message);
   }
 }
 

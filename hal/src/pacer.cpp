@@ -9,9 +9,8 @@ Pacer::Clock::time_point Pacer::due(std::int64_t t_ns, Clock::time_point now) no
   if (!speed_.paced) return now;
   if (!anchor_) anchor_ = Anchor{t_ns, now};
   const double wall_ns = static_cast<double>(t_ns - anchor_->t0_ns) / speed_.factor;
-  return anchor_->wall0 +
-         std::chrono::duration_cast<Clock::duration>(
-             std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(wall_ns))));
+  return anchor_->wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::nanoseconds(
+                              static_cast<std::int64_t>(std::llround(wall_ns))));
 }
 
 bool Pacer::wait(std::int64_t t_ns, Clock::time_point deadline) noexcept {

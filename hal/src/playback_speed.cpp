@@ -17,8 +17,7 @@ PlaybackSpeed parse_playback_speed(std::string_view value, std::string_view key)
   if (detail::iequals(value, "realtime")) return PlaybackSpeed::realtime();
   const auto factor = detail::parse_double(value);
   if (!factor || *factor <= 0.0 || *factor > kMaxFactor) {
-    throw SourceError("invalid value '" + std::string(value) + "' for option '" +
-                      std::string(key) +
+    throw SourceError("invalid value '" + std::string(value) + "' for option '" + std::string(key) +
                       "': expected max, realtime, or a speed-up factor in (0, 1e6] (e.g. 0.5, 10)");
   }
   return PlaybackSpeed{true, *factor};

@@ -18,7 +18,7 @@ namespace gyrocompass::hal {
 namespace {
 
 constexpr std::chrono::milliseconds kReadTimeout{200};
-constexpr std::size_t kChunkSize = 64 * 1024;
+constexpr std::size_t kChunkSize = std::size_t{64} * 1024;
 
 /// `<path>.tmp`, renamed to `path` by commit(); removed if never committed.
 class TempFile {

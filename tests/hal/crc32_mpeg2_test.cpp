@@ -1,11 +1,11 @@
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdint>
 #include <random>
 #include <span>
 #include <string_view>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "frame_builder.hpp"
 #include "gyrocompass/hal/kvh_format_a.hpp"

@@ -1,10 +1,11 @@
+#include "gyrocompass/hal/csv_file_source.hpp"
+
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "gyrocompass/hal/csv_file_source.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "temp_dir.hpp"
 
@@ -54,13 +55,13 @@ TEST(CsvFileSource, ReadsColumnsWithHeaderCommentsAndBlankLines) {
 TEST(CsvFileSource, BadLinesAreCountedAndSkipped) {
   test::TempDir dir;
   test::write_text(dir / "bad.csv",
-                   "0.0,0,0,0,0,0,0\n"     // line 1
-                   "0.001,0,0,0,0,0\n"     // line 2: 6 fields
-                   "0.002,0,x,0,0,0,0\n"   // line 3: not a number
-                   "0.0,0,0,0,0,0,0\n"     // line 4: time does not advance
+                   "0.0,0,0,0,0,0,0\n"        // line 1
+                   "0.001,0,0,0,0,0\n"        // line 2: 6 fields
+                   "0.002,0,x,0,0,0,0\n"      // line 3: not a number
+                   "0.0,0,0,0,0,0,0\n"        // line 4: time does not advance
                    "t_s,gx,gy,gz,ax,ay,az\n"  // line 5: header only allowed first
-                   "0.003,0,0,0,0,0,0,7\n"  // line 6: 8 fields
-                   "0.004,1,2,3,4,5,6\n");  // line 7: good
+                   "0.003,0,0,0,0,0,0,7\n"    // line 6: 8 fields
+                   "0.004,1,2,3,4,5,6\n");    // line 7: good
   CsvFileSource source(dir / "bad.csv");
   const auto samples = read_all(source);
   ASSERT_EQ(samples.size(), 2u);
@@ -82,7 +83,8 @@ TEST(CsvFileSource, ErrorTextsNameTheLine) {
   };
   EXPECT_EQ(last_error_for("0,0,0,0,0,0\n"),
             "line 1: expected 7 comma-separated numbers (t_s,gx,gy,gz,ax,ay,az), got 6 fields");
-  EXPECT_EQ(last_error_for("# c\n0,0,abc,0,0,0,0\n"), "line 2: field 3 'abc' is not a finite number");
+  EXPECT_EQ(last_error_for("# c\n0,0,abc,0,0,0,0\n"),
+            "line 2: field 3 'abc' is not a finite number");
   EXPECT_EQ(last_error_for("1,0,0,0,0,0,0\n1,0,0,0,0,0,0\n"),
             "line 2: time 1 s is not after the previous sample's 1 s");
   EXPECT_EQ(last_error_for("0,nan,0,0,0,0,0\n"), "line 1: field 2 'nan' is not a finite number");
@@ -93,7 +95,8 @@ TEST(CsvFileSource, MissingFileNamesPathAndReason) {
     CsvFileSource source("/nonexistent/run.csv");
     FAIL() << "opened a missing file";
   } catch (const SourceError& e) {
-    EXPECT_STREQ(e.what(), "cannot open IMU recording '/nonexistent/run.csv': No such file or directory");
+    EXPECT_STREQ(e.what(),
+                 "cannot open IMU recording '/nonexistent/run.csv': No such file or directory");
   }
 }
 
@@ -105,7 +108,8 @@ TEST(CsvFileSource, EmptyFileEndsAtOnce) {
   EXPECT_EQ(source.read(sample, milliseconds(0)), ReadStatus::kEndOfStream);
   EXPECT_EQ(source.read(sample, milliseconds(0)), ReadStatus::kEndOfStream);
   EXPECT_EQ(source.nominal_rate_hz(), 500.0);
-  EXPECT_EQ(source.describe(), "csv file '" + (dir / "empty.csv").string() + "' @ 500 Hz, speed max");
+  EXPECT_EQ(source.describe(),
+            "csv file '" + (dir / "empty.csv").string() + "' @ 500 Hz, speed max");
 }
 
 TEST(CsvFileSource, PacedPlaybackTakesDeviceTime) {

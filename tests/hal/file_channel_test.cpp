@@ -1,12 +1,12 @@
+#include "gyrocompass/hal/file_channel.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
 #include <string>
-#include <sys/stat.h>
 
-#include <gtest/gtest.h>
-
-#include "gyrocompass/hal/file_channel.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "temp_dir.hpp"
 
@@ -61,8 +61,7 @@ TEST(FileChannel, UnreadableFileIsRejected) {
   test::write_file(dir / "secret.kvh", {1, 2, 3});
   ::chmod((dir / "secret.kvh").c_str(), 0);
   EXPECT_EQ(open_error(dir / "secret.kvh"),
-            "cannot open IMU recording '" + (dir / "secret.kvh").string() +
-                "': Permission denied");
+            "cannot open IMU recording '" + (dir / "secret.kvh").string() + "': Permission denied");
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ inline void append(std::vector<std::uint8_t>& stream, const std::vector<std::uin
 /// Frames with consecutive sequence numbers first, first + 1, ... (wrapping at 128).
 inline std::vector<std::uint8_t> make_stream(int count, int first = 0) {
   std::vector<std::uint8_t> stream;
-  for (int i = 0; i < count; ++i) append(stream, make_frame(static_cast<std::uint8_t>((first + i) % 128)));
+  for (int i = 0; i < count; ++i)
+    append(stream, make_frame(static_cast<std::uint8_t>((first + i) % 128)));
   return stream;
 }
 

@@ -1,9 +1,9 @@
 // The decoder must not allocate in the sample loop: global operator new is counted here.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <new>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "frame_builder.hpp"
 #include "gyrocompass/hal/kvh_decoder.hpp"
@@ -38,7 +38,8 @@ TEST(KvhDecoderAllocation, FeedNextAndFinishNeverAllocate) {
   // WHEN decoded in small chunks
   const std::size_t before = g_allocations;
   for (std::size_t offset = 0; offset < stream.size(); offset += 7) {
-    decoder->feed(std::span(stream).subspan(offset, std::min<std::size_t>(7, stream.size() - offset)));
+    decoder->feed(
+        std::span(stream).subspan(offset, std::min<std::size_t>(7, stream.size() - offset)));
     while (decoder->next(sample)) ++decoded;
   }
   decoder->finish();

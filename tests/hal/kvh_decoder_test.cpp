@@ -1,13 +1,14 @@
+#include "gyrocompass/hal/kvh_decoder.hpp"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <span>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "frame_builder.hpp"
-#include "gyrocompass/hal/kvh_decoder.hpp"
 
 namespace gyrocompass::hal {
 namespace {
@@ -201,7 +202,8 @@ TEST(KvhDecoder, SequenceWrapIsNotAGap) {
   const auto samples = decode_all(decoder, stream);
   ASSERT_EQ(samples.size(), 6u);
   EXPECT_EQ(samples[3].sequence, 0);
-  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(samples[k].t_ns, static_cast<std::int64_t>(k) * 1'000'000);
+  for (std::size_t k = 0; k < 6; ++k)
+    EXPECT_EQ(samples[k].t_ns, static_cast<std::int64_t>(k) * 1'000'000);
   EXPECT_EQ(decoder.counters().sequence_gaps, 0u);
 }
 

@@ -1,12 +1,13 @@
+#include "gyrocompass/hal/kvh_format_a.hpp"
+
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include <gtest/gtest.h>
-
 #include "frame_builder.hpp"
-#include "gyrocompass/hal/kvh_format_a.hpp"
 
 namespace gyrocompass::hal {
 namespace {
@@ -35,15 +36,16 @@ TEST(FormatA, EncodeRoundTripsTheVendorPacketByteForByte) {
 
 TEST(FormatA, EncodeIsBigEndianWithHeaderAndCrc) {
   KvhFrame frame;
-  frame.gyro = {1.0f, -2.0f, 0.0f};   // 0x3F800000, 0xC0000000, 0
+  frame.gyro = {1.0f, -2.0f, 0.0f};     // 0x3F800000, 0xC0000000, 0
   frame.accel_g = {0.5f, 0.0f, -1.0f};  // 0x3F000000, 0, 0xBF800000
   frame.status = 0x75;
   frame.sequence = 127;
   frame.temperature = -300;  // 0xFED4
   const auto bytes = encode_format_a(frame);
-  const std::array<std::uint8_t, 32> expected_body{
-      0xFE, 0x81, 0xFF, 0x55, 0x3F, 0x80, 0x00, 0x00, 0xC0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
-      0x3F, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xBF, 0x80, 0x00, 0x00, 0x75, 0x7F, 0xFE, 0xD4};
+  const std::array<std::uint8_t, 32> expected_body{0xFE, 0x81, 0xFF, 0x55, 0x3F, 0x80, 0x00, 0x00,
+                                                   0xC0, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+                                                   0x3F, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+                                                   0xBF, 0x80, 0x00, 0x00, 0x75, 0x7F, 0xFE, 0xD4};
   for (std::size_t i = 0; i < expected_body.size(); ++i) EXPECT_EQ(bytes[i], expected_body[i]) << i;
   const std::uint32_t crc = crc32_mpeg2(std::span(bytes).first(32));
   EXPECT_EQ(bytes[32], crc >> 24);
@@ -78,8 +80,7 @@ TEST(FormatA, FormatBHeaderIsNotFormatA) {
 
 TEST(FormatA, SpecialFloatsSurviveTheRoundTrip) {
   KvhFrame frame;
-  frame.gyro = {std::numeric_limits<float>::denorm_min(), -0.0f,
-                std::numeric_limits<float>::max()};
+  frame.gyro = {std::numeric_limits<float>::denorm_min(), -0.0f, std::numeric_limits<float>::max()};
   const auto parsed = parse_format_a(encode_format_a(frame));
   ASSERT_TRUE(parsed.has_value());
   EXPECT_EQ(parsed->gyro[0], std::numeric_limits<float>::denorm_min());

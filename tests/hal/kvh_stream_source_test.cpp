@@ -1,12 +1,13 @@
+#include "gyrocompass/hal/kvh_stream_source.hpp"
+
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <memory>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "frame_builder.hpp"
 #include "gyrocompass/hal/file_channel.hpp"
-#include "gyrocompass/hal/kvh_stream_source.hpp"
 #include "temp_dir.hpp"
 
 namespace gyrocompass::hal {
@@ -145,14 +146,14 @@ TEST(KvhStreamSource, ChannelTimeoutsAndErrorsBecomeStatuses) {
 
 TEST(KvhStreamSource, ConstructionFailsCleanly) {
   EXPECT_THROW(KvhStreamSource(nullptr, {}), SourceError);
-  EXPECT_THROW(KvhStreamSource(std::make_unique<ScriptedChannel>(
-                                   std::vector<ScriptedChannel::Step>{}),
-                               {0.0, RotationFormat::kDelta}),
-               SourceError);
-  EXPECT_THROW(KvhStreamSource(std::make_unique<ScriptedChannel>(
-                                   std::vector<ScriptedChannel::Step>{}),
-                               {10001.0, RotationFormat::kDelta}),
-               SourceError);
+  EXPECT_THROW(
+      KvhStreamSource(std::make_unique<ScriptedChannel>(std::vector<ScriptedChannel::Step>{}),
+                      {0.0, RotationFormat::kDelta}),
+      SourceError);
+  EXPECT_THROW(
+      KvhStreamSource(std::make_unique<ScriptedChannel>(std::vector<ScriptedChannel::Step>{}),
+                      {10001.0, RotationFormat::kDelta}),
+      SourceError);
 }
 
 }  // namespace

@@ -1,14 +1,14 @@
 // open_source(): the URI picks the backend; every bad URI fails at construction with a message.
+#include "gyrocompass/hal/open_source.hpp"
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "frame_builder.hpp"
-#include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/hal/sim/sim_truth.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "temp_dir.hpp"
@@ -146,7 +146,8 @@ TEST(OpenSource, MissingFileNamesPathAndReason) {
 }
 
 TEST(OpenSource, UnknownSchemeListsTheKnownOnes) {
-  EXPECT_EQ(error_of("xyz://a"), "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
+  EXPECT_EQ(error_of("xyz://a"),
+            "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
   SourceUri hand_built{"serial", "/dev/ttyUSB0", {}};
   try {
     (void)open_source(hand_built);
@@ -184,8 +185,9 @@ TEST(OpenSource, BadSimOptionsAreRejected) {
             "invalid value '400' for option 'heading': expected a number in [-360, 360] deg");
   EXPECT_EQ(error_of("sim://?rate=0&speed=max"),
             "invalid value '0' for option 'rate': expected a number in (0, 10000] Hz");
-  EXPECT_NE(error_of("sim://?colour=red").find("unknown option 'colour' for sim:// sources; "
-                                               "allowed options: heading, pitch"),
+  EXPECT_NE(error_of("sim://?colour=red")
+                .find("unknown option 'colour' for sim:// sources; "
+                      "allowed options: heading, pitch"),
             std::string::npos);
   EXPECT_NE(error_of("sim://here").find("sim:// takes no path"), std::string::npos);
 }

@@ -1,10 +1,11 @@
+#include "gyrocompass/hal/option_values.hpp"
+
+#include <gtest/gtest.h>
+
 #include <array>
 #include <map>
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
 #include "gyrocompass/hal/source_error.hpp"
@@ -61,8 +62,9 @@ TEST(OptionValues, UnsignedIntegers) {
   EXPECT_EQ(parse_unsigned_option("seed", "0"), 0u);
   EXPECT_EQ(parse_unsigned_option("seed", "18446744073709551615"), 18446744073709551615u);
   for (const char* bad : {"-1", "1.5", "", "18446744073709551616", "x"}) {
-    EXPECT_NE(error_of([&] { (void)parse_unsigned_option("seed", bad); })
-                  .find(std::string("'") + bad + "' for option 'seed'"),
+    EXPECT_NE(error_of([&] {
+                (void)parse_unsigned_option("seed", bad);
+              }).find(std::string("'") + bad + "' for option 'seed'"),
               std::string::npos);
   }
 }
@@ -80,13 +82,15 @@ TEST(OptionValues, RotationAndRecordingFormats) {
   EXPECT_EQ(parse_rotation_format("delta"), RotationFormat::kDelta);
   EXPECT_EQ(parse_rotation_format("RATE"), RotationFormat::kRate);
   EXPECT_EQ(to_string(RotationFormat::kRate), "rate");
-  EXPECT_NE(error_of([] { (void)parse_rotation_format("deg"); })
-                .find("invalid value 'deg' for option 'rotfmt': expected delta"),
+  EXPECT_NE(error_of([] {
+              (void)parse_rotation_format("deg");
+            }).find("invalid value 'deg' for option 'rotfmt': expected delta"),
             std::string::npos);
   EXPECT_EQ(parse_recording_format("CSV"), RecordingFormat::kCsv);
   EXPECT_EQ(parse_recording_format("kvh"), RecordingFormat::kKvh);
-  EXPECT_NE(error_of([] { (void)parse_recording_format("bin"); })
-                .find("invalid value 'bin' for option 'format': expected kvh"),
+  EXPECT_NE(error_of([] {
+              (void)parse_recording_format("bin");
+            }).find("invalid value 'bin' for option 'format': expected kvh"),
             std::string::npos);
   EXPECT_EQ(recording_format_for_path("a/b.csv"), RecordingFormat::kCsv);
   EXPECT_EQ(recording_format_for_path("a/b.CSV"), RecordingFormat::kCsv);

@@ -1,10 +1,11 @@
-#include <chrono>
-#include <string>
+#include "gyrocompass/hal/playback_speed.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <string>
+
 #include "gyrocompass/hal/pacer.hpp"
-#include "gyrocompass/hal/playback_speed.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
 namespace gyrocompass::hal {

@@ -1,15 +1,16 @@
+#include "gyrocompass/hal/recording_writers.hpp"
+
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "frame_builder.hpp"
 #include "gyrocompass/hal/csv_file_source.hpp"
 #include "gyrocompass/hal/file_channel.hpp"
 #include "gyrocompass/hal/kvh_stream_source.hpp"
-#include "gyrocompass/hal/recording_writers.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "temp_dir.hpp"
 
@@ -51,8 +52,9 @@ TEST(RecordingWriters, CsvRecordingRoundTripsThroughTheCsvSource) {
   std::getline(text, first);
   EXPECT_EQ(header, "t_s,gx,gy,gz,ax,ay,az");
   // float32 deltas 1e-5, 2e-5, 3e-5 rad at 1000 Hz; accel -1 g
-  EXPECT_EQ(first, "0.000000000e+00,9.999999747e-03,1.999999949e-02,2.999999924e-02,"
-                   "0.000000000e+00,0.000000000e+00,-9.806650000e+00");
+  EXPECT_EQ(first,
+            "0.000000000e+00,9.999999747e-03,1.999999949e-02,2.999999924e-02,"
+            "0.000000000e+00,0.000000000e+00,-9.806650000e+00");
 
   KvhStreamSource again(std::make_unique<FileChannel>(dir / "in.kvh"), {});
   CsvFileSource csv(dir / "out.csv");
@@ -81,8 +83,9 @@ TEST(RecordingWriters, UnwritablePathIsNamed) {
     (void)write_kvh_recording(channel, "/nonexistent/dir/out.kvh");
     FAIL() << "wrote into a missing directory";
   } catch (const SourceError& e) {
-    EXPECT_STREQ(e.what(),
-                 "cannot write IMU recording '/nonexistent/dir/out.kvh': No such file or directory");
+    EXPECT_STREQ(
+        e.what(),
+        "cannot write IMU recording '/nonexistent/dir/out.kvh': No such file or directory");
   }
   KvhStreamSource source(std::make_unique<FileChannel>(dir / "in.kvh"), {});
   EXPECT_THROW((void)write_csv_recording(source, dir.path()), SourceError);  // a directory

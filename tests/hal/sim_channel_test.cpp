@@ -1,12 +1,13 @@
+#include "gyrocompass/hal/sim/sim_channel.hpp"
+
+#include <gtest/gtest.h>
+
 #include <array>
 #include <chrono>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "gyrocompass/hal/kvh_decoder.hpp"
 #include "gyrocompass/hal/kvh_format_a.hpp"
-#include "gyrocompass/hal/sim/sim_channel.hpp"
 #include "gyrocompass/hal/sim/sim_frame_generator.hpp"
 
 namespace gyrocompass::hal::sim {
@@ -69,7 +70,8 @@ TEST(SimChannel, GeneratorDrawsTheSameFramesTheChannelSends) {
   std::size_t k = 0;
   while (!generator.finished()) {
     const auto expected = encode_format_a(generator.next());
-    ASSERT_TRUE(std::equal(expected.begin(), expected.end(), bytes.begin() + static_cast<std::ptrdiff_t>(k * kFormatASize)));
+    ASSERT_TRUE(std::equal(expected.begin(), expected.end(),
+                           bytes.begin() + static_cast<std::ptrdiff_t>(k * kFormatASize)));
     ++k;
   }
   EXPECT_EQ(k, 300u);
@@ -92,7 +94,8 @@ TEST(SimChannel, AMillionFramesDecode) {
     decoder.commit(read.bytes);
     while (decoder.next(sample)) ++samples;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RecordProperty("seconds_per_million_frames", std::to_string(seconds));
   EXPECT_EQ(samples, 1'000'000u);
   EXPECT_EQ(decoder.counters().frames_ok, 1'000'000u);

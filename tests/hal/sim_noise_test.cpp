@@ -1,11 +1,11 @@
 // White noise of the simulator against the configured densities, computed here from the
 // datasheet units: per-sample std = density * sqrt(rate).
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "gyrocompass/hal/sim/sim_source.hpp"
 #include "gyrocompass/hal/sim/sim_truth.hpp"
@@ -111,12 +111,12 @@ TEST_P(SimNoise, SampleStdMatchesTheConfiguredDensity) {
   EXPECT_LT(std::abs(s.gyro_xy_correlation), 5.0 / std::sqrt(n));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Densities, SimNoise,
-    ::testing::Values(NoiseCase{1000, 60, 0.012, 0.12, RotationFormat::kDelta},  // KVH 1750
-                      NoiseCase{1000, 30, 0.012, 0.12, RotationFormat::kRate},
-                      NoiseCase{200, 100, 0.1, 1.0, RotationFormat::kDelta},
-                      NoiseCase{100, 200, 0.5, 5.0, RotationFormat::kDelta}));
+INSTANTIATE_TEST_SUITE_P(Densities, SimNoise,
+                         ::testing::Values(NoiseCase{1000, 60, 0.012, 0.12,
+                                                     RotationFormat::kDelta},  // KVH 1750
+                                           NoiseCase{1000, 30, 0.012, 0.12, RotationFormat::kRate},
+                                           NoiseCase{200, 100, 0.1, 1.0, RotationFormat::kDelta},
+                                           NoiseCase{100, 200, 0.5, 5.0, RotationFormat::kDelta}));
 
 TEST(SimNoise, SameSeedSameStreamOtherSeedOtherStream) {
   SimConfig config;

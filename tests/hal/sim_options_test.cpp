@@ -1,8 +1,9 @@
-#include <string>
+#include "gyrocompass/hal/sim/sim_options.hpp"
 
 #include <gtest/gtest.h>
 
-#include "gyrocompass/hal/sim/sim_options.hpp"
+#include <string>
+
 #include "gyrocompass/hal/source_error.hpp"
 
 namespace gyrocompass::hal::sim {

@@ -1,12 +1,13 @@
 // The simulator through the whole byte path (SimChannel -> Format A -> KvhDecoder): noise-free
 // samples equal SimTruth to float32 precision; durations, sequence and pacing.
+#include "gyrocompass/hal/sim/sim_source.hpp"
+
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "gyrocompass/hal/sim/sim_source.hpp"
 #include "gyrocompass/hal/sim/sim_truth.hpp"
 
 namespace gyrocompass::hal::sim {
@@ -81,9 +82,9 @@ TEST_P(SimNoiseFree, DecodedSamplesEqualTheTruth) {
   }
   const auto health = source->health();
   EXPECT_EQ(health.frames_ok, samples.size());
-  EXPECT_EQ(health.crc_errors + health.bytes_discarded + health.sequence_gaps +
-                health.truncated_bytes,
-            0u);
+  EXPECT_EQ(
+      health.crc_errors + health.bytes_discarded + health.sequence_gaps + health.truncated_bytes,
+      0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(

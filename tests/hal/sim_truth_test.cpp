@@ -1,14 +1,14 @@
 // SimTruth against values computed here from first principles and GeographicLib, not from the
 // simulator's code path.
-#include <GeographicLib/Constants.hpp>
-#include <GeographicLib/NormalGravity.hpp>
-#include <Eigen/Core>
-#include <cmath>
-#include <numbers>
+#include "gyrocompass/hal/sim/sim_truth.hpp"
 
 #include <gtest/gtest.h>
 
-#include "gyrocompass/hal/sim/sim_truth.hpp"
+#include <Eigen/Core>
+#include <GeographicLib/Constants.hpp>
+#include <GeographicLib/NormalGravity.hpp>
+#include <cmath>
+#include <numbers>
 
 namespace gyrocompass::hal::sim {
 namespace {

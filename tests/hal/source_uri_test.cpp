@@ -1,9 +1,10 @@
-#include <string>
+#include "gyrocompass/hal/source_uri.hpp"
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "gyrocompass/hal/source_error.hpp"
-#include "gyrocompass/hal/source_uri.hpp"
 
 namespace gyrocompass::hal {
 namespace {
@@ -67,7 +68,8 @@ TEST(SourceUri, ValueMayContainEqualsAndCommas) {
 }
 
 TEST(SourceUri, UnknownSchemeListsTheKnownOnes) {
-  EXPECT_EQ(error_of("xyz://a"), "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
+  EXPECT_EQ(error_of("xyz://a"),
+            "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
   EXPECT_EQ(error_of("Serial:///dev/ttyUSB0"),
             "unknown source scheme 'serial' in 'Serial:///dev/ttyUSB0'; known schemes: file, sim");
 }

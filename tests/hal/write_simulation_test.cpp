@@ -1,16 +1,17 @@
+#include "gyrocompass/hal/sim/write_simulation.hpp"
+
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "gyrocompass/hal/csv_file_source.hpp"
 #include "gyrocompass/hal/file_channel.hpp"
 #include "gyrocompass/hal/kvh_stream_source.hpp"
 #include "gyrocompass/hal/sim/sim_source.hpp"
 #include "gyrocompass/hal/sim/sim_truth.hpp"
-#include "gyrocompass/hal/sim/write_simulation.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "temp_dir.hpp"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "gyrocompass/hal/sim/sim_truth.hpp"
 #include "gyrocompass/hal/imu_sample.hpp"
+#include "gyrocompass/hal/sim/sim_truth.hpp"
 #include "gyrocompass/hal/standard_gravity.hpp"
 
 namespace gyrocompass::hal::sim {

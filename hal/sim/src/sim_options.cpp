@@ -9,8 +9,8 @@ namespace gyrocompass::hal::sim {
 namespace {
 
 constexpr std::array<std::string_view, 14> kKeys{
-    "heading", "pitch",    "roll",     "lat",  "height", "arw",    "accel_noise",
-    "gyro_bias", "accel_bias", "seed", "duration", "rate", "rotfmt", "speed"};
+    "heading",   "pitch",      "roll", "lat",      "height", "arw",    "accel_noise",
+    "gyro_bias", "accel_bias", "seed", "duration", "rate",   "rotfmt", "speed"};
 
 }  // namespace
 

@@ -1,8 +1,8 @@
 #include "gyrocompass/hal/sim/sim_truth.hpp"
 
+#include <Eigen/Geometry>
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/NormalGravity.hpp>
-#include <Eigen/Geometry>
 #include <numbers>
 
 #include "gyrocompass/hal/standard_gravity.hpp"
@@ -34,8 +34,8 @@ SimTruth sim_truth(const SimConfig& config) {
   double gamma_north = 0.0;
   double gamma_up = 0.0;
   // Gravity() returns the normal potential U; the acceleration comes out in the arguments.
-  (void)GeographicLib::NormalGravity::WGS84().Gravity(config.lat_deg, config.height_m,
-                                                      gamma_north, gamma_up);
+  (void)GeographicLib::NormalGravity::WGS84().Gravity(config.lat_deg, config.height_m, gamma_north,
+                                                      gamma_up);
   truth.g_n = Eigen::Vector3d(gamma_north, 0.0, -gamma_up);  // gamma_up < 0: g_n points down
   truth.gravity_m_s2 = truth.g_n.norm();
 

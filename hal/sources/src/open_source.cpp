@@ -33,8 +33,8 @@ std::unique_ptr<ImuSource> open_file_source(const SourceUri& uri) {
   const RecordingFormat format = format_text ? parse_recording_format(*format_text, "format")
                                              : recording_format_for_path(uri.path);
   const auto* rate_text = find_option(uri, "rate");
-  const double rate_hz = rate_text ? parse_number_option("rate", *rate_text, kFileRateRange)
-                                   : 1000.0;
+  const double rate_hz =
+      rate_text ? parse_number_option("rate", *rate_text, kFileRateRange) : 1000.0;
   const auto* speed_text = find_option(uri, "speed");
   const PlaybackSpeed speed =
       speed_text ? parse_playback_speed(*speed_text, "speed") : PlaybackSpeed::max();
@@ -42,8 +42,10 @@ std::unique_ptr<ImuSource> open_file_source(const SourceUri& uri) {
 
   if (format == RecordingFormat::kCsv) {
     if (rotfmt_text) {
-      throw SourceError("option 'rotfmt' applies to format=kvh only (CSV gyro columns are rates "
-                        "in rad/s); remove it from '" + uri.path + "'");
+      throw SourceError(
+          "option 'rotfmt' applies to format=kvh only (CSV gyro columns are rates "
+          "in rad/s); remove it from '" +
+          uri.path + "'");
     }
     return std::make_unique<CsvFileSource>(uri.path, CsvSourceOptions{rate_hz, speed});
   }

@@ -57,8 +57,7 @@ class CsvFileSource final : public ImuSource {
   bool fill_pending(ReadStatus& status) noexcept;
   /// Splits one content line into t_s,gx,gy,gz,ax,ay,az; on failure returns false and sets
   /// `error`.
-  static bool parse_line(std::string_view line, std::array<double, 7>& values,
-                         std::string& error);
+  static bool parse_line(std::string_view line, std::array<double, 7>& values, std::string& error);
 
   std::filesystem::path path_;
   CsvSourceOptions options_;

@@ -62,7 +62,7 @@ class KvhDecoder {
   [[nodiscard]] const KvhDecoderConfig& config() const noexcept { return config_; }
 
  private:
-  static constexpr std::size_t kBufferSize = 64 * 1024;
+  static constexpr std::size_t kBufferSize = std::size_t{64} * 1024;
 
   /// Offset (from begin_) of the first byte that starts the header or, at the end of the
   /// buffer, a prefix of it; the buffered size if there is none.

@@ -26,7 +26,8 @@ struct KvhFrame {
 [[nodiscard]] std::uint32_t crc32_mpeg2(std::span<const std::uint8_t> bytes) noexcept;
 
 /// Serialises a frame, CRC included.
-[[nodiscard]] std::array<std::uint8_t, kFormatASize> encode_format_a(const KvhFrame& frame) noexcept;
+[[nodiscard]] std::array<std::uint8_t, kFormatASize> encode_format_a(
+    const KvhFrame& frame) noexcept;
 
 /// Parses one 36-byte message; nullopt if the header or the CRC is wrong.
 [[nodiscard]] std::optional<KvhFrame> parse_format_a(

@@ -29,18 +29,18 @@ inline constexpr NumberRange kTemperatureRange{-40.0, 85.0, false, false, "degC"
 /// the new x) of the body (= IMU case axes) with respect to NED, R_nb = Rz(heading) Ry(pitch)
 /// Rx(roll) maps body vectors to NED.
 struct SimConfig {
-  double heading_deg = 0.0;  ///< heading (yaw) [deg], [-360, 360], clockwise from north
-  double pitch_deg = 0.0;    ///< pitch [deg], [-90, 90], nose up positive
-  double roll_deg = 0.0;     ///< roll [deg], [-180, 180], right side down positive
-  double lat_deg = 49.0;     ///< geodetic latitude [deg], [-90, 90]
-  double height_m = 0.0;     ///< height above the WGS84 ellipsoid [m], [-12000, 50000]
-  double arw_deg_sqrt_h = 0.012;          ///< gyro angle random walk [deg/sqrt(h)], [0, 10]
-  double accel_noise_mg_sqrt_hz = 0.12;   ///< accel white-noise density [mg/sqrt(Hz)], [0, 100]
+  double heading_deg = 0.0;              ///< heading (yaw) [deg], [-360, 360], clockwise from north
+  double pitch_deg = 0.0;                ///< pitch [deg], [-90, 90], nose up positive
+  double roll_deg = 0.0;                 ///< roll [deg], [-180, 180], right side down positive
+  double lat_deg = 49.0;                 ///< geodetic latitude [deg], [-90, 90]
+  double height_m = 0.0;                 ///< height above the WGS84 ellipsoid [m], [-12000, 50000]
+  double arw_deg_sqrt_h = 0.012;         ///< gyro angle random walk [deg/sqrt(h)], [0, 10]
+  double accel_noise_mg_sqrt_hz = 0.12;  ///< accel white-noise density [mg/sqrt(Hz)], [0, 100]
   std::array<double, 3> gyro_bias_deg_h{};  ///< constant gyro bias, body X/Y/Z [deg/h], each
                                             ///< in [-36000, 36000]
   std::array<double, 3> accel_bias_mg{};    ///< constant accel bias, body X/Y/Z [mg], each in
                                             ///< [-1000, 1000] (1 mg = 1e-3 standard gravity)
-  std::uint64_t seed = 1;    ///< std::mt19937_64 seed; same seed, same stream
+  std::uint64_t seed = 1;                   ///< std::mt19937_64 seed; same seed, same stream
   double duration_s = 60.0;  ///< emits round(duration_s * rate_hz) frames, then ends;
                              ///< 0 = unlimited; [0, 1e7] s
   double rate_hz = 1000.0;   ///< output data rate [Hz], (0, 10000]

@@ -33,9 +33,9 @@ class SimFrameGenerator {
 
  private:
   SimConfig config_;
-  std::array<double, 3> gyro_mean_{};   // output units (rad per frame or rad/s)
+  std::array<double, 3> gyro_mean_{};  // output units (rad per frame or rad/s)
   std::array<double, 3> accel_mean_g_{};
-  double gyro_sigma_ = 0.0;             // output units
+  double gyro_sigma_ = 0.0;  // output units
   double accel_sigma_g_ = 0.0;
   std::int16_t temperature_ = 0;
   std::uint64_t frame_limit_ = 0;

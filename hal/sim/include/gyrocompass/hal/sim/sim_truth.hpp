@@ -9,17 +9,17 @@ namespace gyrocompass::hal::sim {
 /// The error-free quantities a SimConfig implies, for tests and estimator validation.
 /// NED navigation frame n; body frame b = IMU case axes.
 struct SimTruth {
-  Eigen::Matrix3d R_nb;       ///< rotation body -> NED (v_n = R_nb v_b)
-  double heading_rad = 0.0;   ///< ZYX Euler angles of R_nb [rad], as configured
+  Eigen::Matrix3d R_nb;      ///< rotation body -> NED (v_n = R_nb v_b)
+  double heading_rad = 0.0;  ///< ZYX Euler angles of R_nb [rad], as configured
   double pitch_rad = 0.0;
   double roll_rad = 0.0;
-  double lat_rad = 0.0;       ///< geodetic latitude [rad]
-  double earth_rate_rad_s = 0.0;  ///< WGS84 earth rotation rate Omega [rad/s]
-  double gravity_m_s2 = 0.0;      ///< magnitude of WGS84 normal gravity at lat/height [m/s^2]
-  Eigen::Vector3d omega_ie_n;  ///< earth rate in NED: Omega (cos lat, 0, -sin lat) [rad/s]
-  Eigen::Vector3d g_n;         ///< normal gravity in NED (down is +z) [m/s^2]
-  Eigen::Vector3d gyro_rad_s;  ///< error-free gyro output, body: R_nb^T omega_ie_n [rad/s]
-  Eigen::Vector3d accel_m_s2;  ///< error-free specific force, body: -R_nb^T g_n [m/s^2]
+  double lat_rad = 0.0;             ///< geodetic latitude [rad]
+  double earth_rate_rad_s = 0.0;    ///< WGS84 earth rotation rate Omega [rad/s]
+  double gravity_m_s2 = 0.0;        ///< magnitude of WGS84 normal gravity at lat/height [m/s^2]
+  Eigen::Vector3d omega_ie_n;       ///< earth rate in NED: Omega (cos lat, 0, -sin lat) [rad/s]
+  Eigen::Vector3d g_n;              ///< normal gravity in NED (down is +z) [m/s^2]
+  Eigen::Vector3d gyro_rad_s;       ///< error-free gyro output, body: R_nb^T omega_ie_n [rad/s]
+  Eigen::Vector3d accel_m_s2;       ///< error-free specific force, body: -R_nb^T g_n [m/s^2]
   Eigen::Vector3d gyro_bias_rad_s;  ///< configured constant gyro bias, body [rad/s]
   Eigen::Vector3d accel_bias_m_s2;  ///< configured constant accel bias, body [m/s^2]
 };
