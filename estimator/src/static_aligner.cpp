@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // longer texts are truncated.
 constexpr std::size_t kReasonCapacity = 255;
 constexpr char kAxisName[3] = {'x', 'y', 'z'};
+constexpr std::size_t kMaxWindowBlocks = 100000;
 
 void require(bool ok, const char* field, double value, const char* range) {
   if (!ok) {
@@ -27,6 +29,13 @@ void require(bool ok, const char* field, double value, const char* range) {
 }
 
 bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+// later - earlier for later >= earlier, saturated instead of overflowing on absurd timestamps.
+std::int64_t elapsed_ns(std::int64_t earlier, std::int64_t later) noexcept {
+  const std::uint64_t d = static_cast<std::uint64_t>(later) - static_cast<std::uint64_t>(earlier);
+  constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  return d > kMax ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(d);
+}
 
 // printf into `out` without allocating: `out` has kReasonCapacity reserved (assign within the
 // capacity does not reallocate); longer texts are truncated.
@@ -85,10 +94,14 @@ StaticAligner::StaticAligner(const AlignerConfig& config, const EarthModel& eart
             "(-inf, inf) m/s^2");
   }
 
-  block_len_ns_ = std::llround(c.block_s * kNsPerS);
   // 30 / 0.1 must give 300 blocks, not 301: allow for the rounding of the quotient.
-  const auto capacity = static_cast<std::size_t>(std::ceil(c.window_s / c.block_s - 1.0e-9));
-  ring_.assign(std::max<std::size_t>(capacity, 1), WindowBlock{});
+  const double blocks = std::ceil(c.window_s / c.block_s - 1.0e-9);
+  require(blocks <= static_cast<double>(kMaxWindowBlocks), "window_s / block_s", blocks,
+          "[1, 100000] blocks (memory bound): use a longer block_s");
+  block_len_ns_ = std::llround(c.block_s * kNsPerS);
+  // The window slides by time (it spans window_s); the ring has room for twice the nominal
+  // number of blocks because blocks may be shorter than block_s (gaps, bursty timestamps).
+  ring_.assign(2 * static_cast<std::size_t>(std::max(blocks, 1.0)), WindowBlock{});
   solution_.fault_reason.reserve(kReasonCapacity);
   update_solution();
 }
@@ -100,14 +113,14 @@ AlignmentState StaticAligner::add(const ImuMeasurement& m) noexcept {
     return solution_.state;
   }
   const std::int64_t t = m.t_ns;
-  std::int64_t interval = 0;
+  std::int64_t interval = -1;  // to the previous valid sample; -1: none, or time ran backwards
   if (have_last_sample_) {
     if (t < last_t_ns_) {
       // Time ran backwards (device reset, clock jump): what was collected so far is one block.
       close_block();
     } else {
-      interval = t - last_t_ns_;
-      if (current_.count > 0 && t - current_.t_first_ns >= block_len_ns_) {
+      interval = elapsed_ns(last_t_ns_, t);
+      if (current_.count > 0 && elapsed_ns(current_.t_first_ns, t) >= block_len_ns_) {
         close_block();  // the sample came after a gap: it belongs to the next block
       }
     }
@@ -125,18 +138,25 @@ AlignmentState StaticAligner::add(const ImuMeasurement& m) noexcept {
   current_.t_last_ns = t;
   if (interval > 0) {
     last_any_interval_ns_ = interval;
-    if (interval < block_len_ns_) {
-      current_.interval_sum_ns += interval;
-      ++current_.interval_count;
-      last_interval_ns_ = interval;
-    }
+  }
+  // Equal timestamps (bursts of host arrival times) count as intervals of 0, so that the mean
+  // period of a burst pattern is right; gaps of block_s or more do not count.
+  if (interval >= 0 && interval < block_len_ns_) {
+    current_.interval_sum_ns += interval;
+    ++current_.interval_count;
+    last_interval_ns_ = interval;
   }
   last_t_ns_ = t;
   have_last_sample_ = true;
 
   // Close as soon as the block spans block_s (its last sample covers one more period), so that
-  // the answer does not wait for the next sample.
-  if (last_interval_ns_ > 0 && t - current_.t_first_ns + last_interval_ns_ >= block_len_ns_) {
+  // the answer does not wait for the next sample. The block's own mean interval predicts the
+  // period (robust to jitter and bursts); the last interval serves for its first sample.
+  const std::int64_t period_ns =
+      current_.interval_count > 0
+          ? current_.interval_sum_ns / static_cast<std::int64_t>(current_.interval_count)
+          : last_interval_ns_;
+  if (period_ns >= 0 && elapsed_ns(current_.t_first_ns, t) >= block_len_ns_ - period_ns) {
     close_block();
   }
   return solution_.state;
@@ -159,12 +179,12 @@ void StaticAligner::set_earth(const EarthModel& earth) noexcept {
 }
 
 double StaticAligner::block_period_s(const Block& block) const noexcept {
-  if (block.interval_count > 0) {
+  if (block.interval_count > 0 && block.interval_sum_ns > 0) {
     return static_cast<double>(block.interval_sum_ns) / static_cast<double>(block.interval_count) /
            kNsPerS;
   }
-  // No interval shorter than block_s in this block: samples further apart than block_s (every
-  // block holds one sample), or a lone sample after a gap.
+  // No usable interval in this block: samples further apart than block_s (every block holds one
+  // sample), or a lone sample after a gap.
   if (last_interval_ns_ > 0) {
     return static_cast<double>(last_interval_ns_) / kNsPerS;
   }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "static_imu_sim.hpp"
@@ -107,6 +108,58 @@ TEST(AlignerTiming, GivenTheRateDropsMidWindowThenTheMeanStaysATimeAverageWithHo
   // 60 runs: the RMS has a ~9 % statistical spread.
   const double rms = std::sqrt(sum_sq / kRuns);
   EXPECT_NEAR(rms / sigma, 1.0, 0.3) << "rms " << rms / kDeg << " deg, sigma " << sigma / kDeg;
+}
+
+class AlignerArrivalTimes : public ::testing::TestWithParam<int> {};
+
+TEST_P(AlignerArrivalTimes,
+       GivenBurstyOrJitteryTimestampsThenAveragingTimeIsStillSamplesTimesPeriod) {
+  // GIVEN 1000 Hz data stamped on arrival: a USB-serial adapter delivers bursts of `burst`
+  // samples sharing one timestamp (burst 1: +-0.4 ms jitter on every stamp instead)
+  const int burst = GetParam();
+  const EarthModel earth(49.0, 0.0);
+  StaticAligner aligner(AlignerConfig{}, earth);
+  StaticImuSim sim(earth, NoiseModel::kvh1750(), 1000.0, 53);
+  const double heading = 77.0 * kDeg;
+  sim.set_attitude(truth_rotation(0.0, 0.0, heading));
+  std::int64_t jitter_state = 12345;
+  for (int i = 0; i < 35'000; ++i) {
+    ImuMeasurement m = sim.next();
+    if (burst > 1) {
+      m.t_ns = (static_cast<std::int64_t>(i / burst) + 1) * burst * 1'000'000;
+    } else {
+      jitter_state = (jitter_state * 1103515245 + 12345) % 2147483648;
+      m.t_ns += (jitter_state % 800'001) - 400'000;
+    }
+    aligner.add(m);
+  }
+  // THEN the window is 30 s of averaging, not 16x that, and the answer is honest
+  const auto& s = aligner.solution();
+  EXPECT_EQ(s.state, AlignmentState::kAligned);
+  EXPECT_NEAR(s.averaging_s, static_cast<double>(s.samples) * 1e-3, 0.002 * s.averaging_s);
+  EXPECT_NEAR(s.averaging_s, 30.0, 0.2);
+  EXPECT_LT(std::abs(angle_diff(s.attitude.heading_rad, heading)),
+            4.0 * s.uncertainty.heading_std_rad);
+}
+
+INSTANTIATE_TEST_SUITE_P(Stamps, AlignerArrivalTimes, ::testing::Values(1, 4, 16, 30));
+
+TEST(AlignerTiming, GivenAbsurdTimestampsThenNoOverflowAndTheStreamRecovers) {
+  const EarthModel earth(49.0, 0.0);
+  StaticAligner aligner(AlignerConfig{}, earth);
+  StaticImuSim sim(earth, NoiseModel::kvh1750(), 1000.0, 59);
+  feed(aligner, sim, 1.0);
+  for (const std::int64_t t :
+       {std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::min(),
+        std::numeric_limits<std::int64_t>::max()}) {
+    ImuMeasurement m = sim.next();
+    m.t_ns = t;
+    aligner.add(m);
+  }
+  sim.set_t0_ns(0);
+  feed(aligner, sim, 31.0);
+  EXPECT_EQ(aligner.solution().state, AlignmentState::kAligned);
+  EXPECT_TRUE(std::isfinite(aligner.solution().averaging_s));
 }
 
 TEST(AlignerTiming, GivenHoursOfSlidingThenNoDriftInTheSums) {

@@ -76,6 +76,12 @@ INSTANTIATE_TEST_SUITE_P(
                     c.block_s = 5.0;
                   },
                   "the window holds whole blocks"},
+        BadConfig{"TooManyBlocks",
+                  [](AlignerConfig& c) {
+                    c.window_s = 3600.0;
+                    c.block_s = 0.01;
+                  },
+                  "window_s / block_s = 360000"},
         BadConfig{"KTooSmall", [](AlignerConfig& c) { c.motion_k_sigma = 2.0; }, "motion_k_sigma"},
         BadConfig{"NegativeGyroFloor", [](AlignerConfig& c) { c.motion_gyro_floor_rad_s = -1.0; },
                   "motion_gyro_floor_rad_s"},

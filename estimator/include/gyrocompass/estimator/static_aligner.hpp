@@ -36,8 +36,9 @@ enum class AlignmentState : std::uint8_t {
 struct AlignerConfig {
   double window_s =
       30.0;  ///< averaging time needed for ALIGNED, then a sliding window [s], [1, 3600]
-  /// Block length for the motion check and the sliding window [s], [0.001, 60] and <= window_s
-  /// (the window holds whole blocks, so it cannot be shorter than one).
+  /// Block length for the motion check and the sliding window [s], [0.001, 60], <= window_s
+  /// (the window holds whole blocks, so it cannot be shorter than one) and >= window_s / 100000
+  /// (memory: the ring holds up to 2 * ceil(window_s / block_s) blocks of 64 bytes).
   double block_s = 0.1;
   /// A block whose mean differs from the window mean by more than motion_k_sigma times the
   /// noise-predicted sigma (or the floors below) counts as motion. [3, 100]
@@ -89,8 +90,10 @@ struct AlignmentSolution {
 ///      > max(k * ARW / sqrt(T_block), gyro floor). Motion -> window cleared, kMotionDetected
 ///      (motion_restarts counts the episodes), the reason names sensor, axis and size.
 ///  (c) otherwise the block joins the sliding window: kCollecting, then kAligned once the window
-///      is full (it spans window_s, or holds ceil(window_s / block_s) blocks); from then on the
-///      oldest blocks leave as new ones enter.
+///      is full (it spans window_s: ceil(window_s / block_s) blocks at a steady rate); from then
+///      on the oldest blocks leave as new ones enter, keeping window_s. The ring has room for
+///      twice that many blocks, as blocks can be shorter than block_s (gaps, bursty stamps);
+///      should it fill up, the window counts as full too.
 /// The next sane, still block after (a) or (b) starts a new window (kCollecting).
 /// After every block close the solution is recomputed: TRIAD on the bias-corrected window means,
 /// averaging_s = samples in the window * mean sample period, predicted uncertainty for
@@ -125,7 +128,7 @@ class StaticAligner {
     std::uint64_t count = 0;
     std::int64_t t_first_ns = 0;
     std::int64_t t_last_ns = 0;
-    std::int64_t interval_sum_ns = 0;  // intervals < block_s ending at this block's samples
+    std::int64_t interval_sum_ns = 0;  // intervals in [0, block_s) ending at its samples
     std::uint64_t interval_count = 0;
   };
   /// A closed block in the window: its means weighted by its duration (count * mean sample
@@ -150,7 +153,7 @@ class StaticAligner {
 
   AlignerConfig config_;
   EarthModel earth_;
-  std::vector<WindowBlock> ring_;  // closed blocks of the sliding window; size() = capacity
+  std::vector<WindowBlock> ring_;  // closed blocks of the window; size() = capacity (2x nominal)
   std::size_t ring_head_ = 0;      // oldest block
   std::size_t ring_size_ = 0;
   Block current_;
@@ -160,7 +163,7 @@ class StaticAligner {
   bool window_full_ = false;  // sticky until the window is cleared
   bool have_last_sample_ = false;
   std::int64_t last_t_ns_ = 0;             // last valid sample
-  std::int64_t last_interval_ns_ = 0;      // last interval < block_s (0: none yet)
+  std::int64_t last_interval_ns_ = -1;     // last interval in [0, block_s) (-1: none yet)
   std::int64_t last_any_interval_ns_ = 0;  // last positive interval of any length
   std::size_t evictions_since_resum_ = 0;
 };
