@@ -1,0 +1,43 @@
+#pragma once
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+
+namespace gyrocompass::component::dds {
+
+/// Owning dds_qos_t with fluent setters for the policies gyrocompass uses. A default Qos sets
+/// nothing (Cyclone's defaults apply). Copyable (dds_copy_qos) and movable.
+class Qos {
+ public:
+  Qos();
+  ~Qos();
+  Qos(const Qos& other);
+  Qos& operator=(const Qos& other);
+  Qos(Qos&& other) noexcept;
+  Qos& operator=(Qos&& other) noexcept;
+
+  /// RELIABLE; a write blocks at most `max_blocking_time` when resources are full (0 = never).
+  Qos& reliable(std::chrono::nanoseconds max_blocking_time);
+  Qos& best_effort();
+  /// KEEP_LAST history of `depth` samples per instance, depth >= 1.
+  Qos& keep_last(std::int32_t depth);
+  Qos& keep_all();
+  Qos& volatile_durability();
+  /// TRANSIENT_LOCAL: the writer keeps its latest samples for late-joining readers; the
+  /// durability-service history is set to KEEP_LAST `depth` to match.
+  Qos& transient_local(std::int32_t depth = 1);
+
+  [[nodiscard]] const dds_qos_t* get() const noexcept { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+/// Nanoseconds as a dds_duration_t.
+[[nodiscard]] constexpr dds_duration_t to_duration(std::chrono::nanoseconds d) noexcept {
+  return static_cast<dds_duration_t>(d.count());
+}
+
+}  // namespace gyrocompass::component::dds

@@ -1,0 +1,45 @@
+#pragma once
+
+// The five topic types of idl/gyrocompass.idl bound to their descriptors, and their topic names.
+
+#include <gyrocompass.h>
+
+#include "gyrocompass/component/dds/type_support.hpp"
+
+namespace gyrocompass::component {
+
+/// Topic names. One topic per type; the sensor_id key separates IMUs on the same topic.
+inline constexpr const char* kHeadingTopic = "gyrocompass/Heading";
+inline constexpr const char* kAttitudeTopic = "gyrocompass/Attitude";
+inline constexpr const char* kImuSampleTopic = "gyrocompass/ImuSample";
+inline constexpr const char* kCalibrationTopic = "gyrocompass/Calibration";
+inline constexpr const char* kHealthTopic = "gyrocompass/Health";
+
+}  // namespace gyrocompass::component
+
+namespace gyrocompass::component::dds {
+
+template <>
+struct TypeSupport<gyrocompass_Heading> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Heading_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_Attitude> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Attitude_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_ImuSample> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_ImuSample_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_Calibration> {
+  static const dds_topic_descriptor_t& descriptor() noexcept {
+    return gyrocompass_Calibration_desc;
+  }
+};
+template <>
+struct TypeSupport<gyrocompass_Health> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Health_desc; }
+};
+
+}  // namespace gyrocompass::component::dds

@@ -1,0 +1,22 @@
+# Component tests.
+#   component: DDS wrappers, topic conversions, timing, the Component loop (in-process DDS)
+# DDS tests point CYCLONEDDS_URI at cyclonedds-loopback.xml (see that file and docs/topics.md)
+# and use a domain id of their own: dds_wrapper 150-153, component 154-158, e2e 160-169.
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/config/CMakeLists.txt")
+  add_subdirectory(config)
+endif()
+
+set(GYROCOMPASS_TEST_CYCLONEDDS_XML "${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
+
+add_library(gyrocompass_component_test_support STATIC support/child_process.cpp)
+target_include_directories(gyrocompass_component_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(gyrocompass_component_test_support PUBLIC
+  GYROCOMPASS_TEST_CYCLONEDDS_XML="${GYROCOMPASS_TEST_CYCLONEDDS_XML}")
+gyrocompass_warnings(gyrocompass_component_test_support)
+
+gyrocompass_add_gtest(gyrocompass_component_tests
+  SOURCES
+    dds_wrapper_test.cpp
+  LIBS gyrocompass::component gyrocompass_component_test_support
+  LABELS component)
