@@ -11,6 +11,7 @@ namespace gyrocompass::hal {
 /// Outcome of one ByteChannel::read_some().
 enum class ChannelStatus { kData, kTimeout, kEnd, kError };
 
+/// Result of ByteChannel::read_some(): what happened and how many bytes arrived.
 struct ChannelRead {
   ChannelStatus status = ChannelStatus::kTimeout;
   std::size_t bytes = 0;  ///< bytes written to the buffer (only with kData)
@@ -30,6 +31,7 @@ class ByteChannel {
                                               std::chrono::milliseconds timeout) noexcept = 0;
   /// Text of the last kError, empty otherwise.
   [[nodiscard]] virtual std::string last_error() const = 0;
+  /// Human-readable transport description, e.g. "file 'capture.kvh'".
   [[nodiscard]] virtual std::string describe() const = 0;
 };
 

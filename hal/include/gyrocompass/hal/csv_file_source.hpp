@@ -18,8 +18,8 @@ namespace gyrocompass::hal {
 
 /// Settings of a CSV playback.
 struct CsvSourceOptions {
-  double nominal_rate_hz = 1000.0;  ///< reported by nominal_rate_hz() [Hz], (0, 10000]
-  PlaybackSpeed speed = PlaybackSpeed::max();
+  double nominal_rate_hz = 1000.0;             ///< reported by nominal_rate_hz() [Hz], (0, 10000]
+  PlaybackSpeed speed = PlaybackSpeed::max();  ///< pacing by the t_s column; default max
 };
 
 /// Plays back a text recording with columns `t_s,gx,gy,gz,ax,ay,az`
@@ -36,11 +36,15 @@ class CsvFileSource final : public ImuSource {
   /// options out of range.
   explicit CsvFileSource(std::filesystem::path path, CsvSourceOptions options = {});
 
+  /// kSample, kTimeout (paced sample not due before the timeout), kEndOfStream (end of file)
+  /// or kError (read failure: io_errors++, last_error set). Bad lines are skipped, not returned.
   [[nodiscard]] ReadStatus read(ImuSample& sample,
                                 std::chrono::milliseconds timeout) noexcept override;
+  /// frames_ok (samples delivered), parse_errors, io_errors, last_error.
   [[nodiscard]] SourceHealth health() const override;
   /// "csv file '<path>' @ 1000 Hz, speed max".
   [[nodiscard]] std::string describe() const override;
+  /// The configured nominal rate [Hz] (the file's own time column drives t_ns).
   [[nodiscard]] double nominal_rate_hz() const noexcept override {
     return options_.nominal_rate_hz;
   }

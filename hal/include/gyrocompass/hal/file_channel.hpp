@@ -19,12 +19,16 @@ class FileChannel final : public ByteChannel {
   explicit FileChannel(std::filesystem::path path);
   ~FileChannel() override;
 
+  /// kData with up to buffer.size() bytes, kEnd at end of file, kError on a read failure
+  /// (last_error() names the file and the reason). An empty buffer gives kTimeout.
   [[nodiscard]] ChannelRead read_some(std::span<std::uint8_t> buffer,
                                       std::chrono::milliseconds timeout) noexcept override;
+  /// "reading '<path>': <reason>" after a kError, empty otherwise.
   [[nodiscard]] std::string last_error() const override { return last_error_; }
   /// "file '<path>'".
   [[nodiscard]] std::string describe() const override;
 
+  /// The file as given to the constructor.
   [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
 
  private:

@@ -59,6 +59,7 @@ class KvhDecoder {
 
   /// Counters (see the class comment).
   [[nodiscard]] const SourceHealth& counters() const noexcept { return counters_; }
+  /// The configuration given at construction.
   [[nodiscard]] const KvhDecoderConfig& config() const noexcept { return config_; }
 
  private:

@@ -8,8 +8,9 @@
 
 namespace gyrocompass::hal {
 
-/// KVH 1750 "Format A" binary message (36 bytes, big-endian): header, gyro X/Y/Z float32,
-/// accel X/Y/Z float32 [g], status, sequence, int16 temperature, CRC-32/MPEG-2 over bytes 0-31.
+/// KVH 1750 "Format A" binary message (36 bytes, big-endian), see docs/conventions.md:
+/// header, gyro X/Y/Z float32, accel X/Y/Z float32 [g], status, sequence, int16 temperature,
+/// CRC-32/MPEG-2 over bytes 0-31.
 inline constexpr std::size_t kFormatASize = 36;
 inline constexpr std::array<std::uint8_t, 4> kFormatAHeader{0xFE, 0x81, 0xFF, 0x55};
 

@@ -33,6 +33,7 @@ class KvhStreamSource final : public ImuSource {
   [[nodiscard]] SourceHealth health() const override;
   /// "<channel> @ 1000 Hz, delta, speed max".
   [[nodiscard]] std::string describe() const override;
+  /// The configured device data rate [Hz].
   [[nodiscard]] double nominal_rate_hz() const noexcept override { return rate_hz_; }
 
  private:

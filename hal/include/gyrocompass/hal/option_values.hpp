@@ -17,6 +17,7 @@ struct NumberRange {
   bool max_open = false;       ///< true: max itself is excluded
   std::string_view unit = "";  ///< e.g. "Hz", "deg"; empty when unitless
 
+  /// True if `value` lies inside the interval (false for NaN).
   [[nodiscard]] bool contains(double value) const noexcept;
 };
 

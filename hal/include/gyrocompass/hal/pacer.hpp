@@ -13,8 +13,9 @@ namespace gyrocompass::hal {
 /// sample is due immediately. Not thread-safe.
 class Pacer {
  public:
-  using Clock = std::chrono::steady_clock;
+  using Clock = std::chrono::steady_clock;  ///< monotonic wall clock
 
+  /// Paces by `speed` (max: never waits).
   explicit Pacer(PlaybackSpeed speed = PlaybackSpeed::max()) noexcept : speed_(speed) {}
 
   /// Wall time at which the sample stamped `t_ns` [ns] is due; the first call anchors the time
@@ -28,6 +29,7 @@ class Pacer {
   /// Forgets the anchor: the next sample is due at once and re-anchors the time line.
   void reset() noexcept { anchor_.reset(); }
 
+  /// The speed given at construction.
   [[nodiscard]] const PlaybackSpeed& speed() const noexcept { return speed_; }
 
  private:

@@ -18,6 +18,7 @@ struct PlaybackSpeed {
   /// "realtime": factor 1.
   [[nodiscard]] static constexpr PlaybackSpeed realtime() noexcept { return {true, 1.0}; }
 
+  /// Field-wise equality.
   friend bool operator==(const PlaybackSpeed&, const PlaybackSpeed&) = default;
 };
 

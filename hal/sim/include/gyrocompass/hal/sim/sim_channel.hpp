@@ -25,10 +25,12 @@ class SimChannel final : public ByteChannel {
   /// Fills `buffer` with as many bytes as fit (frames may be split across calls).
   [[nodiscard]] ChannelRead read_some(std::span<std::uint8_t> buffer,
                                       std::chrono::milliseconds timeout) noexcept override;
+  /// Always empty: the simulator cannot fail after construction.
   [[nodiscard]] std::string last_error() const override { return {}; }
   /// "sim heading 45 deg, pitch 0 deg, roll 0 deg, lat 49 deg, height 0 m, ...".
   [[nodiscard]] std::string describe() const override;
 
+  /// The validated configuration.
   [[nodiscard]] const SimConfig& config() const noexcept { return generator_.config(); }
 
  private:

@@ -29,6 +29,7 @@ class SimFrameGenerator {
   [[nodiscard]] std::uint64_t frames() const noexcept { return frames_; }
   /// round(duration_s * rate_hz); 0 = unlimited.
   [[nodiscard]] std::uint64_t frame_limit() const noexcept { return frame_limit_; }
+  /// The validated configuration.
   [[nodiscard]] const SimConfig& config() const noexcept { return config_; }
 
  private:

@@ -9,10 +9,10 @@ namespace gyrocompass::hal::sim {
 /// The error-free quantities a SimConfig implies, for tests and estimator validation.
 /// NED navigation frame n; body frame b = IMU case axes.
 struct SimTruth {
-  Eigen::Matrix3d R_nb;      ///< rotation body -> NED (v_n = R_nb v_b)
-  double heading_rad = 0.0;  ///< ZYX Euler angles of R_nb [rad], as configured
-  double pitch_rad = 0.0;
-  double roll_rad = 0.0;
+  Eigen::Matrix3d R_nb;             ///< rotation body -> NED (v_n = R_nb v_b)
+  double heading_rad = 0.0;         ///< heading (ZYX Euler angle of R_nb, as configured) [rad]
+  double pitch_rad = 0.0;           ///< pitch [rad]
+  double roll_rad = 0.0;            ///< roll [rad]
   double lat_rad = 0.0;             ///< geodetic latitude [rad]
   double earth_rate_rad_s = 0.0;    ///< WGS84 earth rotation rate Omega [rad/s]
   double gravity_m_s2 = 0.0;        ///< magnitude of WGS84 normal gravity at lat/height [m/s^2]
