@@ -140,7 +140,7 @@ bool CsvFileSource::fill_pending(ReadStatus& status) noexcept {
 }
 
 ReadStatus CsvFileSource::read(ImuSample& sample, std::chrono::milliseconds timeout) noexcept {
-  const auto deadline = Pacer::Clock::now() + timeout;
+  const auto deadline = Pacer::deadline_after(timeout);
   if (!have_pending_) {
     if (ended_) return ReadStatus::kEndOfStream;
     ReadStatus status = ReadStatus::kTimeout;

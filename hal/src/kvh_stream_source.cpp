@@ -78,7 +78,7 @@ bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus
 }
 
 ReadStatus KvhStreamSource::read(ImuSample& sample, std::chrono::milliseconds timeout) noexcept {
-  const auto deadline = Pacer::Clock::now() + timeout;
+  const auto deadline = Pacer::deadline_after(timeout);
   if (!have_pending_) {
     ReadStatus status = ReadStatus::kTimeout;
     if (!fill_pending(deadline, status)) return status;

@@ -141,7 +141,7 @@ TEST(KvhStreamSource, ChannelTimeoutsAndErrorsBecomeStatuses) {
   EXPECT_EQ(source.health().last_error, "scripted failure");
   EXPECT_EQ(source.read(sample, milliseconds(10)), ReadStatus::kSample);  // recovered
   EXPECT_EQ(sample.sequence, 1);
-  EXPECT_EQ(source.read(sample, milliseconds(10)), ReadStatus::kEndOfStream);
+  EXPECT_EQ(source.read(sample, milliseconds::max()), ReadStatus::kEndOfStream);  // "forever"
 }
 
 TEST(KvhStreamSource, ConstructionFailsCleanly) {

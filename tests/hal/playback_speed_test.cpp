@@ -76,6 +76,14 @@ TEST(Pacer, ResetReanchors) {
   EXPECT_EQ(pacer.due(9'000'000'000, w1), w1);
 }
 
+TEST(Pacer, DeadlineNeverOverflows) {
+  const auto now = Clock::now();
+  EXPECT_GT(Pacer::deadline_after(milliseconds::max()), now + std::chrono::hours(24 * 300));
+  const auto negative = Pacer::deadline_after(milliseconds(-5));
+  EXPECT_LE(negative, Clock::now());
+  EXPECT_GE(Pacer::deadline_after(milliseconds(100)), now + milliseconds(100));
+}
+
 TEST(Pacer, WaitSleepsUntilDueOrStopsAtTheDeadline) {
   Pacer pacer(PlaybackSpeed::realtime());
   const auto start = Clock::now();

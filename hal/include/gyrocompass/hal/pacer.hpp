@@ -26,6 +26,10 @@ class Pacer {
   /// Returns true if the sample is due now, false if the deadline came first.
   [[nodiscard]] bool wait(std::int64_t t_ns, Clock::time_point deadline) noexcept;
 
+  /// now + `timeout`, with a negative timeout taken as 0 and a huge one (e.g.
+  /// milliseconds::max() for "forever") clamped to about a year instead of overflowing.
+  [[nodiscard]] static Clock::time_point deadline_after(std::chrono::milliseconds timeout) noexcept;
+
   /// Forgets the anchor: the next sample is due at once and re-anchors the time line.
   void reset() noexcept { anchor_.reset(); }
 
