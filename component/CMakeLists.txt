@@ -12,6 +12,22 @@ add_library(gyrocompass_component STATIC
   src/dds/error.cpp
   src/dds/participant.cpp
   src/dds/qos.cpp
+  src/alignment_report.cpp
+  src/alignment_state.cpp
+  src/attitude_message.cpp
+  src/component.cpp
+  src/console_status.cpp
+  src/device_time_pacer.cpp
+  src/health_message.cpp
+  src/heading_message.cpp
+  src/idl_time.cpp
+  src/imu_measurement.cpp
+  src/message_json.cpp
+  src/offline_alignment.cpp
+  src/publisher.cpp
+  src/rate_meter.cpp
+  src/signal_stopper.cpp
+  src/stamp_clock.cpp
   src/topic_qos.cpp)
 add_library(gyrocompass::component ALIAS gyrocompass_component)
 target_include_directories(gyrocompass_component PUBLIC
@@ -19,5 +35,12 @@ target_include_directories(gyrocompass_component PUBLIC
 target_link_libraries(gyrocompass_component
   PUBLIC
     gyrocompass::idl
-    CycloneDDS::ddsc)
+    CycloneDDS::ddsc
+    gyrocompass::config
+    gyrocompass::estimator
+    gyrocompass::hal
+    Eigen3::Eigen
+    nlohmann_json::nlohmann_json
+  PRIVATE
+    spdlog::spdlog)
 gyrocompass_warnings(gyrocompass_component)

@@ -17,6 +17,10 @@ gyrocompass_warnings(gyrocompass_component_test_support)
 
 gyrocompass_add_gtest(gyrocompass_component_tests
   SOURCES
+    component_test.cpp
     dds_wrapper_test.cpp
+    message_conversion_test.cpp
+    message_json_test.cpp
+    timing_test.cpp
   LIBS gyrocompass::component gyrocompass_component_test_support
   LABELS component)

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "gyrocompass/component/offline_alignment.hpp"
+
+namespace gyrocompass::component {
+
+/// The `align --json` object: state, heading_deg, heading_std_deg, pitch_deg, pitch_std_deg,
+/// roll_deg, roll_std_deg (null without an estimate), samples (in the average), samples_read,
+/// samples_invalid, window_s, averaging_s, progress, latitude_deg, height_m, motion_restarts,
+/// fault_reason, source, source_health {decoder counters}.
+[[nodiscard]] nlohmann::json alignment_json(const OfflineAlignment& result);
+
+/// A readable multi-line summary of the same.
+[[nodiscard]] std::string alignment_text(const OfflineAlignment& result);
+
+}  // namespace gyrocompass::component

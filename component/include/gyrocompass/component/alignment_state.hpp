@@ -1,0 +1,18 @@
+#pragma once
+
+#include <gyrocompass.h>
+
+#include "gyrocompass/estimator/static_aligner.hpp"
+
+namespace gyrocompass::component {
+
+/// estimator::AlignmentState -> the IDL enum (same order, same meaning).
+[[nodiscard]] gyrocompass_AlignmentState to_idl_state(estimator::AlignmentState state) noexcept;
+
+/// The IDL enumerator name: "WAITING", "COLLECTING", "ALIGNED", "MOTION_DETECTED", "FAULT".
+[[nodiscard]] const char* state_name(gyrocompass_AlignmentState state) noexcept;
+
+/// "SOURCE_OK", "SOURCE_STALLED", "SOURCE_ERROR", "SOURCE_ENDED".
+[[nodiscard]] const char* source_state_name(gyrocompass_SourceState state) noexcept;
+
+}  // namespace gyrocompass::component

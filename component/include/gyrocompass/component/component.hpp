@@ -1,0 +1,87 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "gyrocompass/component/console_status.hpp"
+#include "gyrocompass/component/device_time_pacer.hpp"
+#include "gyrocompass/component/publisher.hpp"
+#include "gyrocompass/component/rate_meter.hpp"
+#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/config/config.hpp"
+#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/hal/imu_source.hpp"
+
+namespace gyrocompass::component {
+
+/// How a run ended and what it produced.
+struct RunSummary {
+  estimator::AlignmentSolution solution;  ///< the final solution (also published)
+  hal::SourceHealth source_health;        ///< decoder counters at the end
+  std::uint64_t samples_total = 0;        ///< samples read from the source
+  std::uint64_t published_count = 0;      ///< DDS writes that succeeded
+  std::uint64_t publish_errors = 0;       ///< DDS writes that failed
+  bool end_of_stream = false;             ///< the source ended (else stop() was called)
+  bool readers_acked = true;              ///< matched readers acknowledged the final samples
+};
+
+/// "ALIGNED heading 123.41 +/- 0.76 deg ... ; 30000 samples, 302 published, 0 publish errors".
+[[nodiscard]] std::string summary_text(const RunSummary& summary);
+
+/// The gyrocompass DDS component: reads the IMU source, feeds the static aligner, publishes
+/// Heading and Attitude at heading_rate_hz and Health at health_rate_hz, both paced by device
+/// time (so file playback is deterministic at any speed); Health also goes out on the wall clock
+/// while the source stalls. The sample loop never throws and never blocks on DDS.
+class Component {
+ public:
+  /// Read timeout of the sample loop: the longest a stop() waits to be noticed.
+  static constexpr std::chrono::milliseconds kReadTimeout{100};
+  /// How long the end of a run waits for readers to acknowledge the final samples.
+  static constexpr std::chrono::seconds kFinalAckTimeout{2};
+
+  /// @param config validated configuration (sensor_id, latitude/height, alignment, rates, domain)
+  /// @param source an opened IMU source (hal::open_source)
+  /// @param console where status goes; nullptr: decide by isatty(stderr)
+  /// @throws std::invalid_argument for an out-of-range earth/aligner setting, dds::Error when a
+  ///         DDS entity cannot be created.
+  Component(const config::Config& config, std::unique_ptr<hal::ImuSource> source,
+            std::unique_ptr<ConsoleStatus> console = nullptr);
+  ~Component();
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  /// Runs until the source ends or stop() is called, then publishes the final state, waits
+  /// (at most kFinalAckTimeout) for readers to acknowledge it and returns.
+  RunSummary run();
+  /// Asks run() to return; async-signal-safe (an atomic store), callable from any thread.
+  void stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+
+ private:
+  void on_sample(const hal::ImuSample& sample);
+  void publish_solution();
+  void publish_health(gyrocompass_SourceState source_state);
+  void note_source_error();
+
+  config::Config config_;
+  std::unique_ptr<hal::ImuSource> source_;
+  std::string source_description_;
+  double nominal_rate_hz_;
+  estimator::StaticAligner aligner_;
+  Publisher publisher_;
+  std::unique_ptr<ConsoleStatus> console_;
+  StampClock stamp_clock_;
+  DeviceTimePacer heading_pacer_;
+  DeviceTimePacer health_pacer_;
+  RateMeter rate_meter_;
+  std::atomic<bool> stop_requested_{false};
+  std::uint64_t samples_total_ = 0;
+  double temperature_c_ = 0.0;
+  std::int64_t last_t_ns_ = 0;
+  std::uint64_t publish_errors_seen_ = 0;
+  std::string last_error_;  // most recent source or publish error
+};
+
+}  // namespace gyrocompass::component

@@ -1,0 +1,94 @@
+#include "gyrocompass/component/alignment_report.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <numbers>
+
+#include "gyrocompass/component/alignment_state.hpp"
+#include "gyrocompass/component/heading_message.hpp"
+
+namespace gyrocompass::component {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+nlohmann::json counters_json(const hal::SourceHealth& h) {
+  return {{"frames_ok", h.frames_ok},
+          {"crc_errors", h.crc_errors},
+          {"resyncs", h.resyncs},
+          {"bytes_discarded", h.bytes_discarded},
+          {"sequence_gaps", h.sequence_gaps},
+          {"truncated_bytes", h.truncated_bytes},
+          {"parse_errors", h.parse_errors},
+          {"io_errors", h.io_errors},
+          {"axis_invalid", h.axis_invalid},
+          {"last_error", h.last_error}};
+}
+
+}  // namespace
+
+nlohmann::json alignment_json(const OfflineAlignment& r) {
+  const estimator::AlignmentSolution& s = r.solution;
+  nlohmann::json j;
+  j["state"] = state_name(to_idl_state(s.state));
+  if (s.attitude_valid) {
+    j["heading_deg"] = heading_rad_to_deg(s.attitude.heading_rad);
+    j["heading_std_deg"] = s.uncertainty.heading_std_rad * kDegPerRad;
+    j["pitch_deg"] = s.attitude.pitch_rad * kDegPerRad;
+    j["pitch_std_deg"] = s.uncertainty.pitch_std_rad * kDegPerRad;
+    j["roll_deg"] = s.attitude.roll_rad * kDegPerRad;
+    j["roll_std_deg"] = s.uncertainty.roll_std_rad * kDegPerRad;
+  } else {
+    for (const char* key : {"heading_deg", "heading_std_deg", "pitch_deg", "pitch_std_deg",
+                            "roll_deg", "roll_std_deg"}) {
+      j[key] = nullptr;
+    }
+  }
+  j["samples"] = s.samples;
+  j["samples_read"] = r.samples_read;
+  j["samples_invalid"] = s.invalid_samples;
+  j["window_s"] = r.window_s;
+  j["averaging_s"] = s.averaging_s;
+  j["progress"] = s.progress;
+  j["latitude_deg"] = r.latitude_deg;
+  j["height_m"] = r.height_m;
+  j["motion_restarts"] = s.motion_restarts;
+  j["fault_reason"] = s.fault_reason;
+  j["stopped"] = r.stopped;
+  j["source"] = r.source_description;
+  j["source_health"] = counters_json(r.source_health);
+  return j;
+}
+
+std::string alignment_text(const OfflineAlignment& r) {
+  const estimator::AlignmentSolution& s = r.solution;
+  std::string text = fmt::format("source     {}\n", r.source_description);
+  text += fmt::format("state      {}{}\n", state_name(to_idl_state(s.state)),
+                      s.state == estimator::AlignmentState::kAligned
+                          ? ""
+                          : fmt::format(" (averaged {:.1f} s of the {:.1f} s window)",
+                                        s.averaging_s, r.window_s));
+  if (s.attitude_valid) {
+    text += fmt::format("heading    {:.3f} deg +/- {:.3f} deg (1 sigma, true north)\n",
+                        heading_rad_to_deg(s.attitude.heading_rad),
+                        s.uncertainty.heading_std_rad * kDegPerRad);
+    text += fmt::format("pitch      {:.3f} deg +/- {:.4f} deg\n", s.attitude.pitch_rad * kDegPerRad,
+                        s.uncertainty.pitch_std_rad * kDegPerRad);
+    text += fmt::format("roll       {:.3f} deg +/- {:.4f} deg\n", s.attitude.roll_rad * kDegPerRad,
+                        s.uncertainty.roll_std_rad * kDegPerRad);
+  } else {
+    text += "attitude   no estimate\n";
+  }
+  text += fmt::format("averaged   {:.1f} s, {} samples ({} read, {} invalid), window {:.1f} s\n",
+                      s.averaging_s, s.samples, r.samples_read, s.invalid_samples, r.window_s);
+  text += fmt::format("position   latitude {:.4f} deg, height {:.1f} m\n", r.latitude_deg,
+                      r.height_m);
+  text += fmt::format("motion     {} restarts", s.motion_restarts);
+  if (!s.fault_reason.empty()) text += fmt::format("; {}", s.fault_reason);
+  text += "\n";
+  text += fmt::format("decoder    {}\n", counters_text(r.source_health));
+  return text;
+}
+
+}  // namespace gyrocompass::component

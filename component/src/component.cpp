@@ -1,0 +1,160 @@
+#include "gyrocompass/component/component.hpp"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <thread>
+#include <utility>
+
+#include "gyrocompass/component/attitude_message.hpp"
+#include "gyrocompass/component/health_message.hpp"
+#include "gyrocompass/component/heading_message.hpp"
+#include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/imu_measurement.hpp"
+
+namespace gyrocompass::component {
+
+namespace {
+
+std::int64_t steady_ns() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+std::string summary_text(const RunSummary& s) {
+  std::string text = fmt::format("final: {}; {} samples, {} published, {} publish errors",
+                                 status_text(s.solution), s.samples_total, s.published_count,
+                                 s.publish_errors);
+  text += s.end_of_stream ? ", end of stream" : ", stopped";
+  if (!s.readers_acked) text += ", not all readers acknowledged the final samples";
+  return text;
+}
+
+Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSource> source,
+                     std::unique_ptr<ConsoleStatus> console)
+    : config_(config),
+      source_(std::move(source)),
+      source_description_(source_->describe()),
+      nominal_rate_hz_(source_->nominal_rate_hz()),
+      aligner_(config_.alignment, estimator::EarthModel(config_.latitude_deg, config_.height_m)),
+      publisher_(config_.domain_id),
+      console_(console ? std::move(console)
+                       : std::make_unique<ConsoleStatus>(::isatty(STDERR_FILENO) == 1)),
+      heading_pacer_(config_.heading_rate_hz),
+      health_pacer_(config_.health_rate_hz) {
+  spdlog::info("source {}; sensor_id {}; latitude {} deg, height {} m; window {} s; DDS domain {}",
+               source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
+               config_.alignment.window_s, config_.domain_id);
+}
+
+Component::~Component() = default;
+
+void Component::publish_solution() {
+  const estimator::AlignmentSolution& solution = aligner_.solution();
+  const gyrocompass_Time stamp = to_idl_time(stamp_clock_.host_ns(solution.t_ns));
+  publisher_.publish(make_heading(solution, config_.sensor_id, stamp, config_.alignment.window_s,
+                                  config_.latitude_deg));
+  publisher_.publish(make_attitude(solution, config_.sensor_id, stamp));
+  console_->update(solution, last_t_ns_);
+}
+
+void Component::publish_health(gyrocompass_SourceState source_state) {
+  const hal::SourceHealth health = source_->health();
+  if (publisher_.publish_errors() != publish_errors_seen_) {
+    publish_errors_seen_ = publisher_.publish_errors();
+    last_error_ = publisher_.last_error();
+  }
+  const HealthInputs inputs{.sensor_id = config_.sensor_id,
+                            .stamp = to_idl_time(wall_clock_ns()),
+                            .source_description = source_description_,
+                            .source = health,
+                            .solution = aligner_.solution(),
+                            .source_state = source_state,
+                            .samples_total = samples_total_,
+                            .measured_rate_hz = rate_meter_.update(samples_total_, steady_ns()),
+                            .nominal_rate_hz = nominal_rate_hz_,
+                            .temperature_c = temperature_c_,
+                            // this report itself is counted once it is written
+                            .published_count = publisher_.published_count(),
+                            .publish_errors = publisher_.publish_errors(),
+                            .last_error = last_error_};
+  publisher_.publish(make_health(inputs));
+}
+
+void Component::note_source_error() {
+  std::string text = source_->health().last_error;
+  if (text.empty()) text = "read error";
+  if (text != last_error_) spdlog::warn("source {}: {}", source_description_, text);
+  last_error_ = std::move(text);
+}
+
+void Component::on_sample(const hal::ImuSample& sample) {
+  if (!stamp_clock_.anchored()) stamp_clock_.anchor(sample.t_ns, wall_clock_ns());
+  ++samples_total_;
+  last_t_ns_ = sample.t_ns;
+  temperature_c_ = sample.temperature_c;
+  const estimator::AlignmentState before = aligner_.solution().state;
+  const estimator::AlignmentState after = aligner_.add(to_measurement(sample));
+  // The pacers run on every sample so that their grids never depend on state changes.
+  const bool heading_due = heading_pacer_.due(sample.t_ns);
+  const bool health_due = health_pacer_.due(sample.t_ns);
+  if (heading_due || after != before) publish_solution();
+  if (health_due) publish_health(gyrocompass_SOURCE_OK);
+}
+
+RunSummary Component::run() {
+  RunSummary summary;
+  const std::int64_t health_period_ns = health_pacer_.period_ns();
+  std::int64_t last_sample_steady_ns = steady_ns();
+  std::int64_t last_stall_report_ns = last_sample_steady_ns;
+  bool source_error = false;
+  hal::ImuSample sample;
+  while (!stop_requested_.load(std::memory_order_relaxed)) {
+    const hal::ReadStatus status = source_->read(sample, kReadTimeout);
+    const std::int64_t now_ns = steady_ns();
+    if (status == hal::ReadStatus::kSample) {
+      on_sample(sample);
+      last_sample_steady_ns = now_ns;
+      source_error = false;
+      continue;
+    }
+    if (status == hal::ReadStatus::kEndOfStream) {
+      summary.end_of_stream = true;
+      break;
+    }
+    if (status == hal::ReadStatus::kError) {
+      source_error = true;
+      note_source_error();
+      // A failing source may return at once: do not spin.
+      std::this_thread::sleep_for(kReadTimeout);
+    }
+    // Timeout or error: no data. Report health on the wall clock while the source stalls.
+    const std::int64_t after_ns = steady_ns();
+    if (after_ns - last_sample_steady_ns >= health_period_ns &&
+        after_ns - last_stall_report_ns >= health_period_ns) {
+      last_stall_report_ns = after_ns;
+      publish_health(source_error ? gyrocompass_SOURCE_ERROR : gyrocompass_SOURCE_STALLED);
+    }
+  }
+
+  // Final state: Heading, Attitude and Health once more, then give readers time to get them.
+  if (stamp_clock_.anchored()) publish_solution();
+  publish_health(summary.end_of_stream ? gyrocompass_SOURCE_ENDED
+                 : source_error        ? gyrocompass_SOURCE_ERROR
+                                       : gyrocompass_SOURCE_OK);
+  summary.readers_acked = publisher_.wait_for_acks(kFinalAckTimeout);
+
+  summary.solution = aligner_.solution();
+  summary.source_health = source_->health();
+  summary.samples_total = samples_total_;
+  summary.published_count = publisher_.published_count();
+  summary.publish_errors = publisher_.publish_errors();
+  console_->finish(summary_text(summary));
+  return summary;
+}
+
+}  // namespace gyrocompass::component

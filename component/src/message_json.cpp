@@ -1,0 +1,102 @@
+#include "gyrocompass/component/message_json.hpp"
+
+#include <cstddef>
+
+#include "gyrocompass/component/alignment_state.hpp"
+
+namespace gyrocompass::component {
+
+namespace {
+
+nlohmann::json stamp_json(const gyrocompass_Time& t) {
+  return {{"sec", t.sec}, {"nanosec", t.nanosec}};
+}
+
+template <typename T, std::size_t N>
+nlohmann::json array_json(const T (&values)[N]) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const T& v : values) out.push_back(v);
+  return out;
+}
+
+const char* text(const char* s) { return s != nullptr ? s : ""; }
+
+}  // namespace
+
+nlohmann::json to_json(const gyrocompass_Heading& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"state", state_name(msg.state)},
+          {"heading_rad", msg.heading_rad},
+          {"heading_deg", msg.heading_deg},
+          {"heading_std_rad", msg.heading_std_rad},
+          {"progress", msg.progress},
+          {"averaging_time_s", msg.averaging_time_s},
+          {"window_s", msg.window_s},
+          {"samples", msg.samples},
+          {"motion_restarts", msg.motion_restarts},
+          {"latitude_deg", msg.latitude_deg}};
+}
+
+nlohmann::json to_json(const gyrocompass_Attitude& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"state", state_name(msg.state)},
+          {"roll_rad", msg.roll_rad},
+          {"pitch_rad", msg.pitch_rad},
+          {"yaw_rad", msg.yaw_rad},
+          {"q_nb_w", msg.q_nb_w},
+          {"q_nb_x", msg.q_nb_x},
+          {"q_nb_y", msg.q_nb_y},
+          {"q_nb_z", msg.q_nb_z},
+          {"covariance_rpy_rad2", array_json(msg.covariance_rpy_rad2)}};
+}
+
+nlohmann::json to_json(const gyrocompass_ImuSample& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"t_device_ns", msg.t_device_ns},
+          {"gyro_rad_s", array_json(msg.gyro_rad_s)},
+          {"accel_m_s2", array_json(msg.accel_m_s2)},
+          {"temperature_c", msg.temperature_c},
+          {"status", msg.status},
+          {"sequence", msg.sequence}};
+}
+
+nlohmann::json to_json(const gyrocompass_Calibration& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"gyro_bias_rad_s", array_json(msg.gyro_bias_rad_s)},
+          {"accel_bias_m_s2", array_json(msg.accel_bias_m_s2)},
+          {"gyro_bias_std_rad_s", array_json(msg.gyro_bias_std_rad_s)},
+          {"accel_bias_std_m_s2", array_json(msg.accel_bias_std_m_s2)},
+          {"method", text(msg.method)},
+          {"poses", msg.poses}};
+}
+
+nlohmann::json to_json(const gyrocompass_Health& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"source", text(msg.source)},
+          {"state", state_name(msg.state)},
+          {"source_state", source_state_name(msg.source_state)},
+          {"frames_ok", msg.frames_ok},
+          {"crc_errors", msg.crc_errors},
+          {"resyncs", msg.resyncs},
+          {"bytes_discarded", msg.bytes_discarded},
+          {"sequence_gaps", msg.sequence_gaps},
+          {"truncated_bytes", msg.truncated_bytes},
+          {"parse_errors", msg.parse_errors},
+          {"io_errors", msg.io_errors},
+          {"axis_invalid", array_json(msg.axis_invalid)},
+          {"samples_invalid", msg.samples_invalid},
+          {"samples_total", msg.samples_total},
+          {"measured_rate_hz", msg.measured_rate_hz},
+          {"nominal_rate_hz", msg.nominal_rate_hz},
+          {"temperature_c", msg.temperature_c},
+          {"published_count", msg.published_count},
+          {"publish_errors", msg.publish_errors},
+          {"last_error", text(msg.last_error)}};
+}
+
+}  // namespace gyrocompass::component

@@ -1,0 +1,58 @@
+#include "gyrocompass/component/publisher.hpp"
+
+#include <algorithm>
+
+#include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/topic_qos.hpp"
+
+namespace gyrocompass::component {
+
+Publisher::Publisher(std::uint32_t domain_id)
+    : participant_(domain_id),
+      heading_topic_(participant_, kHeadingTopic),
+      attitude_topic_(participant_, kAttitudeTopic),
+      health_topic_(participant_, kHealthTopic),
+      heading_writer_(participant_, heading_topic_, latest_value_writer_qos()),
+      attitude_writer_(participant_, attitude_topic_, latest_value_writer_qos()),
+      health_writer_(participant_, health_topic_, status_writer_qos()) {}
+
+bool Publisher::count(dds_return_t result, const char* topic) noexcept {
+  if (result >= 0) {
+    ++published_count_;
+    return true;
+  }
+  ++publish_errors_;
+  try {
+    last_error_ = std::string("writing ") + topic + ": " + dds_strretcode(result);
+  } catch (...) {
+    // Out of memory for the text: the counter still says it.
+  }
+  return false;
+}
+
+bool Publisher::publish(const gyrocompass_Heading& msg) noexcept {
+  return count(heading_writer_.write(msg, from_idl_time(msg.stamp)), kHeadingTopic);
+}
+
+bool Publisher::publish(const gyrocompass_Attitude& msg) noexcept {
+  return count(attitude_writer_.write(msg, from_idl_time(msg.stamp)), kAttitudeTopic);
+}
+
+bool Publisher::publish(const gyrocompass_Health& msg) noexcept {
+  return count(health_writer_.write(msg, from_idl_time(msg.stamp)), kHealthTopic);
+}
+
+bool Publisher::wait_for_acks(std::chrono::nanoseconds timeout) noexcept {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool all_acked = true;
+  auto remaining = [&] {
+    return std::max(std::chrono::nanoseconds{0}, std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                     deadline - std::chrono::steady_clock::now()));
+  };
+  all_acked &= heading_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
+  all_acked &= attitude_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
+  all_acked &= health_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
+  return all_acked;
+}
+
+}  // namespace gyrocompass::component

@@ -1,0 +1,74 @@
+// JSON lines printed by `gyrocompass echo`.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "gyrocompass/component/message_json.hpp"
+
+namespace gyrocompass::component {
+namespace {
+
+TEST(MessageJson, HeadingHasIdlFieldNamesAndEnumNames) {
+  std::string id = "imu-7";
+  gyrocompass_Heading msg{};
+  msg.sensor_id = id.data();
+  msg.stamp = {12, 34};
+  msg.state = gyrocompass_MOTION_DETECTED;
+  msg.heading_deg = 123.4;
+  msg.samples = 5;
+  const nlohmann::json j = to_json(msg);
+  EXPECT_EQ(j.at("sensor_id"), "imu-7");
+  EXPECT_EQ(j.at("state"), "MOTION_DETECTED");
+  EXPECT_EQ(j.at("stamp").at("sec"), 12);
+  EXPECT_EQ(j.at("stamp").at("nanosec"), 34);
+  EXPECT_DOUBLE_EQ(j.at("heading_deg").get<double>(), 123.4);
+  EXPECT_EQ(j.at("samples"), 5);
+  for (const char* key : {"heading_rad", "heading_std_rad", "progress", "averaging_time_s",
+                          "window_s", "motion_restarts", "latitude_deg"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+}
+
+TEST(MessageJson, AttitudeCovarianceIsAnArrayOfNine) {
+  gyrocompass_Attitude msg{};
+  msg.covariance_rpy_rad2[8] = 1.5;
+  const nlohmann::json j = to_json(msg);
+  EXPECT_EQ(j.at("sensor_id"), "");  // a null string prints as empty
+  ASSERT_EQ(j.at("covariance_rpy_rad2").size(), 9U);
+  EXPECT_DOUBLE_EQ(j.at("covariance_rpy_rad2")[8].get<double>(), 1.5);
+  for (const char* key : {"q_nb_w", "q_nb_x", "q_nb_y", "q_nb_z", "roll_rad", "pitch_rad",
+                          "yaw_rad", "state"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+}
+
+TEST(MessageJson, HealthImuSampleAndCalibrationPrintEveryField) {
+  gyrocompass_Health health{};
+  health.source_state = gyrocompass_SOURCE_STALLED;
+  health.axis_invalid[5] = 9;
+  const nlohmann::json h = to_json(health);
+  EXPECT_EQ(h.at("source_state"), "SOURCE_STALLED");
+  EXPECT_EQ(h.at("axis_invalid")[5], 9);
+  EXPECT_EQ(h.size(), 22U);  // every IDL field
+
+  gyrocompass_ImuSample imu{};
+  imu.status = 0x77;
+  imu.sequence = 127;
+  const nlohmann::json i = to_json(imu);
+  EXPECT_EQ(i.at("status"), 0x77);
+  EXPECT_EQ(i.at("sequence"), 127);
+  EXPECT_EQ(i.at("gyro_rad_s").size(), 3U);
+
+  std::string method = "config";
+  gyrocompass_Calibration cal{};
+  cal.method = method.data();
+  cal.poses = 12;
+  const nlohmann::json c = to_json(cal);
+  EXPECT_EQ(c.at("method"), "config");
+  EXPECT_EQ(c.at("poses"), 12);
+  EXPECT_EQ(c.at("accel_bias_std_m_s2").size(), 3U);
+}
+
+}  // namespace
+}  // namespace gyrocompass::component
