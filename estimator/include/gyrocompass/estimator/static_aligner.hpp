@@ -34,8 +34,8 @@ enum class AlignmentState : std::uint8_t {
 
 /// Configuration of StaticAligner; validated by its constructor.
 struct AlignerConfig {
-  double window_s =
-      30.0;  ///< averaging time needed for ALIGNED, then a sliding window [s], [1, 3600]
+  /// Averaging time needed for ALIGNED, then a sliding window [s], [1, 3600].
+  double window_s = 30.0;
   /// Block length for the motion check and the sliding window [s], [0.001, 60], <= window_s
   /// (the window holds whole blocks, so it cannot be shorter than one) and >= window_s / 100000
   /// (memory: the ring holds up to 2 * ceil(window_s / block_s) blocks of 64 bytes).
@@ -60,7 +60,7 @@ struct AlignmentSolution {
   bool attitude_valid = false;        ///< attitude and uncertainty are meaningful
   Attitude attitude;                  ///< running estimate while COLLECTING, final when ALIGNED
   AttitudeUncertainty uncertainty;    ///< predicted from noise, averaging time and latitude
-  double averaging_s = 0.0;           ///< time span averaged [s]
+  double averaging_s = 0.0;           ///< samples * mean sample period [s] (gaps excluded)
   double progress = 0.0;              ///< averaging_s / window_s, [0, 1]
   std::uint64_t samples = 0;          ///< samples in the current average
   std::uint64_t samples_total = 0;    ///< samples seen since construction

@@ -7,13 +7,16 @@ namespace gyrocompass::estimator {
 
 /// Attitude of the body (IMU case axes) in NED.
 struct Attitude {
-  Eigen::Matrix3d R_nb = Eigen::Matrix3d::Identity();  ///< maps body vectors to NED
-  double roll_rad = 0.0;                               ///< ZYX Euler roll [rad], (-pi, pi]
-  double pitch_rad = 0.0;                              ///< ZYX Euler pitch [rad], [-pi/2, pi/2]
+  /// Maps body vectors to NED.
+  Eigen::Matrix3d R_nb = Eigen::Matrix3d::Identity();
+  double roll_rad = 0.0;     ///< ZYX Euler roll [rad], (-pi, pi]
+  double pitch_rad = 0.0;    ///< ZYX Euler pitch [rad], [-pi/2, pi/2]
   double heading_rad = 0.0;  ///< ZYX Euler yaw = true heading of body x [rad], [0, 2*pi)
 };
 
 /// Euler angles (ZYX: heading, pitch, roll) of a body->NED rotation; heading wrapped to [0, 2pi).
+/// Exact at any attitude: at pitch +-90 deg (gimbal lock) roll is 0 and the whole rotation about
+/// the vertical is reported as heading; the angles always reproduce R_nb.
 [[nodiscard]] Attitude attitude_from_rotation(const Eigen::Matrix3d& R_nb) noexcept;
 
 /// Body->NED rotation from ZYX Euler angles [rad].
