@@ -5,7 +5,9 @@ add_library(gyrocompass_estimator STATIC
   src/noise_model.cpp
   src/triad.cpp
   src/heading_uncertainty.cpp
-  src/static_aligner.cpp)
+  src/static_aligner.cpp
+  src/calibration/static_detector.cpp
+  src/calibration/bias_calibration.cpp)
 add_library(gyrocompass::estimator ALIAS gyrocompass_estimator)
 
 target_include_directories(gyrocompass_estimator

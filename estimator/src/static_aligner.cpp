@@ -17,7 +17,8 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // longer texts are truncated.
 constexpr std::size_t kReasonCapacity = 255;
 constexpr char kAxisName[3] = {'x', 'y', 'z'};
-constexpr std::size_t kMaxWindowBlocks = 100000;
+// 3600 s in blocks of 0.01 s (the component configuration's extremes): a ring of up to 46 MB.
+constexpr std::size_t kMaxWindowBlocks = 360000;
 
 void require(bool ok, const char* field, double value, const char* range) {
   if (!ok) {
@@ -97,7 +98,7 @@ StaticAligner::StaticAligner(const AlignerConfig& config, const EarthModel& eart
   // 30 / 0.1 must give 300 blocks, not 301: allow for the rounding of the quotient.
   const double blocks = std::ceil(c.window_s / c.block_s - 1.0e-9);
   require(blocks <= static_cast<double>(kMaxWindowBlocks), "window_s / block_s", blocks,
-          "[1, 100000] blocks (memory bound): use a longer block_s");
+          "[1, 360000] blocks (memory bound): use a longer block_s");
   block_len_ns_ = std::llround(c.block_s * kNsPerS);
   // The window slides by time (it spans window_s); the ring has room for twice the nominal
   // number of blocks because blocks may be shorter than block_s (gaps, bursty timestamps).

@@ -79,9 +79,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadConfig{"TooManyBlocks",
                   [](AlignerConfig& c) {
                     c.window_s = 3600.0;
-                    c.block_s = 0.01;
+                    c.block_s = 0.005;
                   },
-                  "window_s / block_s = 360000"},
+                  "window_s / block_s = 720000"},
         BadConfig{"KTooSmall", [](AlignerConfig& c) { c.motion_k_sigma = 2.0; }, "motion_k_sigma"},
         BadConfig{"NegativeGyroFloor", [](AlignerConfig& c) { c.motion_gyro_floor_rad_s = -1.0; },
                   "motion_gyro_floor_rad_s"},
@@ -99,6 +99,13 @@ INSTANTIATE_TEST_SUITE_P(
     param_name<BadConfig>);
 
 // --- first sample, running estimate ---
+TEST(StaticAligner, GivenTheLargestConfigurableWindowThenItIsAccepted) {
+  AlignerConfig config;
+  config.window_s = 3600.0;
+  config.block_s = 0.01;  // 360000 blocks
+  EXPECT_NO_THROW(StaticAligner(config, EarthModel(49.0, 0.0)));
+}
+
 TEST(StaticAligner, GivenNoDataThenWaitingWithoutAttitude) {
   const StaticAligner aligner(AlignerConfig{}, EarthModel(49.0, 0.0));
   const auto& s = aligner.solution();

@@ -37,8 +37,8 @@ struct AlignerConfig {
   /// Averaging time needed for ALIGNED, then a sliding window [s], [1, 3600].
   double window_s = 30.0;
   /// Block length for the motion check and the sliding window [s], [0.001, 60], <= window_s
-  /// (the window holds whole blocks, so it cannot be shorter than one) and >= window_s / 100000
-  /// (memory: the ring holds up to 2 * ceil(window_s / block_s) blocks of 64 bytes).
+  /// (the window holds whole blocks, so it cannot be shorter than one) and >= window_s / 360000
+  /// (memory: the ring holds 2 * ceil(window_s / block_s) blocks of 64 bytes; 38 KB by default).
   double block_s = 0.1;
   /// A block whose mean differs from the window mean by more than motion_k_sigma times the
   /// noise-predicted sigma (or the floors below) counts as motion. [3, 100]
