@@ -16,6 +16,9 @@ namespace gyrocompass::estimator::testing {
 
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kDeg = kPi / 180.0;
+/// Standard gravity g0 [m/s^2]: the definition of the unit "g" (used to fake a sensor that
+/// reports in g); local gravity always comes from EarthModel.
+inline constexpr double kStandardGravity = 9.80665;
 
 /// Body -> NED from ZYX Euler angles, built from Eigen rotations (independent of
 /// rotation_from_euler).

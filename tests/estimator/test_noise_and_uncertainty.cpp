@@ -6,6 +6,7 @@
 #include <limits>
 #include <tuple>
 
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/heading_uncertainty.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 #include "static_imu_sim.hpp"
@@ -16,8 +17,8 @@ namespace {
 using testing::kDeg;
 using testing::kPi;
 
-constexpr double kOmega = 7.292115e-5;  // WGS84 earth rate [rad/s]
-constexpr double kG49 = 9.80981;        // normal gravity at 49 deg, surface [m/s^2]
+constexpr double kOmega = 7.292115e-5;                     // WGS84 earth rate [rad/s]
+const double kG49 = EarthModel(49.0, 0.0).gravity_m_s2();  // normal gravity [m/s^2]
 
 TEST(NoiseModel, GivenKvh1750DatasheetThenSiDensitiesFollowFromTheUnitDefinitions) {
   const NoiseModel n = NoiseModel::kvh1750();
@@ -25,7 +26,7 @@ TEST(NoiseModel, GivenKvh1750DatasheetThenSiDensitiesFollowFromTheUnitDefinition
   EXPECT_NEAR(n.gyro_arw_rad_sqrt_s, 0.012 * kPi / 180.0 / 60.0, 1e-18);
   EXPECT_NEAR(n.gyro_arw_rad_sqrt_s, 3.4907e-6, 1e-10);
   // 0.12 mg/sqrt(Hz) with g0 = 9.80665 m/s^2 by definition of the unit
-  EXPECT_NEAR(n.accel_vrw_m_s_sqrt_s, 0.12e-3 * 9.80665, 1e-15);
+  EXPECT_NEAR(n.accel_vrw_m_s_sqrt_s, 0.12e-3 * testing::kStandardGravity, 1e-15);
   const NoiseModel twice = NoiseModel::from_datasheet(0.024, 0.24);
   EXPECT_NEAR(twice.gyro_arw_rad_sqrt_s, 2.0 * n.gyro_arw_rad_sqrt_s, 1e-18);
   EXPECT_NEAR(twice.accel_vrw_m_s_sqrt_s, 2.0 * n.accel_vrw_m_s_sqrt_s, 1e-15);

@@ -382,7 +382,8 @@ TEST_P(AlignerGravityFault, GivenAccelerometerInWrongUnitsThenFaultWithReasonAnd
 }
 
 INSTANTIATE_TEST_SUITE_P(Units, AlignerGravityFault,
-                         ::testing::Values(UnitMistake{"InG", 1.0 / 9.80665, "is 0.99"},
+                         ::testing::Values(UnitMistake{"InG", 1.0 / testing::kStandardGravity,
+                                                       "is 0.99"},
                                            UnitMistake{"InFeetPerS2", 1.0 / 0.3048, "is 32.1"},
                                            UnitMistake{"FreeFall", 0.0, "is 0 m/s^2"},
                                            UnitMistake{"TenPercentHigh", 1.1, "is 10.7"}),
@@ -526,7 +527,7 @@ TEST(StaticAligner, GivenStreamingThenAddNeverAllocates) {
     samples[static_cast<std::size_t>(i)].gyro_rad_s.z() += 0.2;
   }
   for (int i = 33'000; i < 33'300; ++i) {
-    samples[static_cast<std::size_t>(i)].accel_m_s2 /= 9.80665;
+    samples[static_cast<std::size_t>(i)].accel_m_s2 /= testing::kStandardGravity;
   }
   samples[34'000].valid = false;
   samples[34'001].gyro_rad_s.x() = std::numeric_limits<double>::quiet_NaN();

@@ -192,7 +192,8 @@ TEST(Triad, GivenInputsInAnyScaleThenOnlyDirectionsMatter) {
   const EarthModel earth(49.0, 0.0);
   const Eigen::Matrix3d R = truth_rotation(0.1, -0.2, 2.0);
   const auto truth = static_truth(earth, R);
-  const auto a = triad_attitude(truth.accel_m_s2 / 9.80665, truth.gyro_rad_s * 57.3);
+  const auto a =
+      triad_attitude(truth.accel_m_s2 / testing::kStandardGravity, truth.gyro_rad_s / kDeg);
   ASSERT_TRUE(a.has_value());
   EXPECT_LT((a->R_nb - R).norm(), kExact);
 }
@@ -201,12 +202,12 @@ TEST(Triad, GivenDegenerateInputsThenNoAttitude) {
   const EarthModel pole(90.0, 0.0);
   const auto at_pole = static_truth(pole, Eigen::Matrix3d::Identity());
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const Eigen::Vector3d up(0.0, 0.0, -9.8);
+  const Eigen::Vector3d up = -pole.gravity_n_m_s2();
   const Eigen::Vector3d w(7e-5, 0.0, -1e-5);
   EXPECT_FALSE(triad_attitude(at_pole.accel_m_s2, at_pole.gyro_rad_s).has_value());  // parallel
   EXPECT_FALSE(triad_attitude(Eigen::Vector3d::Zero(), w).has_value());
   EXPECT_FALSE(triad_attitude(up, Eigen::Vector3d::Zero()).has_value());
-  EXPECT_FALSE(triad_attitude(Eigen::Vector3d(nan, 0.0, -9.8), w).has_value());
+  EXPECT_FALSE(triad_attitude(Eigen::Vector3d(nan, 0.0, -1.0), w).has_value());
   EXPECT_FALSE(
       triad_attitude(up, Eigen::Vector3d(0.0, std::numeric_limits<double>::infinity(), 0.0))
           .has_value());
