@@ -1,9 +1,13 @@
-# gyrocompass::hal_sim: a static KVH 1750 on the WGS84 earth, emitting Format A bytes.
+# gyrocompass::hal_sim: a static (or multi-pose) KVH 1750 on the WGS84 earth, emitting Format A
+# bytes (SimChannel) or, without the byte path, samples (SimSampleSource).
 add_library(gyrocompass_hal_sim
   src/sim_channel.cpp
   src/sim_config.cpp
   src/sim_frame_generator.cpp
   src/sim_options.cpp
+  src/pose_schedule.cpp
+  src/sim_pose.cpp
+  src/sim_sample_source.cpp
   src/sim_source.cpp
   src/sim_truth.cpp
   src/write_simulation.cpp)

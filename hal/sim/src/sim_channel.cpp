@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "gyrocompass/hal/sim/sim_sample_source.hpp"
+
 namespace gyrocompass::hal::sim {
 
 SimChannel::SimChannel(const SimConfig& config) : generator_(config) {}
@@ -34,6 +36,7 @@ ChannelRead SimChannel::read_some(std::span<std::uint8_t> buffer,
 
 std::string SimChannel::describe() const {
   const SimConfig& c = generator_.config();
+  if (!c.poses.empty()) return "sim " + describe_simulation(c);
   char text[512];
   std::snprintf(text, sizeof text,
                 "sim heading %g deg, pitch %g deg, roll %g deg, lat %g deg, height %g m, "

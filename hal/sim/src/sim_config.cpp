@@ -37,20 +37,39 @@ void validate(const SimConfig& config) {
   check("duration_s", config.duration_s, kDurationRange);
   check("rate_hz", config.rate_hz, kRateRange);
   check("temperature_c", config.temperature_c, kTemperatureRange);
+  for (std::size_t i = 0; i < config.poses.size(); ++i) {
+    const SimPose& pose = config.poses[i];
+    const std::string at = "poses[" + std::to_string(i) + "].";
+    check((at + "heading_deg").c_str(), pose.heading_deg, kHeadingRange);
+    check((at + "pitch_deg").c_str(), pose.pitch_deg, kPitchRange);
+    check((at + "roll_deg").c_str(), pose.roll_deg, kRollRange);
+    check((at + "hold_s").c_str(), pose.hold_s, kHoldRange);
+    check((at + "transition_s").c_str(), pose.transition_s, kTransitionRange);
+  }
   if (config.speed.paced && !(config.speed.factor > 0.0 && std::isfinite(config.speed.factor))) {
     throw SourceError("invalid simulator setting speed factor = " + number(config.speed.factor) +
                       ": expected a factor > 0");
   }
-  if (config.duration_s > 0.0 && frame_limit(config) == 0) {
+  if (schedule_duration_s(config) > 0.0 && frame_limit(config) == 0) {
     throw SourceError("invalid simulator setting duration_s = " + number(config.duration_s) +
                       ": shorter than one frame at " + number(config.rate_hz) +
                       " Hz (use 0 for unlimited)");
   }
 }
 
+double schedule_duration_s(const SimConfig& config) noexcept {
+  if (config.poses.empty()) return config.duration_s;
+  double total_s = 0.0;
+  for (std::size_t i = 0; i < config.poses.size(); ++i) {
+    total_s += config.poses[i].hold_s + (i > 0 ? config.poses[i].transition_s : 0.0);
+  }
+  return total_s;
+}
+
 std::uint64_t frame_limit(const SimConfig& config) noexcept {
-  if (!(config.duration_s > 0.0) || !(config.rate_hz > 0.0)) return 0;
-  return static_cast<std::uint64_t>(std::llround(config.duration_s * config.rate_hz));
+  const double duration_s = schedule_duration_s(config);
+  if (!(duration_s > 0.0) || !(config.rate_hz > 0.0)) return 0;
+  return static_cast<std::uint64_t>(std::llround(duration_s * config.rate_hz));
 }
 
 }  // namespace gyrocompass::hal::sim

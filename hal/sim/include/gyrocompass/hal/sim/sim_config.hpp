@@ -2,10 +2,12 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/playback_speed.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
+#include "gyrocompass/hal/sim/sim_pose.hpp"
 
 namespace gyrocompass::hal::sim {
 
@@ -22,12 +24,18 @@ inline constexpr NumberRange kAccelBiasRange{-1000.0, 1000.0, false, false, "mg"
 inline constexpr NumberRange kDurationRange{0.0, 1e7, false, false, "s (0 = unlimited)"};
 inline constexpr NumberRange kRateRange{0.0, 10000.0, true, false, "Hz"};
 inline constexpr NumberRange kTemperatureRange{-40.0, 85.0, false, false, "degC"};
+inline constexpr NumberRange kHoldRange{0.0, 1e6, true, false, "s"};
+inline constexpr NumberRange kTransitionRange{0.0, 3600.0, false, false, "s"};
 
 /// A static KVH 1750 on the WGS84 earth: error-free earth rate and normal gravity in the body
 /// frame plus white noise and constant biases, emitted as Format A frames.
 /// Attitude: ZYX Euler angles (heading about down, then pitch about the new y, then roll about
 /// the new x) of the body (= IMU case axes) with respect to NED, R_nb = Rz(heading) Ry(pitch)
 /// Rx(roll) maps body vectors to NED.
+///
+/// Multi-pose recordings (calibration campaigns): when `poses` is not empty the IMU holds each
+/// pose in turn, rotating between them (see PoseSchedule); heading_deg, pitch_deg, roll_deg and
+/// duration_s are then ignored and the recording lasts schedule_duration_s().
 struct SimConfig {
   double heading_deg = 0.0;              ///< heading (yaw) [deg], [-360, 360], clockwise from north
   double pitch_deg = 0.0;                ///< pitch [deg], [-90, 90], nose up positive
@@ -47,13 +55,19 @@ struct SimConfig {
   RotationFormat rotation = RotationFormat::kDelta;  ///< gyro fields: delta angle or rate
   PlaybackSpeed speed = PlaybackSpeed::realtime();   ///< live device by default; tests use max
   double temperature_c = 40.0;  ///< reported temperature [degC], [-40, 85], rounded to 1 degC
+  /// Pose schedule of a multi-pose recording; empty = the single static pose above.
+  std::vector<SimPose> poses;
 };
+
+/// Length of the recording [s]: duration_s for a single pose (0 = unlimited), else the sum of
+/// the holds and of the transitions after the first pose.
+[[nodiscard]] double schedule_duration_s(const SimConfig& config) noexcept;
 
 /// Throws SourceError naming the first field out of range (or a duration shorter than one
 /// frame).
 void validate(const SimConfig& config);
 
-/// Frames the simulation emits: round(duration_s * rate_hz); 0 = unlimited.
+/// Frames the simulation emits: round(schedule_duration_s * rate_hz); 0 = unlimited.
 [[nodiscard]] std::uint64_t frame_limit(const SimConfig& config) noexcept;
 
 }  // namespace gyrocompass::hal::sim
