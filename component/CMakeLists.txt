@@ -2,6 +2,7 @@
 #
 #   gyrocompass::component  DDS RAII wrappers, topic conversions, the Component sample loop,
 #                           offline alignment (library, links CycloneDDS::ddsc)
+#   gyrocompass             the executable: run | align | echo | simulate (component/app)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/config/CMakeLists.txt")
   add_subdirectory(config)
@@ -44,3 +45,18 @@ target_link_libraries(gyrocompass_component
   PRIVATE
     spdlog::spdlog)
 gyrocompass_warnings(gyrocompass_component)
+
+add_executable(gyrocompass
+  app/main.cpp
+  app/align_command.cpp
+  app/echo_command.cpp
+  app/run_command.cpp
+  app/simulate_command.cpp
+  app/overrides.cpp)
+target_link_libraries(gyrocompass PRIVATE
+  gyrocompass::component
+  gyrocompass::sources
+  gyrocompass::hal_sim
+  CLI11::CLI11
+  spdlog::spdlog)
+gyrocompass_warnings(gyrocompass)

@@ -150,6 +150,7 @@ RunSummary Component::run() {
 
   summary.solution = aligner_.solution();
   summary.source_health = source_->health();
+  summary.source_description = source_description_;
   summary.samples_total = samples_total_;
   summary.published_count = publisher_.published_count();
   summary.publish_errors = publisher_.publish_errors();

@@ -1,5 +1,7 @@
 # Component tests.
 #   component: DDS wrappers, topic conversions, timing, the Component loop (in-process DDS)
+#   cli:       the gyrocompass executable's subcommands and error handling (child processes)
+#   e2e:       simulate -> run (child process) -> a DDS reader in the test
 # DDS tests point CYCLONEDDS_URI at cyclonedds-loopback.xml (see that file and docs/topics.md)
 # and use a domain id of their own: dds_wrapper 150-153, component 154-158, e2e 160-169.
 
@@ -24,3 +26,19 @@ gyrocompass_add_gtest(gyrocompass_component_tests
     timing_test.cpp
   LIBS gyrocompass::component gyrocompass_component_test_support
   LABELS component)
+
+gyrocompass_add_gtest(gyrocompass_cli_tests
+  SOURCES cli_test.cpp
+  LIBS gyrocompass_component_test_support nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(gyrocompass_cli_tests PRIVATE
+  GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
+add_dependencies(gyrocompass_cli_tests gyrocompass)
+
+gyrocompass_add_gtest(gyrocompass_e2e_tests
+  SOURCES e2e_test.cpp
+  LIBS gyrocompass::component gyrocompass_component_test_support
+  LABELS e2e)
+target_compile_definitions(gyrocompass_e2e_tests PRIVATE
+  GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
+add_dependencies(gyrocompass_e2e_tests gyrocompass)

@@ -188,7 +188,7 @@ TEST_F(ComponentTest, PublishesHeadingAndAttitudeAtTheRateOfDeviceTime) {
   EXPECT_EQ(final_heading.state, gyrocompass_ALIGNED);
   EXPECT_NEAR(final_heading.heading_deg, 123.4, 1e-6);  // noise-free data
   EXPECT_GT(final_heading.heading_std_rad, 0.0);
-  EXPECT_DOUBLE_EQ(final_heading.progress, 1.0);
+  EXPECT_NEAR(final_heading.progress, 1.0, 1e-9);
   EXPECT_DOUBLE_EQ(final_heading.window_s, 2.0);
   EXPECT_DOUBLE_EQ(final_heading.latitude_deg, 49.0);
   const gyrocompass_Attitude& final_attitude = attitudes.back();

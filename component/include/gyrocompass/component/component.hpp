@@ -21,6 +21,7 @@ namespace gyrocompass::component {
 struct RunSummary {
   estimator::AlignmentSolution solution;  ///< the final solution (also published)
   hal::SourceHealth source_health;        ///< decoder counters at the end
+  std::string source_description;         ///< ImuSource::describe()
   std::uint64_t samples_total = 0;        ///< samples read from the source
   std::uint64_t published_count = 0;      ///< DDS writes that succeeded
   std::uint64_t publish_errors = 0;       ///< DDS writes that failed

@@ -1,0 +1,35 @@
+#include <iostream>
+
+#include "commands.hpp"
+#include "gyrocompass/component/alignment_report.hpp"
+#include "gyrocompass/component/offline_alignment.hpp"
+#include "gyrocompass/component/signal_stopper.hpp"
+#include "gyrocompass/component/stop_flag.hpp"
+#include "gyrocompass/hal/open_source.hpp"
+
+namespace gyrocompass::app {
+
+AlignCommand::AlignCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "align", "Offline north seeking of a recording (no DDS): heading, pitch, roll and sigmas");
+  overrides_.add_to(*command_, {.source_required = true, .domain = false, .sensor_id = false});
+  command_->add_flag("--json", json_, "print exactly one JSON object on stdout");
+}
+
+int AlignCommand::execute() {
+  const config::Config config = overrides_.build();
+  const auto source = hal::open_source(config.source);
+  component::StopFlag stop;
+  const component::SignalStopper stopper(stop);
+  const component::OfflineAlignment result =
+      component::align_recording(*source, config, &stop.requested);
+  if (json_) {
+    std::cout << component::alignment_json(result).dump() << '\n';
+  } else {
+    std::cout << component::alignment_text(result);
+  }
+  std::cout.flush();
+  return 0;
+}
+
+}  // namespace gyrocompass::app

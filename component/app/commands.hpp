@@ -1,0 +1,82 @@
+#pragma once
+
+// The subcommands of the gyrocompass executable. Each registers its options on the parent
+// CLI::App in its constructor and does its work in execute(), which returns the exit code and
+// throws for bad input (caught in main.cpp and turned into one "gyrocompass: error:" line).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "overrides.hpp"
+
+namespace gyrocompass::app {
+
+/// `gyrocompass run`: the DDS component.
+class RunCommand {
+ public:
+  explicit RunCommand(CLI::App& parent);
+  [[nodiscard]] bool selected() const { return command_->parsed(); }
+  int execute();
+
+ private:
+  CLI::App* command_;
+  ConfigOverrides overrides_;
+};
+
+/// `gyrocompass align`: offline north seeking of a recording, no DDS.
+class AlignCommand {
+ public:
+  explicit AlignCommand(CLI::App& parent);
+  [[nodiscard]] bool selected() const { return command_->parsed(); }
+  int execute();
+
+ private:
+  CLI::App* command_;
+  ConfigOverrides overrides_;
+  bool json_ = false;
+};
+
+/// `gyrocompass echo`: prints the samples of one topic as JSON lines.
+class EchoCommand {
+ public:
+  explicit EchoCommand(CLI::App& parent);
+  [[nodiscard]] bool selected() const { return command_->parsed(); }
+  int execute();
+
+ private:
+  CLI::App* command_;
+  std::string topic_ = "Heading";
+  std::uint64_t count_ = 0;
+  double timeout_s_ = 0.0;
+  std::uint32_t domain_id_ = 0;
+};
+
+/// `gyrocompass simulate`: writes a simulated recording.
+class SimulateCommand {
+ public:
+  explicit SimulateCommand(CLI::App& parent);
+  [[nodiscard]] bool selected() const { return command_->parsed(); }
+  int execute();
+
+ private:
+  CLI::App* command_;
+  std::string out_;
+  std::string format_;
+  double heading_deg_ = 0.0;
+  double pitch_deg_ = 0.0;
+  double roll_deg_ = 0.0;
+  double latitude_deg_ = 49.0;
+  double height_m_ = 0.0;
+  double arw_deg_sqrt_h_ = 0.012;
+  double accel_noise_mg_sqrt_hz_ = 0.12;
+  std::vector<double> gyro_bias_deg_h_{0.0};  // one value (all axes) or x, y, z
+  std::vector<double> accel_bias_mg_{0.0};
+  std::uint64_t seed_ = 1;
+  double duration_s_ = 60.0;
+  double rate_hz_ = 1000.0;
+};
+
+}  // namespace gyrocompass::app

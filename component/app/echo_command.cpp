@@ -1,0 +1,116 @@
+#include <spdlog/fmt/fmt.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "commands.hpp"
+#include "gyrocompass/component/dds/participant.hpp"
+#include "gyrocompass/component/dds/reader.hpp"
+#include "gyrocompass/component/dds/topic.hpp"
+#include "gyrocompass/component/message_json.hpp"
+#include "gyrocompass/component/signal_stopper.hpp"
+#include "gyrocompass/component/stop_flag.hpp"
+#include "gyrocompass/component/topic_qos.hpp"
+#include "gyrocompass/component/topic_types.hpp"
+
+namespace gyrocompass::app {
+
+namespace {
+
+struct EchoLimits {
+  std::uint64_t count;  // 0: unlimited
+  double timeout_s;     // 0: none
+};
+
+/// Prints every sample of topic `name` as one JSON line until `limits` or a stop.
+template <typename T>
+int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::Qos& qos,
+               EchoLimits limits) {
+  using Clock = std::chrono::steady_clock;
+  constexpr std::chrono::milliseconds kPoll{100};
+  component::dds::Participant participant(domain_id);
+  component::dds::Topic<T> topic(participant, name);
+  component::dds::Reader<T> reader(participant, topic, qos);
+  component::StopFlag stop;
+  const component::SignalStopper stopper(stop);
+
+  const bool has_deadline = limits.timeout_s > 0.0;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(limits.timeout_s));
+  std::uint64_t received = 0;
+  while (!stop.stop_requested() && (limits.count == 0 || received < limits.count)) {
+    auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(kPoll);
+    if (has_deadline) {
+      const auto left = deadline - Clock::now();
+      if (left <= Clock::duration::zero()) break;
+      wait = std::min(wait, std::chrono::duration_cast<std::chrono::nanoseconds>(left));
+    }
+    if (!reader.wait(wait)) continue;
+    reader.take([&](const T& sample, const dds_sample_info_t&) {
+      if (limits.count != 0 && received >= limits.count) return;
+      const std::string line = component::to_json(sample).dump();
+      std::fputs(line.c_str(), stdout);
+      std::fputc('\n', stdout);
+      std::fflush(stdout);
+      ++received;
+    });
+  }
+  if (stop.stop_requested()) return 0;
+  const bool enough = limits.count == 0 ? received > 0 : received >= limits.count;
+  if (has_deadline && !enough) {
+    throw std::runtime_error(
+        limits.count == 0
+            ? fmt::format("no sample on topic {} (DDS domain {}) within {} s", name, domain_id,
+                          limits.timeout_s)
+            : fmt::format("{} of {} samples on topic {} (DDS domain {}) within {} s", received,
+                          limits.count, name, domain_id, limits.timeout_s));
+  }
+  return 0;
+}
+
+}  // namespace
+
+EchoCommand::EchoCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "echo", "Subscribe to a gyrocompass topic and print one JSON line per sample");
+  command_->add_option("--topic", topic_, "topic type to print")
+      ->check(CLI::IsMember({"Heading", "Attitude", "Health", "ImuSample", "Calibration"}))
+      ->capture_default_str();
+  command_->add_option("--count", count_, "exit after N samples (0: no limit)")
+      ->capture_default_str();
+  command_->add_option("--timeout", timeout_s_,
+                       "give up after S seconds, exit 1 if fewer than --count (or no) samples "
+                       "arrived (0: wait forever)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+}
+
+int EchoCommand::execute() {
+  using namespace gyrocompass::component;
+  const EchoLimits limits{count_, timeout_s_};
+  if (topic_ == "Heading") {
+    return echo_topic<gyrocompass_Heading>(domain_id_, kHeadingTopic, latest_value_reader_qos(),
+                                           limits);
+  }
+  if (topic_ == "Attitude") {
+    return echo_topic<gyrocompass_Attitude>(domain_id_, kAttitudeTopic,
+                                            latest_value_reader_qos(), limits);
+  }
+  if (topic_ == "Health") {
+    return echo_topic<gyrocompass_Health>(domain_id_, kHealthTopic, status_reader_qos(), limits);
+  }
+  if (topic_ == "ImuSample") {
+    return echo_topic<gyrocompass_ImuSample>(domain_id_, kImuSampleTopic, sensor_stream_qos(),
+                                             limits);
+  }
+  return echo_topic<gyrocompass_Calibration>(domain_id_, kCalibrationTopic, status_reader_qos(),
+                                             limits);
+}
+
+}  // namespace gyrocompass::app

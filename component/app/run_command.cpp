@@ -1,0 +1,36 @@
+#include <spdlog/fmt/fmt.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "gyrocompass/component/component.hpp"
+#include "gyrocompass/component/offline_alignment.hpp"
+#include "gyrocompass/component/signal_stopper.hpp"
+#include "gyrocompass/hal/open_source.hpp"
+
+namespace gyrocompass::app {
+
+RunCommand::RunCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "run",
+      "Run the component: read the IMU, seek north, publish Heading, Attitude and Health on DDS "
+      "until the source ends or SIGINT/SIGTERM");
+  overrides_.add_to(*command_, {.source_required = false, .domain = true, .sensor_id = true});
+}
+
+int RunCommand::execute() {
+  const config::Config config = overrides_.build();
+  component::Component component(config, hal::open_source(config.source));
+  const component::SignalStopper stopper(component);
+  const component::RunSummary summary = component.run();
+  if (summary.end_of_stream && summary.samples_total == 0) {
+    // Health with the counters went out on DDS; the operator gets the same on stderr.
+    throw std::runtime_error(fmt::format("no IMU samples decoded from {} ({})",
+                                         summary.source_description,
+                                         component::counters_text(summary.source_health)));
+  }
+  return 0;
+}
+
+}  // namespace gyrocompass::app

@@ -1,0 +1,90 @@
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "gyrocompass/hal/recording_format.hpp"
+#include "gyrocompass/hal/sim/sim_config.hpp"
+#include "gyrocompass/hal/sim/write_simulation.hpp"
+
+namespace gyrocompass::app {
+
+namespace {
+
+// Per-axis values from one number (all axes) or three.
+std::array<double, 3> axes(const std::vector<double>& values, const char* flag) {
+  if (values.size() == 1) return {values[0], values[0], values[0]};
+  if (values.size() == 3) return {values[0], values[1], values[2]};
+  throw std::invalid_argument(std::string(flag) + " takes one value (all axes) or three (x,y,z), got " +
+                              std::to_string(values.size()));
+}
+
+}  // namespace
+
+SimulateCommand::SimulateCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "simulate", "Write a recording of a simulated static KVH 1750 (Format A bytes or CSV)");
+  command_->add_option("--out", out_, "recording to write (written as FILE.tmp, then renamed)")
+      ->required();
+  command_->add_option("--format", format_, "kvh (raw Format A) or csv; default by extension")
+      ->check(CLI::IsMember({"kvh", "csv"}, CLI::ignore_case));
+  command_->add_option("--heading", heading_deg_, "true heading of body x [deg], [-360, 360]")
+      ->capture_default_str();
+  command_->add_option("--pitch", pitch_deg_, "pitch, nose up positive [deg], [-90, 90]")
+      ->capture_default_str();
+  command_->add_option("--roll", roll_deg_, "roll, right side down positive [deg], [-180, 180]")
+      ->capture_default_str();
+  command_->add_option("--lat", latitude_deg_, "geodetic latitude [deg], [-90, 90]")
+      ->capture_default_str();
+  command_->add_option("--height", height_m_, "height above the WGS84 ellipsoid [m]")
+      ->capture_default_str();
+  command_->add_option("--arw", arw_deg_sqrt_h_, "gyro angle random walk [deg/sqrt(h)], [0, 10]")
+      ->capture_default_str();
+  command_->add_option("--accel-noise", accel_noise_mg_sqrt_hz_,
+                       "accelerometer white noise [mg/sqrt(Hz)], [0, 100]")
+      ->capture_default_str();
+  command_->add_option("--gyro-bias", gyro_bias_deg_h_,
+                       "constant gyro bias [deg/h]: one value for all axes or x,y,z")
+      ->delimiter(',')
+      ->capture_default_str();
+  command_->add_option("--accel-bias", accel_bias_mg_,
+                       "constant accelerometer bias [mg]: one value for all axes or x,y,z")
+      ->delimiter(',')
+      ->capture_default_str();
+  command_->add_option("--seed", seed_, "noise seed; same seed, same recording")
+      ->capture_default_str();
+  command_->add_option("--duration", duration_s_, "length of the recording [s], > 0")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command_->add_option("--rate", rate_hz_, "output data rate [Hz], (0, 10000]")
+      ->capture_default_str();
+}
+
+int SimulateCommand::execute() {
+  hal::sim::SimConfig sim;
+  sim.heading_deg = heading_deg_;
+  sim.pitch_deg = pitch_deg_;
+  sim.roll_deg = roll_deg_;
+  sim.lat_deg = latitude_deg_;
+  sim.height_m = height_m_;
+  sim.arw_deg_sqrt_h = arw_deg_sqrt_h_;
+  sim.accel_noise_mg_sqrt_hz = accel_noise_mg_sqrt_hz_;
+  sim.gyro_bias_deg_h = axes(gyro_bias_deg_h_, "--gyro-bias");
+  sim.accel_bias_mg = axes(accel_bias_mg_, "--accel-bias");
+  sim.seed = seed_;
+  sim.duration_s = duration_s_;
+  sim.rate_hz = rate_hz_;
+  hal::sim::validate(sim);
+  const hal::RecordingFormat format = format_.empty() ? hal::recording_format_for_path(out_)
+                                                      : hal::parse_recording_format(format_);
+  const std::uint64_t frames = hal::sim::write_simulation(sim, out_, format);
+  spdlog::info("wrote {} ({} frames, {} s at {} Hz, {})", out_, frames, duration_s_, rate_hz_,
+               hal::to_string(format));
+  return 0;
+}
+
+}  // namespace gyrocompass::app

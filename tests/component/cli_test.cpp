@@ -1,0 +1,278 @@
+// The gyrocompass executable as a user runs it: help, bad input, and offline alignment of a
+// recording written by `gyrocompass simulate` at test time.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "support/child_process.hpp"
+#include "support/dds_test_config.hpp"
+
+namespace gyrocompass {
+namespace {
+
+using test::line_count;
+using test::ProcessResult;
+
+const std::string kExe = GYROCOMPASS_EXE;
+
+ProcessResult gyrocompass(std::vector<std::string> args) {
+  args.insert(args.begin(), kExe);
+  return test::run_process(args, std::chrono::seconds(60));
+}
+
+/// Bad input: a non-zero exit and exactly one line "gyrocompass: error: ..." on stderr.
+void expect_one_line_error(const ProcessResult& r, int exit_code, const std::string& needle) {
+  EXPECT_EQ(r.exit_code, exit_code) << r.err;
+  EXPECT_EQ(line_count(r.err), 1U) << r.err;
+  EXPECT_EQ(r.err.rfind("gyrocompass: error: ", 0), 0U) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::use_loopback_dds_config();
+    dir_ = test::make_temp_dir("cli");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+};
+
+// --- help ---------------------------------------------------------------------------------
+
+TEST(CliHelp, TopLevelListsTheSubcommands) {
+  const ProcessResult r = gyrocompass({"--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* sub : {"run", "align", "echo", "simulate"}) {
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub << "\n" << r.out;
+  }
+}
+
+class CliSubcommandHelp : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(CliSubcommandHelp, ShowsItsOptions) {
+  const auto [sub, option] = GetParam();
+  const ProcessResult r = gyrocompass({sub, "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(option), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllSubcommands, CliSubcommandHelp,
+    ::testing::Values(std::make_pair("run", "--sensor-id"), std::make_pair("run", "--domain"),
+                      std::make_pair("align", "--json"), std::make_pair("align", "--window"),
+                      std::make_pair("echo", "--topic"), std::make_pair("echo", "--timeout"),
+                      std::make_pair("simulate", "--out"), std::make_pair("simulate", "--arw")),
+    [](const auto& param_info) {
+      std::string name = std::string(param_info.param.first) + "_" + (param_info.param.second + 2);
+      for (char& c : name) {
+        if (c == '-') c = '_';
+      }
+      return name;
+    });
+
+// --- usage errors (exit 2) ------------------------------------------------------------------
+
+TEST(CliUsage, NoSubcommand) { expect_one_line_error(gyrocompass({}), 2, "subcommand"); }
+
+TEST(CliUsage, UnknownOption) {
+  expect_one_line_error(gyrocompass({"run", "--bogus"}), 2, "--bogus");
+}
+
+TEST(CliUsage, AlignNeedsASource) { expect_one_line_error(gyrocompass({"align"}), 2, "--source"); }
+
+TEST(CliUsage, NonNumericLatitude) {
+  expect_one_line_error(gyrocompass({"align", "--source", "file:///x.kvh", "--lat", "north"}), 2,
+                        "--lat");
+}
+
+TEST(CliUsage, UnknownEchoTopic) {
+  expect_one_line_error(gyrocompass({"echo", "--topic", "Position"}), 2, "Position");
+}
+
+TEST(CliUsage, SimulateNeedsAnOutputFile) {
+  expect_one_line_error(gyrocompass({"simulate"}), 2, "--out");
+}
+
+// --- runtime errors (exit 1) ----------------------------------------------------------------
+
+TEST_F(CliTest, UnknownSchemeListsTheKnownOnes) {
+  expect_one_line_error(gyrocompass({"align", "--source", "xyz://a"}), 1, "file, sim");
+  expect_one_line_error(gyrocompass({"run", "--source", "xyz://a", "--domain", "161"}), 1,
+                        "file, sim");
+}
+
+TEST_F(CliTest, MissingFileIsNamed) {
+  const std::string missing = path("no-such-recording.kvh");
+  expect_one_line_error(gyrocompass({"align", "--source", "file://" + missing}), 1, missing);
+  expect_one_line_error(gyrocompass({"run", "--source", "file://" + missing, "--domain", "161"}), 1,
+                        missing);
+}
+
+TEST_F(CliTest, UnreadableFileIsAnError) {
+  // A directory cannot be played back.
+  expect_one_line_error(gyrocompass({"align", "--source", "file://" + dir_.string()}), 1,
+                        dir_.string());
+}
+
+TEST_F(CliTest, GarbageFileSaysNothingDecodedWithTheCounters) {
+  const std::string garbage = path("garbage.kvh");
+  {
+    std::mt19937 rng(1234);
+    std::ofstream out(garbage, std::ios::binary);
+    for (int i = 0; i < 64 * 1024; ++i) out.put(static_cast<char>(rng() & 0xFF));
+  }
+  const ProcessResult r = gyrocompass({"align", "--source", "file://" + garbage});
+  expect_one_line_error(r, 1, "no IMU samples decoded");
+  EXPECT_NE(r.err.find(garbage), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bytes_discarded="), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("frames_ok=0"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(CliTest, GarbageFileMakesRunFailToo) {
+  const std::string garbage = path("garbage.kvh");
+  {
+    std::ofstream out(garbage, std::ios::binary);
+    for (int i = 0; i < 4096; ++i) out.put(static_cast<char>(i * 7));
+  }
+  const ProcessResult r =
+      gyrocompass({"run", "--source", "file://" + garbage, "--domain", "162"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  // run logs while it works; the error is one line of its own, the last one.
+  const auto pos = r.err.find("gyrocompass: error: no IMU samples decoded");
+  ASSERT_NE(pos, std::string::npos) << r.err;
+  EXPECT_EQ(line_count(r.err.substr(pos)), 1U) << r.err;
+}
+
+TEST_F(CliTest, EmptyFileIsAnError) {
+  const std::string empty = path("empty.kvh");
+  std::ofstream(empty).close();
+  expect_one_line_error(gyrocompass({"align", "--source", "file://" + empty}), 1,
+                        "no IMU samples decoded");
+}
+
+TEST_F(CliTest, BadConfigNamesTheKey) {
+  const std::string config = path("bad.yaml");
+  std::ofstream(config) << "position:\n  latitude_deg: 95\n";
+  expect_one_line_error(
+      gyrocompass({"align", "--source", "file:///unused.kvh", "--config", config}), 1,
+      "latitude_deg");
+}
+
+TEST_F(CliTest, MalformedConfigIsAnError) {
+  const std::string config = path("malformed.yaml");
+  std::ofstream(config) << "position: [unclosed\n";
+  expect_one_line_error(gyrocompass({"run", "--config", config}), 1, config);
+}
+
+TEST_F(CliTest, MissingConfigFileIsNamed) {
+  const std::string config = path("missing.yaml");
+  expect_one_line_error(gyrocompass({"run", "--config", config}), 1, config);
+}
+
+TEST_F(CliTest, OutOfRangeOverrideIsRejectedAfterTheOverrides) {
+  expect_one_line_error(gyrocompass({"run", "--lat", "95"}), 1, "latitude");
+  expect_one_line_error(gyrocompass({"run", "--domain", "300"}), 1, "domain");
+  expect_one_line_error(gyrocompass({"align", "--source", "sim://", "--window", "0"}), 1,
+                        "window");
+}
+
+TEST_F(CliTest, BadSimulatorOptionIsNamed) {
+  expect_one_line_error(gyrocompass({"align", "--source", "sim://?headng=3"}), 1, "headng");
+  expect_one_line_error(gyrocompass({"simulate", "--out", path("x.kvh"), "--pitch", "100"}), 1,
+                        "pitch");
+}
+
+TEST_F(CliTest, EchoTimesOutWhenNothingArrives) {
+  const ProcessResult r = gyrocompass({"echo", "--topic", "Heading", "--domain", "163",
+                                       "--timeout", "1"});
+  expect_one_line_error(r, 1, "no sample");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+// --- offline alignment of a simulated recording -------------------------------------------
+
+struct Truth {
+  double heading_deg = 123.4;
+  double pitch_deg = 5.0;
+  double roll_deg = -3.0;
+  double latitude_deg = 49.0;
+};
+
+double heading_error_deg(double a_deg, double b_deg) {
+  double d = std::fmod(a_deg - b_deg + 540.0, 360.0) - 180.0;
+  return std::abs(d);
+}
+
+TEST_F(CliTest, AlignJsonOnASimulatedRecordingMatchesTheTruth) {
+  // GIVEN a 30 s static recording at 49 deg N, heading 123.4, pitch 5, roll -3
+  const Truth truth;
+  const std::string recording = path("static.kvh");
+  const ProcessResult sim = gyrocompass(
+      {"simulate", "--out", recording, "--format", "kvh", "--heading", "123.4", "--pitch", "5",
+       "--roll", "-3", "--lat", "49", "--seed", "42", "--duration", "30"});
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  ASSERT_TRUE(std::filesystem::exists(recording));
+  // WHEN aligned offline with --json
+  const ProcessResult r =
+      gyrocompass({"align", "--source", "file://" + recording, "--lat", "49", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // THEN stdout is exactly one JSON object
+  EXPECT_EQ(line_count(r.out), 1U) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.at("state"), "ALIGNED");
+  EXPECT_EQ(j.at("samples").get<std::uint64_t>(), 30000U);
+  EXPECT_DOUBLE_EQ(j.at("window_s").get<double>(), 30.0);
+  EXPECT_NEAR(j.at("averaging_s").get<double>(), 30.0, 1e-6);
+  EXPECT_DOUBLE_EQ(j.at("latitude_deg").get<double>(), 49.0);
+  EXPECT_EQ(j.at("motion_restarts").get<int>(), 0);
+  // sigma is the white-noise floor of a KVH 1750 at 49 deg after 30 s: ~0.76 deg
+  const double sigma_deg = j.at("heading_std_deg").get<double>();
+  EXPECT_NEAR(sigma_deg, 0.76, 0.03);
+  EXPECT_LT(heading_error_deg(j.at("heading_deg").get<double>(), truth.heading_deg),
+            3.0 * sigma_deg);
+  EXPECT_NEAR(j.at("pitch_deg").get<double>(), truth.pitch_deg, 0.05);
+  EXPECT_NEAR(j.at("roll_deg").get<double>(), truth.roll_deg, 0.05);
+  EXPECT_GT(j.at("pitch_std_deg").get<double>(), 0.0);
+  EXPECT_GT(j.at("roll_std_deg").get<double>(), 0.0);
+  const nlohmann::json& health = j.at("source_health");
+  EXPECT_EQ(health.at("frames_ok").get<std::uint64_t>(), 30000U);
+  EXPECT_EQ(health.at("crc_errors").get<std::uint64_t>(), 0U);
+}
+
+TEST_F(CliTest, AlignWithoutJsonPrintsAReadableSummary) {
+  const std::string recording = path("static.csv");
+  ASSERT_EQ(gyrocompass({"simulate", "--out", recording, "--heading", "200", "--duration", "5"})
+                .exit_code,
+            0);
+  const ProcessResult r =
+      gyrocompass({"align", "--source", "file://" + recording, "--window", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ALIGNED"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("heading"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("csv"), std::string::npos) << r.out;  // the source description
+}
+
+TEST_F(CliTest, AlignOfAShortRecordingSaysItIsNotAligned) {
+  const std::string recording = path("short.kvh");
+  ASSERT_EQ(gyrocompass({"simulate", "--out", recording, "--duration", "3"}).exit_code, 0);
+  const ProcessResult r = gyrocompass({"align", "--source", "file://" + recording, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("state"), "COLLECTING");
+  EXPECT_NEAR(j.at("progress").get<double>(), 0.1, 0.01);
+}
+
+}  // namespace
+}  // namespace gyrocompass

@@ -1,0 +1,263 @@
+// End to end: `gyrocompass simulate` writes a KVH recording, `gyrocompass run` plays it back as
+// a child process and publishes on DDS, and a Cyclone DDS reader in this test checks what
+// arrives. Every test has its own domain (160-169) and sensor_id.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gyrocompass/component/attitude_message.hpp"
+#include "gyrocompass/component/dds/participant.hpp"
+#include "gyrocompass/component/dds/reader.hpp"
+#include "gyrocompass/component/dds/topic.hpp"
+#include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/topic_qos.hpp"
+#include "gyrocompass/component/topic_types.hpp"
+#include "gyrocompass/estimator/triad.hpp"
+#include "support/child_process.hpp"
+#include "support/dds_test_config.hpp"
+
+namespace gyrocompass {
+namespace {
+
+using namespace std::chrono_literals;
+using component::dds::Participant;
+using component::dds::Reader;
+using component::dds::Topic;
+
+const std::string kExe = GYROCOMPASS_EXE;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+constexpr std::uint32_t kRunDomain = 160;
+constexpr std::uint32_t kEchoDomain = 164;
+constexpr std::uint32_t kSignalDomain = 165;
+constexpr std::uint32_t kLateJoinerDomain = 166;
+
+double angle_between_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(c) / kRadPerDeg;
+}
+
+double heading_error_deg(double a_deg, double b_deg) {
+  return std::abs(std::fmod(a_deg - b_deg + 540.0, 360.0) - 180.0);
+}
+
+class EndToEnd : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::use_loopback_dds_config();
+    dir_ = test::make_temp_dir("e2e");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string simulate(const std::string& name, const std::vector<std::string>& options) {
+    const std::string out = (dir_ / name).string();
+    std::vector<std::string> args{kExe, "simulate", "--out", out, "--format", "kvh"};
+    args.insert(args.end(), options.begin(), options.end());
+    const test::ProcessResult r = test::run_process(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  }
+
+  std::filesystem::path dir_;
+};
+
+/// Collects this test's samples from a reader, copying what outlives the loan.
+template <typename T>
+void collect(Reader<T>& reader, const std::string& sensor_id, std::vector<T>& out) {
+  reader.take([&](const T& sample, const dds_sample_info_t&) {
+    if (sample.sensor_id == nullptr || sensor_id != sample.sensor_id) return;
+    T copy = sample;
+    copy.sensor_id = nullptr;
+    if constexpr (std::is_same_v<T, gyrocompass_Health>) {
+      copy.source = nullptr;
+      copy.last_error = nullptr;
+    }
+    out.push_back(copy);
+  });
+}
+
+TEST_F(EndToEnd, RunPublishesTheAlignedHeadingAndAConsistentAttitude) {
+  // GIVEN a 130 s static recording of a KVH 1750-class IMU (heading 123.4, pitch 5, roll -3,
+  // 49 deg N) and a 120 s window: sigma = 0.76 deg * sqrt(30 / 120) = 0.38 deg, so "within
+  // 1 deg of the truth" is a 2.6-sigma check whatever the noise draw
+  const std::string recording =
+      simulate("static.kvh", {"--heading", "123.4", "--pitch", "5", "--roll", "-3", "--lat", "49",
+                              "--seed", "11", "--duration", "130"});
+  const Eigen::Matrix3d R_nb_truth =
+      estimator::rotation_from_euler(-3.0 * kRadPerDeg, 5.0 * kRadPerDeg, 123.4 * kRadPerDeg);
+  // and a subscriber on the test's domain
+  const std::string id = test::unique_sensor_id("run");
+  Participant participant(kRunDomain);
+  Topic<gyrocompass_Heading> heading_topic(participant, component::kHeadingTopic);
+  Topic<gyrocompass_Attitude> attitude_topic(participant, component::kAttitudeTopic);
+  Topic<gyrocompass_Health> health_topic(participant, component::kHealthTopic);
+  Reader<gyrocompass_Heading> heading_reader(participant, heading_topic,
+                                             component::latest_value_reader_qos(1000));
+  Reader<gyrocompass_Attitude> attitude_reader(participant, attitude_topic,
+                                               component::latest_value_reader_qos(1000));
+  Reader<gyrocompass_Health> health_reader(participant, health_topic,
+                                           component::status_reader_qos(100));
+
+  // WHEN the component plays it back at 50x as a child process
+  test::ChildProcess child({kExe, "run", "--source", "file://" + recording + "?speed=50",
+                            "--domain", std::to_string(kRunDomain), "--lat", "49", "--window",
+                            "120", "--sensor-id", id});
+  std::vector<gyrocompass_Heading> headings;
+  std::vector<gyrocompass_Attitude> attitudes;
+  std::vector<gyrocompass_Health> reports;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  auto drain = [&] {
+    collect(heading_reader, id, headings);
+    collect(attitude_reader, id, attitudes);
+    collect(health_reader, id, reports);
+  };
+  while (child.running() && std::chrono::steady_clock::now() < deadline) {
+    static_cast<void>(heading_reader.wait(50ms));
+    drain();
+  }
+  const std::optional<int> exit_code = child.wait_for(5s);
+  for (int i = 0; i < 5; ++i) {
+    std::this_thread::sleep_for(50ms);
+    drain();
+  }
+
+  // THEN the child exits 0
+  ASSERT_TRUE(exit_code.has_value()) << "still running\n" << child.stderr_text();
+  EXPECT_EQ(*exit_code, 0) << child.stderr_text();
+  EXPECT_NE(child.stderr_text().find("final: ALIGNED"), std::string::npos) << child.stderr_text();
+  // and an ALIGNED Heading arrived within 1 deg of the truth
+  ASSERT_FALSE(headings.empty()) << child.stderr_text();
+  const gyrocompass_Heading& last = headings.back();
+  EXPECT_EQ(last.state, gyrocompass_ALIGNED);
+  EXPECT_LT(heading_error_deg(last.heading_deg, 123.4), 1.0) << last.heading_deg;
+  const double sigma_deg = last.heading_std_rad / kRadPerDeg;
+  EXPECT_NEAR(sigma_deg, 0.38, 0.03);
+  EXPECT_NEAR(last.progress, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(last.window_s, 120.0);
+  EXPECT_EQ(last.samples, 120000U);
+  // and every Attitude agrees with the Heading of the same stamp
+  std::map<std::int64_t, gyrocompass_Heading> by_stamp;
+  for (const auto& h : headings) by_stamp[component::from_idl_time(h.stamp)] = h;
+  std::size_t paired = 0;
+  std::size_t aligned_pairs = 0;
+  for (const auto& a : attitudes) {
+    const auto it = by_stamp.find(component::from_idl_time(a.stamp));
+    if (it == by_stamp.end()) continue;
+    ++paired;
+    const gyrocompass_Heading& h = it->second;
+    EXPECT_EQ(a.state, h.state);
+    EXPECT_DOUBLE_EQ(a.yaw_rad, h.heading_rad);
+    // the quaternion is the rotation of the published Euler angles
+    const Eigen::Matrix3d R_q = component::rotation_nb(a);
+    const Eigen::Matrix3d R_euler = estimator::rotation_from_euler(a.roll_rad, a.pitch_rad, a.yaw_rad);
+    EXPECT_LT((R_q - R_euler).norm(), 1e-9);
+    if (a.state != gyrocompass_ALIGNED) continue;
+    ++aligned_pairs;
+    // the whole attitude is within 3 sigma of the truth (heading dominates)
+    EXPECT_LT(angle_between_deg(R_q, R_nb_truth), 3.0 * sigma_deg);
+    EXPECT_NEAR(a.pitch_rad / kRadPerDeg, 5.0, 0.05);
+    EXPECT_NEAR(a.roll_rad / kRadPerDeg, -3.0, 0.05);
+    EXPECT_NEAR(a.covariance_rpy_rad2[8], h.heading_std_rad * h.heading_std_rad,
+                1e-9 * a.covariance_rpy_rad2[8]);
+    EXPECT_GT(a.covariance_rpy_rad2[0], 0.0);
+    EXPECT_GT(a.covariance_rpy_rad2[4], 0.0);
+  }
+  EXPECT_GT(paired, 0U);
+  EXPECT_GT(aligned_pairs, 0U);
+  // and the final Health says the stream ended cleanly
+  ASSERT_FALSE(reports.empty());
+  const gyrocompass_Health& health = reports.back();
+  EXPECT_EQ(health.source_state, gyrocompass_SOURCE_ENDED);
+  EXPECT_EQ(health.frames_ok, 130000U);
+  EXPECT_EQ(health.crc_errors, 0U);
+  EXPECT_EQ(health.publish_errors, 0U);
+  EXPECT_DOUBLE_EQ(health.nominal_rate_hz, 1000.0);
+}
+
+TEST_F(EndToEnd, EchoPrintsWhatRunPublishes) {
+  const std::string recording = simulate("echo.kvh", {"--heading", "42", "--duration", "12"});
+  const std::string id = test::unique_sensor_id("echo");
+  test::ChildProcess echo({kExe, "echo", "--topic", "Heading", "--count", "3", "--timeout", "30",
+                           "--domain", std::to_string(kEchoDomain)});
+  std::this_thread::sleep_for(500ms);  // let echo's reader exist before the writer
+  test::ChildProcess run({kExe, "run", "--source", "file://" + recording + "?speed=5", "--domain",
+                          std::to_string(kEchoDomain), "--window", "10", "--sensor-id", id});
+  const std::optional<int> echo_code = echo.wait_for(40s);
+  ASSERT_TRUE(echo_code.has_value());
+  EXPECT_EQ(*echo_code, 0) << echo.stderr_text();
+  std::istringstream lines(echo.stdout_text());
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_EQ(j.at("sensor_id"), id);
+    EXPECT_TRUE(j.contains("heading_deg"));
+    EXPECT_TRUE(j.at("state").is_string());
+    ++count;
+  }
+  EXPECT_EQ(count, 3);
+  const std::optional<int> run_code = run.wait_for(30s);
+  ASSERT_TRUE(run_code.has_value());
+  EXPECT_EQ(*run_code, 0) << run.stderr_text();
+}
+
+class SignalStop : public EndToEnd, public ::testing::WithParamInterface<int> {};
+
+TEST_P(SignalStop, RunStopsCleanlyAndExitsZero) {
+  // An endless real-time simulator: only a signal ends the run.
+  test::ChildProcess run({kExe, "run", "--source", "sim://?duration=0", "--domain",
+                          std::to_string(kSignalDomain + (GetParam() == SIGINT ? 0 : 1)),
+                          "--sensor-id", test::unique_sensor_id("signal")});
+  std::this_thread::sleep_for(1500ms);
+  ASSERT_TRUE(run.running()) << run.stderr_text();
+  run.send_signal(GetParam());
+  const std::optional<int> code = run.wait_for(10s);
+  ASSERT_TRUE(code.has_value()) << "did not stop\n" << run.stderr_text();
+  EXPECT_EQ(*code, 0) << run.stderr_text();
+  EXPECT_NE(run.stderr_text().find("final: COLLECTING"), std::string::npos) << run.stderr_text();
+  EXPECT_NE(run.stderr_text().find("stopped"), std::string::npos) << run.stderr_text();
+}
+
+INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, SignalStop, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& param_info) {
+                           return std::string(param_info.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+TEST_F(EndToEnd, ALateJoiningReaderGetsTheLatestHealth) {
+  const std::string id = test::unique_sensor_id("late");
+  const std::uint32_t domain = kLateJoinerDomain + 1;  // 167: away from the signal tests
+  test::ChildProcess run({kExe, "run", "--source", "sim://?duration=0", "--domain",
+                          std::to_string(domain), "--sensor-id", id});
+  std::this_thread::sleep_for(2500ms);
+  ASSERT_TRUE(run.running()) << run.stderr_text();
+  // Created long after the last report was written: TRANSIENT_LOCAL delivers it on matching.
+  Participant participant(domain);
+  Topic<gyrocompass_Health> topic(participant, component::kHealthTopic);
+  Reader<gyrocompass_Health> reader(participant, topic, component::status_reader_qos());
+  std::vector<gyrocompass_Health> reports;
+  const auto start = std::chrono::steady_clock::now();
+  while (reports.empty() && std::chrono::steady_clock::now() - start < 5s) {
+    if (reader.wait(50ms)) collect(reader, id, reports);
+  }
+  const auto waited = std::chrono::steady_clock::now() - start;
+  run.send_signal(SIGTERM);
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.front().source_state, gyrocompass_SOURCE_OK);
+  EXPECT_GT(reports.front().frames_ok, 1000U);
+  EXPECT_LT(waited, 900ms) << "the stored report, not the next 1 Hz one";
+  EXPECT_EQ(run.wait_for(10s).value_or(-1), 0) << run.stderr_text();
+}
+
+}  // namespace
+}  // namespace gyrocompass
