@@ -14,7 +14,6 @@
 namespace gyrocompass::estimator {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMadToSigma = 1.4826;  // sigma of a Gaussian = 1.4826 * its median |z|
 constexpr int kMaxIrlsRounds = 20;
 constexpr double kWeightTolerance = 1e-4;
@@ -474,10 +473,12 @@ CalibrationResult calibrate_biases(std::span<const StaticPose> poses, const Eart
     const Eigen::Vector3d f = result.accel_matrix * (a - result.accel_bias_m_s2);
     up.push_back(f / f.norm());
   }
-  const double lat_rad = earth.latitude_deg() * kRadPerDeg;
+  // The earth rate's component along the plumb line (up = -g_n / |g_n|): Omega_e sin(lat) on
+  // the ellipsoid; above it normal gravity tilts slightly north-south, which this accounts for.
+  const double sin_up = earth.omega_ie_n_rad_s().dot(-earth.gravity_n_m_s2().normalized()) / omega;
   const bool joint = options.method == CalibrationMethod::kJoint &&
                      std::abs(earth.latitude_deg()) <= kJointMaxLatitudeDeg;
-  GyroProblem gyro_problem(gyro, up, gyro_sigma, omega, std::sin(lat_rad), joint,
+  GyroProblem gyro_problem(gyro, up, gyro_sigma, omega, sin_up, joint,
                            result.gyro_density_rad_sqrt_s / std::sqrt(mean_duration_s));
   const FitOutcome gf = fit(gyro_problem, "gyro", poses.size(), options,
                             "turn the IMU so that the earth axis falls along clearly different "

@@ -57,7 +57,7 @@ struct CalibrationOptions {
 struct PoseResidual {
   double accel_magnitude_m_s2 = 0.0;  ///< |M (a_i - b_a)| - g
   double gyro_magnitude_rad_s = 0.0;  ///< |w_i - b_w| - Omega_e
-  /// (w_i - b_w) . u_i - Omega_e sin(lat); also reported for kPaper (not fitted there).
+  /// (w_i - b_w) . u_i - Omega_e sin(lat) (plumb line); also reported for kPaper (not fitted).
   double gyro_vertical_rad_s = 0.0;
   double accel_weight = 1.0;          ///< final robust (Huber) weight, (0, 1]
   double gyro_weight = 1.0;           ///< smaller of the two gyro residuals' weights
@@ -107,7 +107,8 @@ struct CalibrationResult {
 /// Accelerometer: argmin sum_i w_i z_i^2, z_i = (|M (a_i - b_a)| - g) / sigma_a,i, with g the
 /// normal gravity of `earth` (GeographicLib) and sigma_a,i = density_a / sqrt(T_i).
 /// Gyro (kJoint): per pose the magnitude residual r1 = |w_i - b_w| - Omega_e and the vertical
-/// residual r2 = (w_i - b_w) . u_i - Omega_e sin(lat). Both are projections of the same noise
+/// residual r2 = (w_i - b_w) . u_i - Omega_e sin(lat) (exactly: the earth rate's component along
+/// the normal-gravity plumb line, which above the ellipsoid tilts by ~1e-7 rad). Both are projections of the same noise
 /// (sigma_w,i = density_w / sqrt(T_i) per axis) on directions at the angle between the earth
 /// axis and the vertical, so they are correlated with rho = sin(lat); they are whitened:
 /// z1 = r1 / sigma, z2 = (r2 - rho r1) / (sigma sqrt(1 - rho^2)). Above |lat| = 87 deg, where
