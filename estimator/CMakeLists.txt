@@ -7,7 +7,9 @@ add_library(gyrocompass_estimator STATIC
   src/heading_uncertainty.cpp
   src/static_aligner.cpp
   src/calibration/static_detector.cpp
-  src/calibration/bias_calibration.cpp)
+  src/calibration/bias_calibration.cpp
+  src/allan/allan_accumulator.cpp
+  src/allan/noise_readout.cpp)
 add_library(gyrocompass::estimator ALIAS gyrocompass_estimator)
 
 target_include_directories(gyrocompass_estimator

@@ -7,6 +7,7 @@ gyrocompass_add_gtest(gyrocompass_estimator_tests
     test_static_aligner.cpp
     test_aligner_timing.cpp
     test_heading_sigma.cpp
+    test_allan.cpp
     alloc_counter.cpp
   LIBS gyrocompass::estimator
   LABELS estimator)
