@@ -9,7 +9,8 @@ add_library(gyrocompass_estimator STATIC
   src/calibration/static_detector.cpp
   src/calibration/bias_calibration.cpp
   src/allan/allan_accumulator.cpp
-  src/allan/noise_readout.cpp)
+  src/allan/noise_readout.cpp
+  src/bearing/bearing.cpp)
 add_library(gyrocompass::estimator ALIAS gyrocompass_estimator)
 
 target_include_directories(gyrocompass_estimator

@@ -8,7 +8,8 @@ gyrocompass_add_gtest(gyrocompass_estimator_tests
     test_aligner_timing.cpp
     test_heading_sigma.cpp
     test_allan.cpp
+    test_bearing.cpp
     alloc_counter.cpp
-  LIBS gyrocompass::estimator
+  LIBS gyrocompass::estimator GeographicLib::GeographicLib
   LABELS estimator)
 target_include_directories(gyrocompass_estimator_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
