@@ -222,19 +222,14 @@ class GyroProblem final : public Problem {
   double bias_scale_;
 };
 
-/// Condition number of J with unit-norm columns, and the weakest direction (right singular
-/// vector of the smallest singular value). Infinity when a column is zero.
+/// Condition number of J (largest over smallest singular value) and the weakest direction
+/// (right singular vector of the smallest one). J is taken in the scaled parameters, whose units
+/// make its columns commensurate (a bias column holds unit vectors over sigma ratios of order
+/// one); normalising the columns instead would hide a geometric degeneracy (a bias axis that
+/// the poses barely excite has a tiny column, not a badly scaled one). Infinity when singular.
 double condition_number(const Eigen::MatrixXd& J, Eigen::VectorXd* weakest) {
-  Eigen::MatrixXd Jn = J;
-  for (Eigen::Index j = 0; j < Jn.cols(); ++j) {
-    const double norm = Jn.col(j).norm();
-    if (!(norm > 0.0) || !std::isfinite(norm)) {
-      if (weakest) *weakest = Eigen::VectorXd::Unit(J.cols(), j);
-      return std::numeric_limits<double>::infinity();
-    }
-    Jn.col(j) /= norm;
-  }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jn, Eigen::ComputeThinV);
+  if (!J.allFinite()) return std::numeric_limits<double>::infinity();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
   const Eigen::VectorXd& s = svd.singularValues();
   if (weakest) *weakest = svd.matrixV().col(s.size() - 1);
   const double smallest = s[s.size() - 1];

@@ -43,8 +43,9 @@ struct CalibrationOptions {
   /// kScaleMisalignment, as Tedaldi et al. recommend), so that the residuals can show a bad fit.
   /// Explicit values must exceed the accelerometer parameter count.
   std::size_t min_poses = 0;
-  /// Refuse when the condition number of the (column-normalised, weighted) Jacobian of either
-  /// fit exceeds this: the poses are too similar to separate the biases. [10, 1e8]
+  /// Refuse when the condition number of the weighted Jacobian of either fit (in parameters
+  /// scaled to the averaging noise, so that its columns are commensurate) exceeds this: the
+  /// poses are too similar to separate the biases. [10, 1e8]
   double max_condition = 100.0;
   /// Huber threshold on standardised residuals (IRLS weights min(1, k s / |z|), s the robust
   /// residual scale); 0 = plain least squares. [0, 10]

@@ -1,0 +1,18 @@
+# The field tools (gyrocompass::tools) on simulated data: calibration file round trip, calibration
+# and Allan runs through the byte path, the bearing campaign against GeographicLib azimuths.
+if(NOT TARGET gyrocompass_tools)
+  # Until component/CMakeLists.txt adds component/tools itself.
+  add_subdirectory(${PROJECT_SOURCE_DIR}/component/tools ${CMAKE_BINARY_DIR}/component/tools)
+endif()
+gyrocompass_add_gtest(gyrocompass_tools_tests
+  SOURCES
+    calibration_file_test.cpp
+    calibration_run_test.cpp
+    allan_run_test.cpp
+    bearing_campaign_test.cpp
+  LIBS gyrocompass::tools gyrocompass::sources gyrocompass::hal_sim GeographicLib::GeographicLib
+  LABELS accuracy)
+target_include_directories(gyrocompass_tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/tests/calibration)
+target_compile_definitions(gyrocompass_tools_tests PRIVATE
+  GYROCOMPASS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
