@@ -60,3 +60,6 @@ target_link_libraries(gyrocompass PRIVATE
   CLI11::CLI11
   spdlog::spdlog)
 gyrocompass_warnings(gyrocompass)
+
+include(GNUInstallDirs)
+install(TARGETS gyrocompass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

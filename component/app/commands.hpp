@@ -5,7 +5,6 @@
 // throws for bad input (caught in main.cpp and turned into one "gyrocompass: error:" line).
 
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -62,11 +62,10 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
   const bool enough = limits.count == 0 ? received > 0 : received >= limits.count;
   if (has_deadline && !enough) {
     throw std::runtime_error(
-        limits.count == 0
-            ? fmt::format("no sample on topic {} (DDS domain {}) within {} s", name, domain_id,
-                          limits.timeout_s)
-            : fmt::format("{} of {} samples on topic {} (DDS domain {}) within {} s", received,
-                          limits.count, name, domain_id, limits.timeout_s));
+        limits.count == 0 ? fmt::format("no sample on topic {} (DDS domain {}) within {} s", name,
+                                        domain_id, limits.timeout_s)
+                          : fmt::format("{} of {} samples on topic {} (DDS domain {}) within {} s",
+                                        received, limits.count, name, domain_id, limits.timeout_s));
   }
   return 0;
 }
@@ -81,9 +80,10 @@ EchoCommand::EchoCommand(CLI::App& parent) {
       ->capture_default_str();
   command_->add_option("--count", count_, "exit after N samples (0: no limit)")
       ->capture_default_str();
-  command_->add_option("--timeout", timeout_s_,
-                       "give up after S seconds, exit 1 if fewer than --count (or no) samples "
-                       "arrived (0: wait forever)")
+  command_
+      ->add_option("--timeout", timeout_s_,
+                   "give up after S seconds, exit 1 if fewer than --count (or no) samples "
+                   "arrived (0: wait forever)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
@@ -99,8 +99,8 @@ int EchoCommand::execute() {
                                            limits);
   }
   if (topic_ == "Attitude") {
-    return echo_topic<gyrocompass_Attitude>(domain_id_, kAttitudeTopic,
-                                            latest_value_reader_qos(), limits);
+    return echo_topic<gyrocompass_Attitude>(domain_id_, kAttitudeTopic, latest_value_reader_qos(),
+                                            limits);
   }
   if (topic_ == "Health") {
     return echo_topic<gyrocompass_Health>(domain_id_, kHealthTopic, status_reader_qos(), limits);

@@ -1,10 +1,10 @@
 // gyrocompass: north-seeking attitude and heading reference on DDS.
 // Exit codes: 0 success, 1 runtime error (bad file, source, config, DDS), 2 usage error.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -36,8 +36,9 @@ void setup_logging() {
 int main(int argc, char** argv) {
   try {
     setup_logging();
-    CLI::App app{"gyrocompass: north-seeking attitude and heading reference from a FOG IMU "
-                 "(KVH 1750), published on Cyclone DDS"};
+    CLI::App app{
+        "gyrocompass: north-seeking attitude and heading reference from a FOG IMU "
+        "(KVH 1750), published on Cyclone DDS"};
     app.name("gyrocompass");
     app.require_subcommand(1, 1);
     gyrocompass::app::RunCommand run(app);

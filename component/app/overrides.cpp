@@ -18,8 +18,8 @@ void ConfigOverrides::add_to(CLI::App& command, Flags flags) {
     source_opt_->description(source_opt_->get_description() +
                              " (default: the config file's source, else sim://)");
   }
-  config_file_opt_ =
-      command.add_option("--config", config_file_, "YAML configuration file (docs/configuration.md)");
+  config_file_opt_ = command.add_option("--config", config_file_,
+                                        "YAML configuration file (docs/configuration.md)");
   latitude_opt_ = command.add_option("--lat", latitude_deg_,
                                      "geodetic latitude [deg], [-89, 89] (overrides the config)");
   height_opt_ = command.add_option("--height", height_m_,
@@ -48,7 +48,8 @@ config::Config ConfigOverrides::build() const {
   if (given(window_opt_)) config.alignment.window_s = window_s_;
   if (given(domain_opt_)) config.domain_id = domain_id_;
   if (given(sensor_id_opt_)) config.sensor_id = sensor_id_;
-  config::validate(config, from_file ? config_file_ + " with command-line overrides" : "command line");
+  config::validate(config,
+                   from_file ? config_file_ + " with command-line overrides" : "command line");
   return config;
 }
 

@@ -19,7 +19,8 @@ namespace {
 std::array<double, 3> axes(const std::vector<double>& values, const char* flag) {
   if (values.size() == 1) return {values[0], values[0], values[0]};
   if (values.size() == 3) return {values[0], values[1], values[2]};
-  throw std::invalid_argument(std::string(flag) + " takes one value (all axes) or three (x,y,z), got " +
+  throw std::invalid_argument(std::string(flag) +
+                              " takes one value (all axes) or three (x,y,z), got " +
                               std::to_string(values.size()));
 }
 
@@ -44,15 +45,18 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
       ->capture_default_str();
   command_->add_option("--arw", arw_deg_sqrt_h_, "gyro angle random walk [deg/sqrt(h)], [0, 10]")
       ->capture_default_str();
-  command_->add_option("--accel-noise", accel_noise_mg_sqrt_hz_,
-                       "accelerometer white noise [mg/sqrt(Hz)], [0, 100]")
+  command_
+      ->add_option("--accel-noise", accel_noise_mg_sqrt_hz_,
+                   "accelerometer white noise [mg/sqrt(Hz)], [0, 100]")
       ->capture_default_str();
-  command_->add_option("--gyro-bias", gyro_bias_deg_h_,
-                       "constant gyro bias [deg/h]: one value for all axes or x,y,z")
+  command_
+      ->add_option("--gyro-bias", gyro_bias_deg_h_,
+                   "constant gyro bias [deg/h]: one value for all axes or x,y,z")
       ->delimiter(',')
       ->capture_default_str();
-  command_->add_option("--accel-bias", accel_bias_mg_,
-                       "constant accelerometer bias [mg]: one value for all axes or x,y,z")
+  command_
+      ->add_option("--accel-bias", accel_bias_mg_,
+                   "constant accelerometer bias [mg]: one value for all axes or x,y,z")
       ->delimiter(',')
       ->capture_default_str();
   command_->add_option("--seed", seed_, "noise seed; same seed, same recording")
@@ -79,8 +83,8 @@ int SimulateCommand::execute() {
   sim.duration_s = duration_s_;
   sim.rate_hz = rate_hz_;
   hal::sim::validate(sim);
-  const hal::RecordingFormat format = format_.empty() ? hal::recording_format_for_path(out_)
-                                                      : hal::parse_recording_format(format_);
+  const hal::RecordingFormat format =
+      format_.empty() ? hal::recording_format_for_path(out_) : hal::parse_recording_format(format_);
   const std::uint64_t frames = hal::sim::write_simulation(sim, out_, format);
   spdlog::info("wrote {} ({} frames, {} s at {} Hz, {})", out_, frames, duration_s_, rate_hz_,
                hal::to_string(format));

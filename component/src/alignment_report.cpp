@@ -64,11 +64,11 @@ nlohmann::json alignment_json(const OfflineAlignment& r) {
 std::string alignment_text(const OfflineAlignment& r) {
   const estimator::AlignmentSolution& s = r.solution;
   std::string text = fmt::format("source     {}\n", r.source_description);
-  text += fmt::format("state      {}{}\n", state_name(to_idl_state(s.state)),
-                      s.state == estimator::AlignmentState::kAligned
-                          ? ""
-                          : fmt::format(" (averaged {:.1f} s of the {:.1f} s window)",
-                                        s.averaging_s, r.window_s));
+  text += fmt::format(
+      "state      {}{}\n", state_name(to_idl_state(s.state)),
+      s.state == estimator::AlignmentState::kAligned
+          ? ""
+          : fmt::format(" (averaged {:.1f} s of the {:.1f} s window)", s.averaging_s, r.window_s));
   if (s.attitude_valid) {
     text += fmt::format("heading    {:.3f} deg +/- {:.3f} deg (1 sigma, true north)\n",
                         heading_rad_to_deg(s.attitude.heading_rad),
@@ -82,8 +82,8 @@ std::string alignment_text(const OfflineAlignment& r) {
   }
   text += fmt::format("averaged   {:.1f} s, {} samples ({} read, {} invalid), window {:.1f} s\n",
                       s.averaging_s, s.samples, r.samples_read, s.invalid_samples, r.window_s);
-  text += fmt::format("position   latitude {:.4f} deg, height {:.1f} m\n", r.latitude_deg,
-                      r.height_m);
+  text +=
+      fmt::format("position   latitude {:.4f} deg, height {:.1f} m\n", r.latitude_deg, r.height_m);
   text += fmt::format("motion     {} restarts", s.motion_restarts);
   if (!s.fault_reason.empty()) text += fmt::format("; {}", s.fault_reason);
   text += "\n";

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "gyrocompass/component/attitude_message.hpp"
-#include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/heading_message.hpp"
+#include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 
@@ -26,9 +26,9 @@ std::int64_t steady_ns() noexcept {
 }  // namespace
 
 std::string summary_text(const RunSummary& s) {
-  std::string text = fmt::format("final: {}; {} samples, {} published, {} publish errors",
-                                 status_text(s.solution), s.samples_total, s.published_count,
-                                 s.publish_errors);
+  std::string text =
+      fmt::format("final: {}; {} samples, {} published, {} publish errors", status_text(s.solution),
+                  s.samples_total, s.published_count, s.publish_errors);
   text += s.end_of_stream ? ", end of stream" : ", stopped";
   if (!s.readers_acked) text += ", not all readers acknowledged the final samples";
   return text;

@@ -14,10 +14,12 @@ namespace gyrocompass::component {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-constexpr std::int64_t kStatusPeriodNs = 5'000'000'000;          // device time
-constexpr std::chrono::milliseconds kRedrawPeriod{100};          // wall clock
+constexpr std::int64_t kStatusPeriodNs = 5'000'000'000;  // device time
+constexpr std::chrono::milliseconds kRedrawPeriod{100};  // wall clock
 
-const char* name(estimator::AlignmentState state) noexcept { return state_name(to_idl_state(state)); }
+const char* name(estimator::AlignmentState state) noexcept {
+  return state_name(to_idl_state(state));
+}
 
 }  // namespace
 
@@ -52,9 +54,9 @@ void ConsoleStatus::update(const estimator::AlignmentSolution& solution, std::in
   if (state_changed) {
     clear_live_line();
     if (have_state_) {
-      spdlog::info("state {} -> {} at t = {:.1f} s{}{}", name(last_state_),
-                   name(solution.state), static_cast<double>(t_ns) * 1e-9,
-                   solution.fault_reason.empty() ? "" : ": ", solution.fault_reason);
+      spdlog::info("state {} -> {} at t = {:.1f} s{}{}", name(last_state_), name(solution.state),
+                   static_cast<double>(t_ns) * 1e-9, solution.fault_reason.empty() ? "" : ": ",
+                   solution.fault_reason);
     } else {
       spdlog::info("state {}", name(solution.state));
     }

@@ -48,10 +48,10 @@ OfflineAlignment align_recording(hal::ImuSource& source, const config::Config& c
     if (status == hal::ReadStatus::kEndOfStream) break;
     if (status == hal::ReadStatus::kError) std::this_thread::sleep_for(kReadTimeout);
     if (std::chrono::steady_clock::now() - last_data > stall_timeout) {
-      throw std::runtime_error(fmt::format(
-          "{}: no IMU data for {} s ({} samples so far; {})", result.source_description,
-          std::chrono::duration<double>(stall_timeout).count(), result.samples_read,
-          counters_text(source.health())));
+      throw std::runtime_error(fmt::format("{}: no IMU data for {} s ({} samples so far; {})",
+                                           result.source_description,
+                                           std::chrono::duration<double>(stall_timeout).count(),
+                                           result.samples_read, counters_text(source.health())));
     }
   }
   result.source_health = source.health();

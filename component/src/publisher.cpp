@@ -46,8 +46,9 @@ bool Publisher::wait_for_acks(std::chrono::nanoseconds timeout) noexcept {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   bool all_acked = true;
   auto remaining = [&] {
-    return std::max(std::chrono::nanoseconds{0}, std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                     deadline - std::chrono::steady_clock::now()));
+    return std::max(std::chrono::nanoseconds{0},
+                    std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        deadline - std::chrono::steady_clock::now()));
   };
   all_acked &= heading_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
   all_acked &= attitude_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;

@@ -145,8 +145,7 @@ TEST_F(CliTest, GarbageFileMakesRunFailToo) {
     std::ofstream out(garbage, std::ios::binary);
     for (int i = 0; i < 4096; ++i) out.put(static_cast<char>(i * 7));
   }
-  const ProcessResult r =
-      gyrocompass({"run", "--source", "file://" + garbage, "--domain", "162"});
+  const ProcessResult r = gyrocompass({"run", "--source", "file://" + garbage, "--domain", "162"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   // run logs while it works; the error is one line of its own, the last one.
   const auto pos = r.err.find("gyrocompass: error: no IMU samples decoded");
@@ -183,8 +182,7 @@ TEST_F(CliTest, MissingConfigFileIsNamed) {
 TEST_F(CliTest, OutOfRangeOverrideIsRejectedAfterTheOverrides) {
   expect_one_line_error(gyrocompass({"run", "--lat", "95"}), 1, "latitude");
   expect_one_line_error(gyrocompass({"run", "--domain", "300"}), 1, "domain");
-  expect_one_line_error(gyrocompass({"align", "--source", "sim://", "--window", "0"}), 1,
-                        "window");
+  expect_one_line_error(gyrocompass({"align", "--source", "sim://", "--window", "0"}), 1, "window");
 }
 
 TEST_F(CliTest, BadSimulatorOptionIsNamed) {
@@ -194,8 +192,8 @@ TEST_F(CliTest, BadSimulatorOptionIsNamed) {
 }
 
 TEST_F(CliTest, EchoTimesOutWhenNothingArrives) {
-  const ProcessResult r = gyrocompass({"echo", "--topic", "Heading", "--domain", "163",
-                                       "--timeout", "1"});
+  const ProcessResult r =
+      gyrocompass({"echo", "--topic", "Heading", "--domain", "163", "--timeout", "1"});
   expect_one_line_error(r, 1, "no sample");
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
@@ -218,9 +216,9 @@ TEST_F(CliTest, AlignJsonOnASimulatedRecordingMatchesTheTruth) {
   // GIVEN a 30 s static recording at 49 deg N, heading 123.4, pitch 5, roll -3
   const Truth truth;
   const std::string recording = path("static.kvh");
-  const ProcessResult sim = gyrocompass(
-      {"simulate", "--out", recording, "--format", "kvh", "--heading", "123.4", "--pitch", "5",
-       "--roll", "-3", "--lat", "49", "--seed", "42", "--duration", "30"});
+  const ProcessResult sim = gyrocompass({"simulate", "--out", recording, "--format", "kvh",
+                                         "--heading", "123.4", "--pitch", "5", "--roll", "-3",
+                                         "--lat", "49", "--seed", "42", "--duration", "30"});
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   ASSERT_TRUE(std::filesystem::exists(recording));
   // WHEN aligned offline with --json

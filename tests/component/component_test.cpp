@@ -1,5 +1,7 @@
 // The Component sample loop against a scripted ImuSource and a real DDS reader in-process.
 
+#include "gyrocompass/component/component.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <thread>
 #include <vector>
 
-#include "gyrocompass/component/component.hpp"
 #include "gyrocompass/component/dds/participant.hpp"
 #include "gyrocompass/component/dds/reader.hpp"
 #include "gyrocompass/component/dds/topic.hpp"
@@ -44,15 +45,16 @@ class ScriptedSource : public hal::ImuSource {
     double roll_deg = -3.0;
     double latitude_deg = 49.0;
     std::uint64_t samples = 5000;
-    std::uint64_t stall_after = 0;              // 0: no stall
+    std::uint64_t stall_after = 0;  // 0: no stall
     std::chrono::milliseconds stall{0};
-    bool endless_timeouts = false;              // after the samples: time out forever
+    bool endless_timeouts = false;  // after the samples: time out forever
   };
 
   explicit ScriptedSource(Script script) : script_(script) {
     const estimator::EarthModel earth(script.latitude_deg, 0.0);
-    const Eigen::Matrix3d R_nb = estimator::rotation_from_euler(
-        script.roll_deg * kRadPerDeg, script.pitch_deg * kRadPerDeg, script.heading_deg * kRadPerDeg);
+    const Eigen::Matrix3d R_nb =
+        estimator::rotation_from_euler(script.roll_deg * kRadPerDeg, script.pitch_deg * kRadPerDeg,
+                                       script.heading_deg * kRadPerDeg);
     const Eigen::Vector3d f_b = R_nb.transpose() * (-earth.gravity_n_m_s2());
     const Eigen::Vector3d w_b = R_nb.transpose() * earth.omega_ie_n_rad_s();
     for (int i = 0; i < 3; ++i) {
@@ -69,7 +71,8 @@ class ScriptedSource : public hal::ImuSource {
       }
       const auto now = std::chrono::steady_clock::now();
       if (now < stall_end_) {
-        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(timeout, stall_end_ - now));
+        std::this_thread::sleep_for(
+            std::min<std::chrono::steady_clock::duration>(timeout, stall_end_ - now));
         return hal::ReadStatus::kTimeout;
       }
       stalled_ = true;
@@ -279,8 +282,9 @@ TEST_F(ComponentTest, SameRecordingSamePublicationsWhateverTheWallClock) {
     const std::string id = test::unique_sensor_id(tag);
     Subscriber sub(kDeterminismDomain);
     static_cast<void>(run(test_config(kDeterminismDomain, id), {}));
-    std::vector<Published> out;
     const auto headings = drain(sub.heading, id);
+    std::vector<Published> out;
+    out.reserve(headings.size());
     for (const auto& h : headings) {
       out.push_back({from_idl_time(h.stamp) - from_idl_time(headings.front().stamp),
                      static_cast<int>(h.state), h.heading_rad});

@@ -61,7 +61,7 @@ class EndToEnd : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::string simulate(const std::string& name, const std::vector<std::string>& options) {
-    const std::string out = (dir_ / name).string();
+    std::string out = (dir_ / name).string();
     std::vector<std::string> args{kExe, "simulate", "--out", out, "--format", "kvh"};
     args.insert(args.end(), options.begin(), options.end());
     const test::ProcessResult r = test::run_process(args);
@@ -160,7 +160,8 @@ TEST_F(EndToEnd, RunPublishesTheAlignedHeadingAndAConsistentAttitude) {
     EXPECT_DOUBLE_EQ(a.yaw_rad, h.heading_rad);
     // the quaternion is the rotation of the published Euler angles
     const Eigen::Matrix3d R_q = component::rotation_nb(a);
-    const Eigen::Matrix3d R_euler = estimator::rotation_from_euler(a.roll_rad, a.pitch_rad, a.yaw_rad);
+    const Eigen::Matrix3d R_euler =
+        estimator::rotation_from_euler(a.roll_rad, a.pitch_rad, a.yaw_rad);
     EXPECT_LT((R_q - R_euler).norm(), 1e-9);
     if (a.state != gyrocompass_ALIGNED) continue;
     ++aligned_pairs;

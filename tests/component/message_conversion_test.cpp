@@ -10,8 +10,8 @@
 
 #include "gyrocompass/component/alignment_state.hpp"
 #include "gyrocompass/component/attitude_message.hpp"
-#include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/heading_message.hpp"
+#include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 #include "gyrocompass/estimator/triad.hpp"
 
@@ -34,7 +34,7 @@ estimator::AlignmentSolution aligned_solution(double roll_deg, double pitch_deg,
   s.uncertainty.heading_std_rad = 0.0133;
   // Distinct values in every cell so that a transposed or shuffled copy shows.
   s.uncertainty.covariance_rpy_rad2 << 4e-10, 1e-11, 2e-11,  //
-      3e-11, 9e-10, 4e-11,                                    //
+      3e-11, 9e-10, 4e-11,                                   //
       5e-11, 6e-11, 1.77e-4;
   s.averaging_s = 30.0;
   s.progress = 1.0;
@@ -62,8 +62,8 @@ TEST_P(AttitudeConversion, QuaternionReproducesRnbAndYawIsHeading) {
                                 att.q_nb_y * att.q_nb_y + att.q_nb_z * att.q_nb_z);
   EXPECT_NEAR(norm, 1.0, 1e-12);
   EXPECT_GE(att.q_nb_w, 0.0);
-  EXPECT_TRUE(rotation_nb(att).isApprox(s.attitude.R_nb, 1e-12))
-      << rotation_nb(att) << "\nvs\n" << s.attitude.R_nb;
+  EXPECT_TRUE(rotation_nb(att).isApprox(s.attitude.R_nb, 1e-12)) << rotation_nb(att) << "\nvs\n"
+                                                                 << s.attitude.R_nb;
   // and it rotates body vectors to NED: body x points along the heading when level
   const Eigen::Quaterniond q(att.q_nb_w, att.q_nb_x, att.q_nb_y, att.q_nb_z);
   const Eigen::Vector3d x_n = q * Eigen::Vector3d::UnitX();
@@ -87,13 +87,11 @@ TEST_P(AttitudeConversion, QuaternionReproducesRnbAndYawIsHeading) {
   EXPECT_EQ(std::string(att.sensor_id), id);
 }
 
-INSTANTIATE_TEST_SUITE_P(HeadingsAndTilts, AttitudeConversion,
-                         ::testing::Values(std::make_tuple(0.0, 0.0, 0.0),
-                                           std::make_tuple(-3.0, 5.0, 123.4),
-                                           std::make_tuple(10.0, -20.0, 359.9),
-                                           std::make_tuple(45.0, 60.0, 181.0),
-                                           std::make_tuple(-170.0, 1.0, 90.0),
-                                           std::make_tuple(2.0, -89.0, 270.0)));
+INSTANTIATE_TEST_SUITE_P(
+    HeadingsAndTilts, AttitudeConversion,
+    ::testing::Values(std::make_tuple(0.0, 0.0, 0.0), std::make_tuple(-3.0, 5.0, 123.4),
+                      std::make_tuple(10.0, -20.0, 359.9), std::make_tuple(45.0, 60.0, 181.0),
+                      std::make_tuple(-170.0, 1.0, 90.0), std::make_tuple(2.0, -89.0, 270.0)));
 
 TEST(HeadingConversion, CopiesProgressAndSigma) {
   const estimator::AlignmentSolution s = aligned_solution(-3.0, 5.0, 123.4);
@@ -204,13 +202,13 @@ TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {
   hal::ImuSample sample;
   sample.t_ns = 123'000'000;
   sample.gyro_rad_s = {1e-5, -2e-5, 3e-5};
-  sample.accel_m_s2 = {0.1, -0.2, -9.8};
+  sample.accel_m_s2 = {0.1, -0.2, -7.5};
   sample.temperature_c = 41.0;
   sample.sequence = 99;
   const estimator::ImuMeasurement m = to_measurement(sample);
   EXPECT_EQ(m.t_ns, 123'000'000);
   EXPECT_EQ(m.gyro_rad_s, Eigen::Vector3d(1e-5, -2e-5, 3e-5));
-  EXPECT_EQ(m.accel_m_s2, Eigen::Vector3d(0.1, -0.2, -9.8));
+  EXPECT_EQ(m.accel_m_s2, Eigen::Vector3d(0.1, -0.2, -7.5));
   EXPECT_TRUE(m.valid);
   sample.status = 0x73;  // accel z invalid
   EXPECT_FALSE(to_measurement(sample).valid);
@@ -219,7 +217,7 @@ TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {
   const gyrocompass_ImuSample raw = make_imu_sample(sample, id, kStamp);
   EXPECT_EQ(raw.t_device_ns, 123'000'000);
   EXPECT_DOUBLE_EQ(raw.gyro_rad_s[1], -2e-5);
-  EXPECT_DOUBLE_EQ(raw.accel_m_s2[2], -9.8);
+  EXPECT_DOUBLE_EQ(raw.accel_m_s2[2], -7.5);
   EXPECT_EQ(raw.status, 0x73);
   EXPECT_EQ(raw.sequence, 99);
   EXPECT_DOUBLE_EQ(raw.temperature_c, 41.0);

@@ -1,10 +1,10 @@
 // JSON lines printed by `gyrocompass echo`.
 
+#include "gyrocompass/component/message_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "gyrocompass/component/message_json.hpp"
 
 namespace gyrocompass::component {
 namespace {
@@ -37,8 +37,8 @@ TEST(MessageJson, AttitudeCovarianceIsAnArrayOfNine) {
   EXPECT_EQ(j.at("sensor_id"), "");  // a null string prints as empty
   ASSERT_EQ(j.at("covariance_rpy_rad2").size(), 9U);
   EXPECT_DOUBLE_EQ(j.at("covariance_rpy_rad2")[8].get<double>(), 1.5);
-  for (const char* key : {"q_nb_w", "q_nb_x", "q_nb_y", "q_nb_z", "roll_rad", "pitch_rad",
-                          "yaw_rad", "state"}) {
+  for (const char* key :
+       {"q_nb_w", "q_nb_x", "q_nb_y", "q_nb_z", "roll_rad", "pitch_rad", "yaw_rad", "state"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
 }

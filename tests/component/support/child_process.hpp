@@ -37,14 +37,15 @@ class ChildProcess {
 };
 
 struct ProcessResult {
-  int exit_code = -1;      ///< -1 when it timed out (and was killed)
+  int exit_code = -1;  ///< -1 when it timed out (and was killed)
   std::string out;
   std::string err;
 };
 
 /// Runs a command to completion (killed after `timeout`).
-[[nodiscard]] ProcessResult run_process(const std::vector<std::string>& argv,
-                                        std::chrono::milliseconds timeout = std::chrono::seconds(60));
+[[nodiscard]] ProcessResult run_process(
+    const std::vector<std::string>& argv,
+    std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
 /// A fresh directory under the system temp dir, unique per process and call.
 [[nodiscard]] std::filesystem::path make_temp_dir(const std::string& tag);

@@ -9,7 +9,8 @@
 namespace gyrocompass::component {
 
 /// One line of alignment status: state, progress %, heading +/- sigma, pitch, roll, averaging
-/// time, e.g. "ALIGNED 100% heading 123.41 +/- 0.76 deg  pitch 5.00 deg  roll -3.00 deg  avg 30.0 s".
+/// time, e.g. "ALIGNED 100% heading 123.41 +/- 0.76 deg  pitch 5.00 deg  roll -3.00 deg  avg 30.0
+/// s".
 [[nodiscard]] std::string status_text(const estimator::AlignmentSolution& solution);
 
 /// What the operator sees on stderr while `gyrocompass run` works.

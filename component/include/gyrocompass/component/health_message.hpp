@@ -13,18 +13,18 @@ namespace gyrocompass::component {
 /// What a Health report is made of. The strings are referenced, not copied, by make_health().
 struct HealthInputs {
   const std::string& sensor_id;
-  gyrocompass_Time stamp{};                  ///< host wall clock of the report
-  const std::string& source_description;     ///< ImuSource::describe()
-  const hal::SourceHealth& source;           ///< decoder counters
+  gyrocompass_Time stamp{};               ///< host wall clock of the report
+  const std::string& source_description;  ///< ImuSource::describe()
+  const hal::SourceHealth& source;        ///< decoder counters
   const estimator::AlignmentSolution& solution;
   gyrocompass_SourceState source_state = gyrocompass_SOURCE_OK;
-  std::uint64_t samples_total = 0;           ///< samples read from the source since start
-  double measured_rate_hz = 0.0;             ///< samples per host second over the last period [Hz]
-  double nominal_rate_hz = 0.0;              ///< [Hz]
-  double temperature_c = 0.0;                ///< latest sample [degC]
-  std::uint64_t published_count = 0;         ///< DDS writes that succeeded, all topics
-  std::uint64_t publish_errors = 0;          ///< DDS writes that failed, all topics
-  const std::string& last_error;             ///< most recent source or publish error
+  std::uint64_t samples_total = 0;    ///< samples read from the source since start
+  double measured_rate_hz = 0.0;      ///< samples per host second over the last period [Hz]
+  double nominal_rate_hz = 0.0;       ///< [Hz]
+  double temperature_c = 0.0;         ///< latest sample [degC]
+  std::uint64_t published_count = 0;  ///< DDS writes that succeeded, all topics
+  std::uint64_t publish_errors = 0;   ///< DDS writes that failed, all topics
+  const std::string& last_error;      ///< most recent source or publish error
 };
 
 /// Builds a Health sample; it points into the strings of `inputs` (keep them alive).

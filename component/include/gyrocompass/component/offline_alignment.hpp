@@ -16,11 +16,11 @@ struct OfflineAlignment {
   estimator::AlignmentSolution solution;  ///< the aligner's answer after the last sample
   hal::SourceHealth source_health;        ///< decoder counters at the end
   std::string source_description;
-  double latitude_deg = 0.0;              ///< [deg]
-  double height_m = 0.0;                  ///< [m]
-  double window_s = 0.0;                  ///< averaging window asked for [s]
-  std::uint64_t samples_read = 0;         ///< samples the source delivered
-  bool stopped = false;                   ///< interrupted before the end of the stream
+  double latitude_deg = 0.0;       ///< [deg]
+  double height_m = 0.0;           ///< [m]
+  double window_s = 0.0;           ///< averaging window asked for [s]
+  std::uint64_t samples_read = 0;  ///< samples the source delivered
+  bool stopped = false;            ///< interrupted before the end of the stream
 };
 
 /// "frames_ok=0 crc_errors=0 resyncs=1 bytes_discarded=4096 sequence_gaps=0 truncated_bytes=0

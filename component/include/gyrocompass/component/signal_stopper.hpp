@@ -26,8 +26,8 @@ class SignalStopper {
   [[nodiscard]] static int last_signal() noexcept;
 
  private:
-  struct sigaction previous_int_{};
-  struct sigaction previous_term_{};
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
 };
 
 }  // namespace gyrocompass::component

@@ -17,8 +17,8 @@ class Topic {
   /// @throws Error naming the topic (invalid name, a same-named topic of another type, ...).
   Topic(const Participant& participant, std::string name)
       : name_(std::move(name)),
-        entity_(dds_create_topic(participant.handle(), &TypeSupport<T>::descriptor(),
-                                 name_.c_str(), nullptr, nullptr),
+        entity_(dds_create_topic(participant.handle(), &TypeSupport<T>::descriptor(), name_.c_str(),
+                                 nullptr, nullptr),
                 "creating topic " + name_) {}
 
   [[nodiscard]] dds_entity_t handle() const noexcept { return entity_.get(); }
