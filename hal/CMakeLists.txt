@@ -29,7 +29,13 @@ add_library(gyrocompass_hal
   src/recording_format.cpp
   src/recording_writers.cpp
   src/rotation_format.cpp
-  src/source_uri.cpp)
+  src/source_uri.cpp
+  # device I/O: timing, reconnects, serial, SocketCAN
+  src/device_state.cpp
+  src/frame_rate_estimator.cpp
+  src/kvh_bit.cpp
+  src/rotation_units.cpp
+  src/temperature_units.cpp)
 add_library(gyrocompass::hal ALIAS gyrocompass_hal)
 target_include_directories(gyrocompass_hal PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -42,3 +48,4 @@ gyrocompass_hal_check_links(gyrocompass_hal Threads::Threads)
 
 add_subdirectory(sim)
 add_subdirectory(sources)
+

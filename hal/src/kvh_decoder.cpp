@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include "gyrocompass/hal/standard_gravity.hpp"
 
@@ -12,11 +13,40 @@ namespace {
 
 constexpr int kSequenceModulus = 128;
 constexpr double kNanosecondsPerSecond = 1e9;
+constexpr double kMaxRate_hz = 10000.0;
+// A hint never adds more than this many counter periods (about 3 years at 10 kHz): keeps the
+// arithmetic far from overflow whatever the caller passes.
+constexpr double kMaxHintPeriods = 1e10;
 
 }  // namespace
 
-KvhDecoder::KvhDecoder(KvhDecoderConfig config) noexcept : config_(config) {
-  assert(config_.rate_hz > 0.0 && config_.rate_hz <= 10000.0 && "KvhDecoder: rate_hz out of range");
+KvhDecoder::KvhDecoder(KvhDecoderConfig config) noexcept
+    : config_(config), temperature_(temperature_conversion(config.temperature_units)) {
+  assert(config_.rate_hz > 0.0 && config_.rate_hz <= kMaxRate_hz &&
+         "KvhDecoder: rate_hz out of range");
+  update_scales();
+}
+
+void KvhDecoder::update_scales() noexcept {
+  const double units =
+      config_.rotation_units == RotationUnits::kDeg ? std::numbers::pi / 180.0 : 1.0;
+  gyro_scale_ = (config_.rotation == RotationFormat::kDelta ? config_.rate_hz : 1.0) * units;
+}
+
+void KvhDecoder::set_rate_hz(double rate_hz) noexcept {
+  assert(rate_hz > 0.0 && rate_hz <= kMaxRate_hz && "KvhDecoder: rate_hz out of range");
+  if (!(rate_hz > 0.0 && rate_hz <= kMaxRate_hz)) return;
+  if (frame_index_ >= 0) {
+    anchor_t_ns_ +=
+        static_cast<double>(frame_index_ - anchor_index_) * kNanosecondsPerSecond / config_.rate_hz;
+    anchor_index_ = frame_index_;
+  }
+  config_.rate_hz = rate_hz;
+  update_scales();
+}
+
+void KvhDecoder::hint_frames_elapsed(double frames) noexcept {
+  elapsed_hint_frames_ = (std::isfinite(frames) && frames > 0.0) ? frames : 0.0;
 }
 
 std::span<std::uint8_t> KvhDecoder::write_area() noexcept {
@@ -90,28 +120,36 @@ bool KvhDecoder::next(ImuSample& sample) noexcept {
 
 void KvhDecoder::decode(const KvhFrame& frame, ImuSample& sample) noexcept {
   if (have_sequence_) {
-    const int missing =
+    std::int64_t missing =
         ((int{frame.sequence} - int{last_sequence_} - 1) % kSequenceModulus + kSequenceModulus) %
         kSequenceModulus;
+    if (elapsed_hint_frames_ > 0.0) {
+      const double periods =
+          std::min((elapsed_hint_frames_ - 1.0 - static_cast<double>(missing)) / kSequenceModulus,
+                   kMaxHintPeriods);
+      if (periods >= 0.5) missing += kSequenceModulus * std::llround(periods);
+    }
+    if (missing > 0) ++counters_.sequence_gap_events;
     counters_.sequence_gaps += static_cast<std::uint64_t>(missing);
     frame_index_ += missing + 1;
   } else {
     frame_index_ = 0;
     have_sequence_ = true;
   }
+  elapsed_hint_frames_ = 0.0;
   last_sequence_ = frame.sequence;
   ++counters_.frames_ok;
 
-  sample.t_ns =
-      std::llround(static_cast<double>(frame_index_) * kNanosecondsPerSecond / config_.rate_hz);
-  const double gyro_scale = config_.rotation == RotationFormat::kDelta ? config_.rate_hz : 1.0;
+  sample.t_ns = std::llround(anchor_t_ns_ + static_cast<double>(frame_index_ - anchor_index_) *
+                                                kNanosecondsPerSecond / config_.rate_hz);
   for (std::size_t axis = 0; axis < 3; ++axis) {
-    sample.gyro_rad_s[axis] = static_cast<double>(frame.gyro[axis]) * gyro_scale;
+    sample.gyro_rad_s[axis] = static_cast<double>(frame.gyro[axis]) * gyro_scale_;
     sample.accel_m_s2[axis] = static_cast<double>(frame.accel_g[axis]) * kStandardGravity_m_s2;
     if ((frame.status & (1u << axis)) == 0) ++counters_.axis_invalid[axis];
     if ((frame.status & (1u << (axis + 4))) == 0) ++counters_.axis_invalid[axis + 3];
   }
-  sample.temperature_c = static_cast<double>(frame.temperature);
+  sample.temperature_c =
+      static_cast<double>(frame.temperature) * temperature_.scale + temperature_.offset;
   sample.status = frame.status;
   sample.sequence = frame.sequence;
 }

@@ -1,6 +1,8 @@
 #include "gyrocompass/hal/kvh_stream_source.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <utility>
 
 #include "text_util.hpp"
@@ -9,35 +11,103 @@ namespace gyrocompass::hal {
 namespace {
 
 constexpr double kMaxRate_hz = 10000.0;
+constexpr double kMinTemperatureLimit_c = -100.0;
+constexpr double kMaxTemperatureLimit_c = 200.0;
+constexpr double kNanosecondsPerSecond = 1e9;
+// The decoder follows the measured rate once it moved by more than this fraction.
+constexpr double kRateUpdateFraction = 1e-7;
+// Smoothing time constant of the host time offset [s].
+constexpr double kHostOffsetTauS = 10.0;
 
 std::chrono::milliseconds remaining(Pacer::Clock::time_point deadline) noexcept {
   const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Pacer::Clock::now());
   return std::max(left, std::chrono::milliseconds(0));
 }
 
+bool valid_rate(double rate_hz) noexcept { return rate_hz > 0.0 && rate_hz <= kMaxRate_hz; }
+
 }  // namespace
 
 KvhStreamSource::KvhStreamSource(std::unique_ptr<ByteChannel> channel, KvhDecoderConfig config,
                                  PlaybackSpeed speed)
+    : KvhStreamSource(std::move(channel), config, KvhStreamOptions{speed}) {}
+
+KvhStreamSource::KvhStreamSource(std::unique_ptr<ByteChannel> channel, KvhDecoderConfig config,
+                                 const KvhStreamOptions& options)
     : channel_(std::move(channel)),
-      decoder_((config.rate_hz > 0.0 && config.rate_hz <= kMaxRate_hz) ? config
-                                                                       : KvhDecoderConfig{}),
-      pacer_(speed),
-      rate_hz_(config.rate_hz) {
+      decoder_(valid_rate(config.rate_hz) ? config : KvhDecoderConfig{}),
+      pacer_(options.speed),
+      rate_hz_(config.rate_hz),
+      options_(options),
+      temperature_c_(std::numeric_limits<double>::quiet_NaN()) {
   if (!channel_) throw SourceError("KvhStreamSource: no byte channel given");
-  if (!(config.rate_hz > 0.0 && config.rate_hz <= kMaxRate_hz)) {
+  if (!valid_rate(config.rate_hz)) {
     throw SourceError("KvhStreamSource: data rate " + detail::format_number(config.rate_hz) +
                       " Hz outside (0, 10000] Hz");
   }
+  if (!(options.over_temperature_limit_c >= kMinTemperatureLimit_c &&
+        options.over_temperature_limit_c <= kMaxTemperatureLimit_c)) {
+    throw SourceError("KvhStreamSource: over-temperature limit " +
+                      detail::format_number(options.over_temperature_limit_c) +
+                      " degC outside [-100, 200] degC");
+  }
+  options_.timing.nominal_rate_hz = config.rate_hz;
+  rate_estimator_ = FrameRateEstimator(options_.timing);
   description_ = channel_->describe() + " @ " + detail::format_number(rate_hz_) + " Hz, " +
-                 std::string(to_string(config.rotation)) + ", speed " + to_string(speed);
+                 std::string(to_string(config.rotation)) + ", speed " + to_string(options.speed);
+}
+
+double KvhStreamSource::arrival_estimate_ns(std::size_t frames_behind) const noexcept {
+  const double period_ns = kNanosecondsPerSecond / decoder_.config().rate_hz;
+  return static_cast<double>(read_arrival_ns_) - static_cast<double>(frames_behind) * period_ns;
+}
+
+void KvhStreamSource::hint_next_frame() noexcept {
+  const std::size_t frames_buffered = decoder_.buffered_bytes() / kFormatASize;
+  if (frames_buffered == 0 || !have_last_frame_arrival_) return;
+  const double period_ns = kNanosecondsPerSecond / decoder_.config().rate_hz;
+  decoder_.hint_frames_elapsed((arrival_estimate_ns(frames_buffered - 1) - last_frame_arrival_ns_) /
+                               period_ns);
+}
+
+void KvhStreamSource::time_decoded_frame() noexcept {
+  const double arrival_ns = arrival_estimate_ns(decoder_.buffered_bytes() / kFormatASize);
+  last_frame_arrival_ns_ = arrival_ns;
+  have_last_frame_arrival_ = true;
+  rate_estimator_.add(decoder_.frame_index(), std::llround(arrival_ns));
+  if (rate_estimator_.valid()) {
+    const double measured = rate_estimator_.measured_rate_hz();
+    if (valid_rate(measured) &&
+        std::abs(measured / decoder_.config().rate_hz - 1.0) > kRateUpdateFraction) {
+      decoder_.set_rate_hz(measured);
+    }
+  }
+  const double offset = arrival_ns - static_cast<double>(pending_.t_ns);
+  if (!have_host_offset_) {
+    host_offset_ns_ = offset;
+    have_host_offset_ = true;
+  } else {
+    const double alpha = 1.0 / (kHostOffsetTauS * decoder_.config().rate_hz);
+    host_offset_ns_ += std::min(alpha, 1.0) * (offset - host_offset_ns_);
+  }
+}
+
+void KvhStreamSource::check_temperature() noexcept {
+  temperature_c_ = pending_.temperature_c;
+  over_temperature_ = temperature_c_ > options_.over_temperature_limit_c;
+  if (over_temperature_) ++over_temperature_frames_;
 }
 
 bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept {
   for (;;) {
     {
       const std::lock_guard lock(mutex_);
-      if (decoder_.next(pending_)) return true;
+      if (live_) hint_next_frame();
+      if (decoder_.next(pending_)) {
+        if (live_) time_decoded_frame();
+        check_temperature();
+        return true;
+      }
     }
     if (ended_) {
       status = ReadStatus::kEndOfStream;
@@ -49,6 +119,10 @@ bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus
       case ChannelStatus::kData: {
         const std::lock_guard lock(mutex_);
         decoder_.commit(got.bytes);
+        if (got.host_time_ns != 0 && options_.measure_rate) {
+          live_ = true;
+          read_arrival_ns_ = got.host_time_ns;
+        }
         break;
       }
       case ChannelStatus::kTimeout:
@@ -70,6 +144,7 @@ bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus
         const std::lock_guard lock(mutex_);
         ++io_errors_;
         last_error_ = std::move(text);
+        rate_estimator_.new_segment();
         status = ReadStatus::kError;
         return false;
       }
@@ -91,10 +166,24 @@ ReadStatus KvhStreamSource::read(ImuSample& sample, std::chrono::milliseconds ti
 }
 
 SourceHealth KvhStreamSource::health() const {
-  const std::lock_guard lock(mutex_);
-  SourceHealth out = decoder_.counters();
-  out.io_errors = io_errors_;
-  out.last_error = last_error_;
+  SourceHealth out;
+  {
+    const std::lock_guard lock(mutex_);
+    out = decoder_.counters();
+    out.io_errors = io_errors_;
+    out.last_error = last_error_;
+    out.rate_used_hz = decoder_.config().rate_hz;
+    out.measured_rate_hz = rate_estimator_.measured_rate_hz();
+    out.rate_implausible = rate_estimator_.implausible();
+    out.arrival_jitter_s = rate_estimator_.residual_rms_s();
+    out.timing_outliers = rate_estimator_.outliers();
+    out.host_time_offset_ns = have_host_offset_ ? std::llround(host_offset_ns_) : 0;
+    out.temperature_c = temperature_c_;
+    out.over_temperature_limit_c = options_.over_temperature_limit_c;
+    out.over_temperature_frames = over_temperature_frames_;
+    out.over_temperature = over_temperature_;
+  }
+  channel_->report_health(out);
   return out;
 }
 

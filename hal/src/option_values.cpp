@@ -69,6 +69,16 @@ std::uint64_t parse_unsigned_option(std::string_view key, std::string_view value
   return number;
 }
 
+bool parse_flag_option(std::string_view key, std::string_view value) {
+  for (const char* yes : {"1", "true", "on", "yes"}) {
+    if (detail::iequals(value, yes)) return true;
+  }
+  for (const char* no : {"0", "false", "off", "no"}) {
+    if (detail::iequals(value, no)) return false;
+  }
+  throw_bad_value(key, value, "0 or 1");
+}
+
 void check_option_keys(std::string_view scheme, const std::map<std::string, std::string>& options,
                        std::span<const std::string_view> allowed) {
   for (const auto& [key, value] : options) {

@@ -4,11 +4,16 @@ gyrocompass_add_gtest(gyrocompass_hal_tests
   SOURCES
     crc32_mpeg2_test.cpp
     csv_file_source_test.cpp
+    device_units_test.cpp
     file_channel_test.cpp
+    frame_rate_estimator_test.cpp
+    kvh_bit_test.cpp
     kvh_decoder_allocation_test.cpp
     kvh_decoder_test.cpp
+    kvh_decoder_timing_test.cpp
     kvh_format_a_test.cpp
     kvh_stream_source_test.cpp
+    kvh_stream_timing_test.cpp
     option_values_test.cpp
     playback_speed_test.cpp
     recording_writers_test.cpp

@@ -39,6 +39,10 @@ struct NumberRange {
 /// A decimal integer in [0, 2^64 - 1]. Throws SourceError naming the key and the value.
 [[nodiscard]] std::uint64_t parse_unsigned_option(std::string_view key, std::string_view value);
 
+/// 0/1 (also false/true, off/on, no/yes; case-insensitive). Throws SourceError naming the key
+/// and the value.
+[[nodiscard]] bool parse_flag_option(std::string_view key, std::string_view value);
+
 /// Throws SourceError for the first key not in `allowed`: "unknown option 'foo' for file://
 /// sources; allowed options: format, rate, rotfmt, speed".
 void check_option_keys(std::string_view scheme, const std::map<std::string, std::string>& options,
