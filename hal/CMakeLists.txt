@@ -31,10 +31,24 @@ add_library(gyrocompass_hal
   src/rotation_format.cpp
   src/source_uri.cpp
   # device I/O: timing, reconnects, serial, SocketCAN
+  src/can_channel.cpp
+  src/can_encoding.cpp
+  src/can_float_assembler.cpp
+  src/can_format_a_decoder.cpp
+  src/can_mapping.cpp
+  src/can_sequence_reassembler.cpp
+  src/can_source.cpp
   src/device_state.cpp
   src/frame_rate_estimator.cpp
   src/kvh_bit.cpp
+  src/kvh_device_setup.cpp
+  src/live_source_options.cpp
+  src/reconnect_backoff.cpp
+  src/reconnecting_channel.cpp
   src/rotation_units.cpp
+  src/serial_channel.cpp
+  src/serial_port.cpp
+  src/serial_source.cpp
   src/temperature_units.cpp)
 add_library(gyrocompass::hal ALIAS gyrocompass_hal)
 target_include_directories(gyrocompass_hal PUBLIC

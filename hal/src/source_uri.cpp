@@ -58,7 +58,7 @@ bool valid_scheme(std::string_view scheme) noexcept {
 }  // namespace
 
 const std::vector<std::string>& SourceUri::known_schemes() {
-  static const std::vector<std::string> schemes{"file", "sim"};
+  static const std::vector<std::string> schemes{"file", "sim", "serial", "can"};
   return schemes;
 }
 

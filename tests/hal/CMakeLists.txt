@@ -2,6 +2,9 @@
 # what its layer exports.
 gyrocompass_add_gtest(gyrocompass_hal_tests
   SOURCES
+    can_float_dialect_test.cpp
+    can_options_test.cpp
+    can_sequence_reassembler_test.cpp
     crc32_mpeg2_test.cpp
     csv_file_source_test.cpp
     device_units_test.cpp
@@ -16,10 +19,30 @@ gyrocompass_add_gtest(gyrocompass_hal_tests
     kvh_stream_timing_test.cpp
     option_values_test.cpp
     playback_speed_test.cpp
+    reconnect_backoff_test.cpp
+    reconnecting_channel_test.cpp
     recording_writers_test.cpp
+    serial_options_test.cpp
     source_uri_test.cpp
   LIBS gyrocompass::hal
   LABELS hal)
+
+# Device I/O through pseudo-terminals and socket pairs (no hardware): a fake KVH 1750 on the
+# master side of a pty, CAN frames as SOCK_SEQPACKET records.
+add_library(gyrocompass_fake_kvh_device STATIC fake_kvh_device.cpp)
+target_link_libraries(gyrocompass_fake_kvh_device PUBLIC gyrocompass::hal)
+gyrocompass_warnings(gyrocompass_fake_kvh_device)
+
+gyrocompass_add_gtest(gyrocompass_hal_io_tests
+  SOURCES
+    can_channel_test.cpp
+    can_vcan_test.cpp
+    serial_channel_test.cpp
+    serial_faults_test.cpp
+    serial_setup_test.cpp
+    serial_timing_test.cpp
+  LIBS gyrocompass_fake_kvh_device gyrocompass::hal
+  LABELS hal io)
 
 # Independent truth in the simulator tests comes straight from GeographicLib.
 gyrocompass_add_gtest(gyrocompass_hal_sim_tests

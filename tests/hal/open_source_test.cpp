@@ -147,13 +147,13 @@ TEST(OpenSource, MissingFileNamesPathAndReason) {
 
 TEST(OpenSource, UnknownSchemeListsTheKnownOnes) {
   EXPECT_EQ(error_of("xyz://a"),
-            "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
-  SourceUri hand_built{"serial", "/dev/ttyUSB0", {}};
+            "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim, serial, can");
+  SourceUri hand_built{"gps", "/dev/ttyUSB0", {}};
   try {
     (void)open_source(hand_built);
     FAIL();
   } catch (const SourceError& e) {
-    EXPECT_STREQ(e.what(), "unknown source scheme 'serial'; known schemes: file, sim");
+    EXPECT_STREQ(e.what(), "unknown source scheme 'gps'; known schemes: file, sim, serial, can");
   }
 }
 

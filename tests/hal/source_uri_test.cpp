@@ -18,8 +18,19 @@ std::string error_of(std::string_view uri) {
   return "(no error)";
 }
 
-TEST(SourceUri, KnownSchemesAreFileThenSim) {
-  EXPECT_EQ(SourceUri::known_schemes(), (std::vector<std::string>{"file", "sim"}));
+TEST(SourceUri, KnownSchemesAreFileSimSerialCan) {
+  EXPECT_EQ(SourceUri::known_schemes(), (std::vector<std::string>{"file", "sim", "serial", "can"}));
+}
+
+TEST(SourceUri, SerialAndCanUris) {
+  const auto serial = parse_source_uri("serial:///dev/ttyUSB0?baud=921600&setup=1");
+  EXPECT_EQ(serial.scheme, "serial");
+  EXPECT_EQ(serial.path, "/dev/ttyUSB0");
+  EXPECT_EQ(serial.options.at("baud"), "921600");
+  const auto can = parse_source_uri("can://can0?mapping=seq&id=0x0A8");
+  EXPECT_EQ(can.scheme, "can");
+  EXPECT_EQ(can.path, "can0");
+  EXPECT_EQ(can.options.at("id"), "0x0A8");
 }
 
 TEST(SourceUri, AbsoluteFilePathWithOptions) {
@@ -69,9 +80,11 @@ TEST(SourceUri, ValueMayContainEqualsAndCommas) {
 
 TEST(SourceUri, UnknownSchemeListsTheKnownOnes) {
   EXPECT_EQ(error_of("xyz://a"),
-            "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim");
-  EXPECT_EQ(error_of("Serial:///dev/ttyUSB0"),
-            "unknown source scheme 'serial' in 'Serial:///dev/ttyUSB0'; known schemes: file, sim");
+            "unknown source scheme 'xyz' in 'xyz://a'; known schemes: file, sim, serial, can");
+  EXPECT_EQ(
+      error_of("Gps:///dev/ttyUSB0"),
+      "unknown source scheme 'gps' in 'Gps:///dev/ttyUSB0'; known schemes: file, sim, serial, "
+      "can");
 }
 
 TEST(SourceUri, MalformedUrisAreRejectedWithTheReason) {

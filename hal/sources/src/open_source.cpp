@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "gyrocompass/hal/can_source.hpp"
 #include "gyrocompass/hal/csv_file_source.hpp"
 #include "gyrocompass/hal/file_channel.hpp"
 #include "gyrocompass/hal/kvh_stream_source.hpp"
@@ -10,6 +11,7 @@
 #include "gyrocompass/hal/playback_speed.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
+#include "gyrocompass/hal/serial_source.hpp"
 #include "gyrocompass/hal/sim/sim_options.hpp"
 #include "gyrocompass/hal/sim/sim_source.hpp"
 #include "gyrocompass/hal/source_error.hpp"
@@ -64,6 +66,8 @@ std::unique_ptr<ImuSource> open_source(std::string_view uri) {
 std::unique_ptr<ImuSource> open_source(const SourceUri& uri) {
   if (uri.scheme == "file") return open_file_source(uri);
   if (uri.scheme == "sim") return sim::make_sim_source(sim::sim_config_from_uri(uri));
+  if (uri.scheme == "serial") return open_serial_source(serial_options_from_uri(uri));
+  if (uri.scheme == "can") return open_can_source(can_options_from_uri(uri));
   std::string list;
   for (const auto& name : SourceUri::known_schemes()) list += (list.empty() ? "" : ", ") + name;
   throw SourceError("unknown source scheme '" + uri.scheme + "'; known schemes: " + list);

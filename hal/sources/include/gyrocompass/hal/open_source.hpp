@@ -21,6 +21,12 @@ namespace gyrocompass::hal {
 ///   pitch, roll, lat, height, arw, accel_noise, gyro_bias, accel_bias, seed, duration, rate,
 ///   rotfmt, speed (default realtime).
 ///
+/// `serial:///dev/ttyUSB0` reads a KVH 1750 on a serial port (docs/serial.md): baud, rate,
+///   rotfmt, rotunits, tempunits, setup, bit, reply_ms, clock, overtemp, stall_ms, reopen_ms,
+///   backoff_min_ms, backoff_max_ms.
+/// `can://can0` reads Format A over SocketCAN (docs/can.md): mapping=fd|seq|float, id, ids, ext,
+///   endian, fd, rate, rotfmt, rotunits, tempunits and the same live options as serial.
+///
 /// Throws SourceError with a message naming the URI part at fault and what is allowed: malformed
 /// URI, unknown scheme (lists the known ones), unknown option (lists the allowed ones), bad value
 /// (names the key, the value and the range), or "cannot open IMU recording '<path>': <reason>".
