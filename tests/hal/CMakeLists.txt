@@ -44,6 +44,14 @@ gyrocompass_add_gtest(gyrocompass_hal_io_tests
   LIBS gyrocompass_fake_kvh_device gyrocompass::hal
   LABELS hal io)
 
+# Acceptance of the device I/O issue: 60 s of 1 kHz device time through a pty with corrupted
+# frames and a disconnect, decoded into the static aligner.
+gyrocompass_add_gtest(gyrocompass_hal_io_acceptance_tests
+  SOURCES serial_acceptance_test.cpp
+  LIBS gyrocompass_fake_kvh_device gyrocompass::hal gyrocompass::hal_sim gyrocompass::estimator
+       GeographicLib::GeographicLib
+  LABELS hal io)
+
 # Independent truth in the simulator tests comes straight from GeographicLib.
 gyrocompass_add_gtest(gyrocompass_hal_sim_tests
   SOURCES

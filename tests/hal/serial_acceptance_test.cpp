@@ -1,0 +1,190 @@
+// Acceptance of the device I/O issue: a pty-fed 1 kHz KVH 1750 stream of 60 s device time with a
+// corrupted frame every 500 frames and one disconnect + reconnect. Every good frame sent before
+// and after the disconnect is decoded (counted against what the fake device sent), every error is
+// counted in health, and the decoded samples align to within 3 sigma of the true heading.
+//
+// The fake device sends as fast as the pty takes the bytes (60 s of device time in a few
+// seconds), so the source runs with clock=nominal: arrival times of a replay faster than real
+// time say nothing about the device clock (the measured clock is tested in real time in
+// SerialTiming.* and KvhStreamTiming.*).
+
+#include <gtest/gtest.h>
+
+#include <GeographicLib/Constants.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "fake_kvh_device.hpp"
+#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/hal/serial_source.hpp"
+#include "gyrocompass/hal/sim/sim_frame_generator.hpp"
+#include "temp_dir.hpp"
+
+namespace gyrocompass::hal {
+namespace {
+
+using std::chrono::milliseconds;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kHeadingDeg = 123.4;
+constexpr double kLatitudeDeg = 49.0;
+// 60 s at 1 kHz, plus 10 frames so that the last corrupted frame (59999) is followed by a good
+// one and its gap shows
+constexpr std::uint64_t kTotalFrames = 60010;
+constexpr std::uint64_t kFramesBefore = 30100;  // then the disconnect
+constexpr std::uint64_t kCorruptEvery = 500;
+constexpr std::uint64_t kLostWhileUnplugged = 100;
+
+class Reader {
+ public:
+  explicit Reader(ImuSource& source)
+      : source_(source), aligner_(config(), estimator::EarthModel(kLatitudeDeg, 0.0)) {}
+
+  static estimator::AlignerConfig config() {
+    estimator::AlignerConfig c;
+    c.window_s = 30.0;
+    return c;
+  }
+
+  /// Reads until `done()` or `limit`; returns the samples read.
+  template <typename Done>
+  std::uint64_t read(Done done, milliseconds limit) {
+    const auto start = Clock::now();
+    std::uint64_t count = 0;
+    ImuSample sample;
+    while (!done() && Clock::now() - start < limit) {
+      const ReadStatus status = source_.read(sample, milliseconds(100));
+      if (status == ReadStatus::kError) ++errors_;
+      if (status != ReadStatus::kSample) continue;
+      if (have_last_ && sample.t_ns - last_t_ns_ != 1'000'000) {
+        jumps_.push_back(sample.t_ns - last_t_ns_);
+      }
+      have_last_ = true;
+      last_t_ns_ = sample.t_ns;
+      estimator::ImuMeasurement m;
+      m.t_ns = sample.t_ns;
+      m.gyro_rad_s = Eigen::Vector3d(sample.gyro_rad_s.data());
+      m.accel_m_s2 = Eigen::Vector3d(sample.accel_m_s2.data());
+      m.valid = sample.all_valid();
+      aligner_.add(m);
+      ++count;
+      ++samples_;
+    }
+    return count;
+  }
+
+  std::uint64_t samples_ = 0;
+  int errors_ = 0;
+  std::vector<std::int64_t> jumps_;  // t_ns steps other than one 1 ms period
+  const estimator::StaticAligner& aligner() const { return aligner_; }
+
+ private:
+  ImuSource& source_;
+  estimator::StaticAligner aligner_;
+  bool have_last_ = false;
+  std::int64_t last_t_ns_ = 0;
+};
+
+TEST(SerialAcceptance, SixtySecondsWithCorruptionAndADisconnectAreAllAccountedFor) {
+  const auto wall_start = Clock::now();
+  // GIVEN a simulated static KVH 1750 at 49 N, heading 123.4 deg, behind a pty
+  sim::SimConfig truth;
+  truth.heading_deg = kHeadingDeg;
+  truth.pitch_deg = 2.0;
+  truth.roll_deg = -1.5;
+  truth.lat_deg = kLatitudeDeg;
+  truth.duration_s = 0.0;
+  truth.seed = 17;
+  sim::SimFrameGenerator generator(truth);
+  test::TempDir dir;
+  test::FakeKvhDevice::Options options;
+  options.rate_hz = 0.0;  // as fast as the pty takes it
+  options.hold = true;    // the port flushes its input when it opens: start after that
+  options.corrupt_every = kCorruptEvery;
+  options.frame_source = [&generator](std::uint64_t) { return generator.next(); };
+  test::FakeKvhDevice device(dir / "ttyUSB0", options);
+  auto source = open_serial_source(serial_options_from_uri(
+      parse_source_uri("serial://" + (dir / "ttyUSB0").string() +
+                       "?clock=nominal&backoff_min_ms=20&backoff_max_ms=100")));
+  Reader reader(*source);
+
+  // WHEN the first 30.1 s are sent and read
+  device.allow_frames(kFramesBefore);
+  const std::uint64_t corrupt_before = kFramesBefore / kCorruptEvery;
+  const std::uint64_t good_before = kFramesBefore - corrupt_before;
+  reader.read([&] { return reader.samples_ >= good_before; }, milliseconds(30000));
+  ASSERT_TRUE(device.wait_for_frames(kFramesBefore, milliseconds(1000)));
+  // THEN every good frame sent so far was decoded
+  EXPECT_EQ(device.frames_sent(), kFramesBefore);
+  EXPECT_EQ(device.corrupted_sent(), corrupt_before);
+  EXPECT_EQ(reader.samples_, good_before);
+
+  // WHEN the device is unplugged for 300 ms (100 frames are lost meanwhile), then plugged in
+  device.unplug();
+  reader.read([] { return false; }, milliseconds(300));
+  EXPECT_EQ(source->health().device_state, DeviceState::kReconnecting);
+  device.replug();
+  reader.read([&] { return source->health().reconnects >= 1; }, milliseconds(5000));
+  ASSERT_EQ(source->health().device_state, DeviceState::kConnected);
+  device.skip_frames(kLostWhileUnplugged);
+  device.allow_frames(kTotalFrames);
+  const std::uint64_t corrupt_total = kTotalFrames / kCorruptEvery;
+  const std::uint64_t good_total = kTotalFrames - corrupt_total;
+  reader.read([&] { return reader.samples_ >= good_total; }, milliseconds(30000));
+  ASSERT_TRUE(device.wait_for_frames(kTotalFrames, milliseconds(1000)));
+
+  // THEN every good frame after the reconnect was decoded too
+  EXPECT_EQ(device.frames_sent(), kTotalFrames);
+  EXPECT_EQ(device.corrupted_sent(), corrupt_total);
+  EXPECT_EQ(reader.samples_, good_total);
+  // AND every error is counted in health
+  const SourceHealth h = source->health();
+  EXPECT_EQ(h.frames_ok, good_total);
+  EXPECT_EQ(h.crc_errors, corrupt_total);
+  EXPECT_EQ(h.resyncs, corrupt_total);
+  EXPECT_EQ(h.bytes_discarded, corrupt_total * kFormatASize);
+  EXPECT_EQ(h.sequence_gaps, corrupt_total + kLostWhileUnplugged);
+  EXPECT_EQ(h.sequence_gap_events, corrupt_total + 1);
+  EXPECT_EQ(h.truncated_bytes, 0u);
+  EXPECT_EQ(h.disconnects, 1u);
+  EXPECT_EQ(h.reconnects, 1u);
+  EXPECT_GE(h.reconnect_failures, 1u);
+  EXPECT_EQ(h.io_errors, h.disconnects + h.reconnect_failures);
+  EXPECT_EQ(static_cast<std::uint64_t>(reader.errors_), h.io_errors);
+  EXPECT_EQ(h.device_state, DeviceState::kConnected);
+  EXPECT_EQ(h.axis_invalid, (std::array<std::uint64_t, 6>{}));
+  // AND device time skips exactly the missing frames: 2 ms over each corrupted frame, 101 ms
+  // over the disconnect
+  std::uint64_t two_ms = 0;
+  std::uint64_t disconnect = 0;
+  for (const auto jump : reader.jumps_) {
+    if (jump == 2'000'000) ++two_ms;
+    if (jump == static_cast<std::int64_t>(kLostWhileUnplugged + 1) * 1'000'000) ++disconnect;
+  }
+  EXPECT_EQ(two_ms, corrupt_total);
+  EXPECT_EQ(disconnect, 1u);
+  EXPECT_EQ(reader.jumps_.size(), corrupt_total + 1);
+
+  // AND the heading converges to within 3 sigma of the truth
+  const auto& solution = reader.aligner().solution();
+  EXPECT_EQ(solution.state, estimator::AlignmentState::kAligned) << solution.fault_reason;
+  const double error_rad =
+      std::remainder(solution.attitude.heading_rad - kHeadingDeg * kDeg, 2.0 * std::numbers::pi);
+  const double sigma_rad = solution.uncertainty.heading_std_rad;
+  EXPECT_GT(sigma_rad, 0.0);
+  EXPECT_LT(std::abs(error_rad), 3.0 * sigma_rad)
+      << "heading error " << error_rad / kDeg << " deg, sigma " << sigma_rad / kDeg << " deg";
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  std::printf(
+      "60 s of device time in %.2f s wall; heading error %.3f deg, sigma %.3f deg; "
+      "%llu reconnect failures\n",
+      wall_s, error_rad / kDeg, sigma_rad / kDeg,
+      static_cast<unsigned long long>(h.reconnect_failures));
+}
+
+}  // namespace
+}  // namespace gyrocompass::hal
