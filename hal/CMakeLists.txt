@@ -63,3 +63,12 @@ gyrocompass_hal_check_links(gyrocompass_hal Threads::Threads)
 add_subdirectory(sim)
 add_subdirectory(sources)
 
+# libFuzzer targets (fuzz/): clang only, off by default; scripts/fuzz.sh builds and runs them.
+option(GYROCOMPASS_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(GYROCOMPASS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GYROCOMPASS_BUILD_FUZZERS needs clang (libFuzzer), not "
+                        "${CMAKE_CXX_COMPILER_ID}; configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_BINARY_DIR}/fuzz)
+endif()

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev libspdlog-dev nlohmann-json3-dev
+  clang libclang-rt-14-dev iproute2
 )
 
 missing=()

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/) with clang + ASan + UBSan in their own build directory and
+# runs each for a short time on the committed seed corpus. A crash, leak or UB report fails the
+# script; the input that caused it is kept in <build>/fuzz-artifacts/.
+# Usage: scripts/fuzz.sh [seconds per target, default 20]
+#   GYROCOMPASS_FUZZ_DIR  build directory (default build-fuzz)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+
+seconds=${1:-${GYROCOMPASS_FUZZ_SECONDS:-20}}
+build_dir=${GYROCOMPASS_FUZZ_DIR:-build-fuzz}
+targets=(kvh_decoder can_reassembly source_uri)
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DGYROCOMPASS_BUILD_TESTS=OFF -DGYROCOMPASS_BUILD_FUZZERS=ON >/dev/null
+cmake --build "$build_dir" -j"$(nproc 2>/dev/null || echo 2)" \
+  --target "${targets[@]/#/gyrocompass_fuzz_}"
+
+artifacts="$build_dir/fuzz-artifacts"
+mkdir -p "$artifacts"
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+for target in "${targets[@]}"; do
+  # New inputs go to a scratch corpus; the committed seeds (fuzz/corpus/<target>) stay as they are.
+  work="$build_dir/fuzz-corpus/$target"
+  mkdir -p "$work"
+  echo "fuzz: $target for ${seconds}s"
+  "$build_dir/bin/gyrocompass_fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 \
+    -artifact_prefix="$artifacts/$target-" -max_len=4096 "$work" "fuzz/corpus/$target" \
+    2>"$build_dir/fuzz-$target.log" || {
+      tail -n 60 "$build_dir/fuzz-$target.log" >&2
+      echo "fuzz: $target FAILED (log: $build_dir/fuzz-$target.log, inputs: $artifacts)" >&2
+      exit 1
+    }
+  grep -E "stat::number_of_executed_units|stat::new_units_added" "$build_dir/fuzz-$target.log" |
+    sed "s/^/fuzz: $target /"
+done
+echo "fuzz: all ${#targets[@]} targets ran ${seconds}s each without a finding"
