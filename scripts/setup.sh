@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev libspdlog-dev nlohmann-json3-dev
   clang libclang-rt-14-dev iproute2
+  gnuplot-nox
 )
 
 missing=()

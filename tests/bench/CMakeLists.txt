@@ -4,3 +4,10 @@ add_executable(gyrocompass_bench decode_estimate_benchmark.cpp)
 target_link_libraries(gyrocompass_bench PRIVATE gyrocompass::sources gyrocompass::hal_sim
   gyrocompass::estimator benchmark::benchmark)
 gyrocompass_warnings(gyrocompass_bench)
+
+# Allan deviation of a 3-hour 1 kHz recording: time and memory (its own process, so that the
+# peak RSS it reports is the Allan path's).
+add_executable(gyrocompass_allan_bench allan_benchmark.cpp)
+target_link_libraries(gyrocompass_allan_bench PRIVATE gyrocompass::tools gyrocompass::hal_sim
+  gyrocompass::estimator benchmark::benchmark)
+gyrocompass_warnings(gyrocompass_allan_bench)
