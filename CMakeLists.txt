@@ -21,6 +21,8 @@ include(GyrocompassDependencies)
 add_subdirectory(idl)
 add_subdirectory(hal)
 add_subdirectory(estimator)
+# NMEA 0183 output (no DDS); linked by the component.
+add_subdirectory(component/nmea)
 add_subdirectory(component)
 
 if(GYROCOMPASS_BUILD_TESTS)

@@ -1,0 +1,50 @@
+#pragma once
+
+// NMEA 0183 sentences of the gyrocompass (docs/nmea.md). Pure functions: no I/O, no state.
+// Every sentence is "$<body>*<hh>\r\n", hh = the XOR of the bytes of <body> in two upper-case hex
+// digits; at most 82 characters including "$" and "\r\n".
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace gyrocompass::nmea {
+
+/// Longest sentence NMEA 0183 allows, "$" to "\n" inclusive.
+inline constexpr std::size_t kMaxSentenceLength = 82;
+
+/// XOR of every byte of `body` (the characters between "$" and "*").
+[[nodiscard]] std::uint8_t checksum(std::string_view body) noexcept;
+
+/// "$" + body + "*" + checksum in two upper-case hex digits + "\r\n".
+[[nodiscard]] std::string sentence(std::string_view body);
+
+/// True heading: "$HEHDT,123.45,T*hh"; nullopt heading (not valid) gives an empty field
+/// "$HEHDT,,T*hh". The heading is wrapped to [0, 360) after rounding to 0.01 deg.
+/// @param talker two-character talker id ("HE": north-seeking gyro)
+[[nodiscard]] std::string hdt(std::optional<double> heading_deg, std::string_view talker = "HE");
+
+/// Pitch and roll, Octans style: "$PHTRO,<|pitch|>,<M|P>,<|roll|>,<B|T>*hh", 0.01 deg.
+/// M = bow (body x) up, P = bow down; B = port down (starboard up), T = port up (starboard
+/// down). With the project's conventions (pitch positive nose up, roll positive starboard down)
+/// pitch >= 0 is M and roll >= 0 is T. nullopt gives "$PHTRO,,,,*hh" (attitude not valid).
+struct PitchRoll {
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+};
+[[nodiscard]] std::string phtro(std::optional<PitchRoll> attitude);
+
+/// Status: "$PGYRO,<state>,<A|V>,<heading sigma deg>,<progress %>,<motion restarts>*hh".
+/// state: WAITING | COLLECTING | ALIGNED | MOTION_DETECTED | FAULT; A = heading valid (ALIGNED), V
+/// = not; sigma with 0.01 deg (empty when unknown), progress 0..100 with no decimals.
+struct Status {
+  std::string_view state = "WAITING";
+  bool heading_valid = false;
+  std::optional<double> heading_std_deg;
+  double progress = 0.0;  ///< [0, 1]
+  std::uint32_t motion_restarts = 0;
+};
+[[nodiscard]] std::string pgyro(const Status& status);
+
+}  // namespace gyrocompass::nmea

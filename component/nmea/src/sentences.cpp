@@ -1,0 +1,86 @@
+#include "gyrocompass/nmea/sentences.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+namespace gyrocompass::nmea {
+namespace {
+
+// Fixed-point text of a finite value with `decimals` digits; "" for NaN/Inf.
+std::string fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return {};
+  std::array<char, 48> buf{};
+  const int n = std::snprintf(buf.data(), buf.size(), "%.*f", decimals, value);
+  if (n <= 0 || static_cast<std::size_t>(n) >= buf.size()) return {};
+  std::string text(buf.data(), static_cast<std::size_t>(n));
+  if (text.find_first_not_of("-0.") == std::string::npos && text.front() == '-') text.erase(0, 1);
+  return text;
+}
+
+}  // namespace
+
+std::uint8_t checksum(std::string_view body) noexcept {
+  std::uint8_t sum = 0;
+  for (const char c : body) sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(c));
+  return sum;
+}
+
+std::string sentence(std::string_view body) {
+  static constexpr std::string_view kHex = "0123456789ABCDEF";
+  const std::uint8_t sum = checksum(body);
+  std::string out;
+  out.reserve(body.size() + 6);
+  out += '$';
+  out += body;
+  out += '*';
+  out += kHex[sum >> 4U];
+  out += kHex[sum & 0x0FU];
+  out += "\r\n";
+  return out;
+}
+
+std::string hdt(std::optional<double> heading_deg, std::string_view talker) {
+  std::string body(talker);
+  body += "HDT,";
+  if (heading_deg && std::isfinite(*heading_deg)) {
+    // Round first, then wrap, so that 359.996 reads 0.00 and never 360.00.
+    double h = std::round(*heading_deg * 100.0) / 100.0;
+    h = std::fmod(h, 360.0);
+    if (h < 0.0) h += 360.0;
+    if (h >= 359.995) h = 0.0;
+    body += fixed(h, 2);
+  }
+  body += ",T";
+  return sentence(body);
+}
+
+std::string phtro(std::optional<PitchRoll> attitude) {
+  std::string body = "PHTRO,";
+  if (attitude && std::isfinite(attitude->pitch_deg) && std::isfinite(attitude->roll_deg)) {
+    body += fixed(std::abs(attitude->pitch_deg), 2);
+    body += attitude->pitch_deg >= 0.0 ? ",M," : ",P,";
+    body += fixed(std::abs(attitude->roll_deg), 2);
+    body += attitude->roll_deg >= 0.0 ? ",T" : ",B";
+  } else {
+    body += ",,,";
+  }
+  return sentence(body);
+}
+
+std::string pgyro(const Status& status) {
+  std::string body = "PGYRO,";
+  body += status.state;
+  body += status.heading_valid ? ",A," : ",V,";
+  if (status.heading_std_deg) body += fixed(*status.heading_std_deg, 2);
+  body += ',';
+  const double progress =
+      std::isfinite(status.progress) ? std::clamp(status.progress, 0.0, 1.0) : 0.0;
+  body += fixed(std::floor(progress * 100.0), 0);
+  body += ',';
+  body += std::to_string(status.motion_restarts);
+  return sentence(body);
+}
+
+}  // namespace gyrocompass::nmea

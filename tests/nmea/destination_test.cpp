@@ -1,0 +1,41 @@
+#include "gyrocompass/nmea/destination.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace gyrocompass::nmea {
+namespace {
+
+TEST(NmeaDestination, Udp) {
+  const Destination d = parse_destination("udp://127.0.0.1:10110");
+  EXPECT_EQ(d.kind, Destination::Kind::kUdp);
+  EXPECT_EQ(d.host, "127.0.0.1");
+  EXPECT_EQ(d.port, 10110);
+  EXPECT_EQ(to_string(d), "udp://127.0.0.1:10110");
+}
+
+TEST(NmeaDestination, SerialWithAndWithoutBaud) {
+  const Destination d = parse_destination("serial:///dev/ttyUSB0?baud=38400");
+  EXPECT_EQ(d.kind, Destination::Kind::kSerial);
+  EXPECT_EQ(d.path, "/dev/ttyUSB0");
+  EXPECT_EQ(d.baud, 38400U);
+  EXPECT_EQ(parse_destination("serial:///dev/ttyS1").baud, 4800U);
+}
+
+TEST(NmeaDestination, RejectsWithAMessageNamingTheUri) {
+  for (const char* bad :
+       {"", "tcp://h:1", "udp://host", "udp://:5", "udp://h:0", "udp://h:70000", "udp://h:12x",
+        "serial://dev/tty", "serial:///dev/tty?baud=1234", "serial:///dev/tty?parity=odd"}) {
+    try {
+      (void)parse_destination(bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gyrocompass::nmea
