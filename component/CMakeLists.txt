@@ -2,11 +2,14 @@
 #
 #   gyrocompass::component  DDS RAII wrappers, topic conversions, the Component sample loop,
 #                           offline alignment (library, links CycloneDDS::ddsc)
-#   gyrocompass             the executable: run | align | echo | simulate (component/app)
+#   gyrocompass             the executable: run | align | echo | simulate | calibrate | allan |
+#                           bearing (component/app)
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/config/CMakeLists.txt")
-  add_subdirectory(config)
-endif()
+foreach(dir config tools)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 
 add_library(gyrocompass_component STATIC
   src/dds/entity.cpp
@@ -16,6 +19,7 @@ add_library(gyrocompass_component STATIC
   src/alignment_report.cpp
   src/alignment_state.cpp
   src/attitude_message.cpp
+  src/calibration_message.cpp
   src/component.cpp
   src/console_status.cpp
   src/device_time_pacer.cpp
@@ -52,9 +56,14 @@ add_executable(gyrocompass
   app/echo_command.cpp
   app/run_command.cpp
   app/simulate_command.cpp
-  app/overrides.cpp)
+  app/overrides.cpp
+  app/calibration_option.cpp
+  app/calibrate_command.cpp
+  app/allan_command.cpp
+  app/bearing_command.cpp)
 target_link_libraries(gyrocompass PRIVATE
   gyrocompass::component
+  gyrocompass::tools
   gyrocompass::sources
   gyrocompass::hal_sim
   CLI11::CLI11

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "calibration_option.hpp"
 #include "commands.hpp"
 #include "gyrocompass/component/alignment_report.hpp"
 #include "gyrocompass/component/offline_alignment.hpp"
@@ -17,7 +18,8 @@ AlignCommand::AlignCommand(CLI::App& parent) {
 }
 
 int AlignCommand::execute() {
-  const config::Config config = overrides_.build();
+  config::Config config = overrides_.build();
+  (void)apply_configured_calibration(config);
   const auto source = hal::open_source(config.source);
   component::StopFlag stop;
   const component::SignalStopper stopper(stop);

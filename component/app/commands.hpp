@@ -76,6 +76,9 @@ class SimulateCommand {
   std::uint64_t seed_ = 1;
   double duration_s_ = 60.0;
   double rate_hz_ = 1000.0;
+  std::string poses_;  // --poses: preset or list (hal::sim::parse_pose_list)
+  double hold_s_ = 60.0;
+  double transition_s_ = 5.0;
 };
 
 }  // namespace gyrocompass::app

@@ -1,4 +1,6 @@
 // gyrocompass: north-seeking attitude and heading reference on DDS.
+// Subcommands: run, align, echo, simulate (commands.hpp); calibrate, allan, bearing
+// (tool_commands.hpp).
 // Exit codes: 0 success, 1 runtime error (bad file, source, config, DDS), 2 usage error.
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -10,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "tool_commands.hpp"
 
 namespace {
 
@@ -45,6 +48,9 @@ int main(int argc, char** argv) {
     gyrocompass::app::AlignCommand align(app);
     gyrocompass::app::EchoCommand echo(app);
     gyrocompass::app::SimulateCommand simulate(app);
+    gyrocompass::app::CalibrateCommand calibrate(app);
+    gyrocompass::app::AllanCommand allan(app);
+    gyrocompass::app::BearingCommand bearing(app);
 
     try {
       app.parse(argc, argv);
@@ -58,6 +64,9 @@ int main(int argc, char** argv) {
     if (align.selected()) return align.execute();
     if (echo.selected()) return echo.execute();
     if (simulate.selected()) return simulate.execute();
+    if (calibrate.selected()) return calibrate.execute();
+    if (allan.selected()) return allan.execute();
+    if (bearing.selected()) return bearing.execute();
     print_error("no subcommand");
     return kExitUsage;
   } catch (const std::exception& e) {

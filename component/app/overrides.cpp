@@ -26,6 +26,10 @@ void ConfigOverrides::add_to(CLI::App& command, Flags flags) {
                                    "height above the WGS84 ellipsoid [m] (overrides the config)");
   window_opt_ = command.add_option("--window", window_s_,
                                    "averaging window for ALIGNED [s] (overrides the config)");
+  calibration_opt_ = command.add_option(
+      "--calibration", calibration_file_,
+      "calibration YAML from `gyrocompass calibrate --out`: its biases are subtracted from every "
+      "sample (overrides the config's bias.calibration_file and bias.* values)");
   command.add_option("--set", assignments_,
                      "override any config key, e.g. --set alignment.block_s=0.2 (repeatable; "
                      "keys as in docs/configuration.md)");
@@ -48,6 +52,7 @@ config::Config ConfigOverrides::build() const {
   if (given(window_opt_)) config.alignment.window_s = window_s_;
   if (given(domain_opt_)) config.domain_id = domain_id_;
   if (given(sensor_id_opt_)) config.sensor_id = sensor_id_;
+  if (given(calibration_opt_)) config.calibration_file = calibration_file_;
   config::validate(config,
                    from_file ? config_file_ + " with command-line overrides" : "command line");
   return config;

@@ -35,6 +35,7 @@ class ConfigOverrides {
   CLI::Option* window_opt_ = nullptr;
   CLI::Option* domain_opt_ = nullptr;
   CLI::Option* sensor_id_opt_ = nullptr;
+  CLI::Option* calibration_opt_ = nullptr;
   std::vector<std::string> assignments_;  // --set KEY=VALUE
   std::string config_file_;
   std::string source_;
@@ -43,6 +44,7 @@ class ConfigOverrides {
   double window_s_ = 0.0;
   std::uint32_t domain_id_ = 0;
   std::string sensor_id_;
+  std::string calibration_file_;
 };
 
 }  // namespace gyrocompass::app

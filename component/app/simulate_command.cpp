@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
+#include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/write_simulation.hpp"
 
 namespace gyrocompass::app {
@@ -66,6 +67,16 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
       ->capture_default_str();
   command_->add_option("--rate", rate_hz_, "output data rate [Hz], (0, 10000]")
       ->capture_default_str();
+  command_->add_option("--poses", poses_,
+                       "multi-pose recording (a calibration campaign): a preset (cal12, level4) or "
+                       "'heading,pitch,roll[,hold_s[,transition_s]];...' [deg, s]; replaces "
+                       "--heading/--pitch/--roll/--duration");
+  command_->add_option("--hold", hold_s_, "with --poses: default hold per pose [s]")
+      ->capture_default_str();
+  command_
+      ->add_option("--transition", transition_s_,
+                   "with --poses: default rotation time into each pose after the first [s]")
+      ->capture_default_str();
 }
 
 int SimulateCommand::execute() {
@@ -82,12 +93,14 @@ int SimulateCommand::execute() {
   sim.seed = seed_;
   sim.duration_s = duration_s_;
   sim.rate_hz = rate_hz_;
+  if (!poses_.empty()) sim.poses = hal::sim::parse_pose_list(poses_, hold_s_, transition_s_);
   hal::sim::validate(sim);
   const hal::RecordingFormat format =
       format_.empty() ? hal::recording_format_for_path(out_) : hal::parse_recording_format(format_);
   const std::uint64_t frames = hal::sim::write_simulation(sim, out_, format);
-  spdlog::info("wrote {} ({} frames, {} s at {} Hz, {})", out_, frames, duration_s_, rate_hz_,
-               hal::to_string(format));
+  spdlog::info("wrote {} ({} frames, {} s at {} Hz, {}{})", out_, frames,
+               hal::sim::schedule_duration_s(sim), rate_hz_, hal::to_string(format),
+               sim.poses.empty() ? "" : ", " + std::to_string(sim.poses.size()) + " poses");
   return 0;
 }
 

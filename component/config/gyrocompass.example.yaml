@@ -43,6 +43,8 @@ bias:
   gyro_rad_s: [0.0, 0.0, 0.0]
   # accelerometer bias (x, y, z), subtracted from every sample; each in [-1, 1] m/s^2
   accel_m_s2: [0.0, 0.0, 0.0]
+  # calibration YAML (gyrocompass calibrate --out) whose biases replace bias.gyro_rad_s and bias.accel_m_s2; "" = none; 0..4096 chars
+  calibration_file: ""
 
 # DDS publish rates
 publish:

@@ -22,3 +22,19 @@ add_executable(gyrocompass_accuracy_report accuracy_report.cpp)
 target_link_libraries(gyrocompass_accuracy_report PRIVATE gyrocompass::tools gyrocompass::sources
   gyrocompass::hal_sim GeographicLib::GeographicLib)
 gyrocompass_warnings(gyrocompass_accuracy_report)
+
+# The command line end to end (needs the gyrocompass executable with the tool commands).
+if(TARGET gyrocompass)
+  add_test(NAME gyrocompass_cli_calibration_workflow
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_workflow.sh $<TARGET_FILE:gyrocompass>
+            ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(gyrocompass_cli_calibration_workflow PROPERTIES LABELS "accuracy;cli"
+    TIMEOUT 300)
+  add_test(NAME gyrocompass_cli_calibrate_needs_source COMMAND gyrocompass calibrate)
+  set_tests_properties(gyrocompass_cli_calibrate_needs_source PROPERTIES LABELS "accuracy;cli"
+    PASS_REGULAR_EXPRESSION "--source is required")
+  add_test(NAME gyrocompass_cli_bearing_bad_point
+    COMMAND gyrocompass bearing azimuth --observer 95,8 --landmark 49,8)
+  set_tests_properties(gyrocompass_cli_bearing_bad_point PROPERTIES LABELS "accuracy;cli"
+    PASS_REGULAR_EXPRESSION "observer \\(95, 8\\) deg: latitude must be in \\[-90, 90\\]")
+endif()

@@ -521,6 +521,7 @@ bool operator==(const Config& a, const Config& b) noexcept {
          x.noise.gyro_arw_rad_sqrt_s == y.noise.gyro_arw_rad_sqrt_s &&
          x.noise.accel_vrw_m_s_sqrt_s == y.noise.accel_vrw_m_s_sqrt_s &&
          x.gyro_bias_rad_s == y.gyro_bias_rad_s && x.accel_bias_m_s2 == y.accel_bias_m_s2 &&
+         a.calibration_file == b.calibration_file &&
          a.heading_rate_hz == b.heading_rate_hz && a.health_rate_hz == b.health_rate_hz &&
          a.domain_id == b.domain_id;
 }

@@ -126,6 +126,13 @@ const std::array kEntries = {
           .unit = "m/s^2",
           .description = "accelerometer bias (x, y, z), subtracted from every sample",
           GC_VECTOR(c.alignment.accel_bias_m_s2)},
+    Entry{.key = "bias.calibration_file",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "calibration YAML (gyrocompass calibrate --out) whose biases replace "
+                         "bias.gyro_rad_s and bias.accel_m_s2; \"\" = none",
+          .get_string = [](const Config& c) { return c.calibration_file; },
+          .set_string = [](Config& c, const std::string& v) { c.calibration_file = v; }},
     Entry{.key = "publish.heading_rate_hz",
           .bounds = closed(0.1, 100),
           .unit = "Hz",
@@ -377,7 +384,7 @@ std::optional<std::string> check_number(const Entry& e, double x) {
 std::optional<std::string> check_string(const Entry& e, const std::string& s) {
   const auto length = static_cast<double>(s.size());
   const std::string allowed = "allowed " + range_text(e, false);
-  if (s.empty()) return "empty, " + allowed;
+  if (s.empty() && e.bounds.min > 0) return "empty, " + allowed;
   if (length < e.bounds.min || length > e.bounds.max) {
     return std::string(length < e.bounds.min ? "too short" : "too long") + " (" +
            std::to_string(s.size()) + " chars), " + allowed;

@@ -25,6 +25,10 @@ struct Config {
   double height_m = 0.0;          ///< height above WGS84 ellipsoid [m], [-12000, 20000]
   /// Averaging window, motion check and noise model. Noise in SI units (NoiseModel).
   estimator::AlignerConfig alignment;
+  /// Calibration YAML (`gyrocompass calibrate --out`, tools/calibration_file.hpp); when set,
+  /// its biases replace alignment.gyro_bias_rad_s / accel_bias_m_s2 (applied by the executable,
+  /// which reads the file). "" = none; 0..4096 chars.
+  std::string calibration_file;
   double heading_rate_hz = 10.0;  ///< Heading + Attitude publish rate [Hz], [0.1, 100]
   double health_rate_hz = 1.0;    ///< Health publish rate [Hz], [0.01, 10]
   std::uint32_t domain_id = 0;    ///< DDS domain, [0, 232]
