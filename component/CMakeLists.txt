@@ -20,6 +20,11 @@ add_library(gyrocompass_component STATIC
   src/alignment_state.cpp
   src/attitude_message.cpp
   src/calibration_message.cpp
+  src/calibration_writer.cpp
+  src/input_controller.cpp
+  src/input_health.cpp
+  src/input_subscriber.cpp
+  src/input_validation.cpp
   src/component.cpp
   src/console_status.cpp
   src/device_time_pacer.cpp

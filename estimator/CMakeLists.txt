@@ -8,6 +8,7 @@ add_library(gyrocompass_estimator STATIC
   src/static_aligner.cpp
   src/calibration/static_detector.cpp
   src/calibration/bias_calibration.cpp
+  src/calibration/calibration_campaign.cpp
   src/allan/allan_accumulator.cpp
   src/allan/noise_readout.cpp
   src/bearing/bearing.cpp)

@@ -3,7 +3,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "calibration_option.hpp"
 #include "commands.hpp"
+#include "gyrocompass/component/calibration_record.hpp"
 #include "gyrocompass/component/component.hpp"
 #include "gyrocompass/component/offline_alignment.hpp"
 #include "gyrocompass/component/signal_stopper.hpp"
@@ -20,8 +22,10 @@ RunCommand::RunCommand(CLI::App& parent) {
 }
 
 int RunCommand::execute() {
-  const config::Config config = overrides_.build();
+  config::Config config = overrides_.build();
+  const auto calibration = apply_configured_calibration(config);
   component::Component component(config, hal::open_source(config.source));
+  if (calibration) component.use_calibration(calibration_record(*calibration));
   const component::SignalStopper stopper(component);
   const component::RunSummary summary = component.run();
   if (summary.end_of_stream && summary.samples_total == 0) {

@@ -12,6 +12,7 @@
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
+#include "gyrocompass/component/input_controller.hpp"
 
 namespace gyrocompass::component {
 
@@ -49,9 +50,12 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
   spdlog::info("source {}; sensor_id {}; latitude {} deg, height {} m; window {} s; DDS domain {}",
                source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
                config_.alignment.window_s, config_.domain_id);
+  inputs_ = std::make_unique<InputController>(publisher_.participant(), config_, aligner_);
 }
 
 Component::~Component() = default;
+
+void Component::use_calibration(const CalibrationRecord& record) { inputs_->use_calibration(record); }
 
 void Component::publish_solution() {
   const estimator::AlignmentSolution& solution = aligner_.solution();
@@ -81,7 +85,8 @@ void Component::publish_health(gyrocompass_SourceState source_state) {
                             // this report itself is counted once it is written
                             .published_count = publisher_.published_count(),
                             .publish_errors = publisher_.publish_errors(),
-                            .last_error = last_error_};
+                            .last_error = last_error_,
+                            .inputs = inputs_->health()};
   publisher_.publish(make_health(inputs));
 }
 
@@ -98,7 +103,10 @@ void Component::on_sample(const hal::ImuSample& sample) {
   last_t_ns_ = sample.t_ns;
   temperature_c_ = sample.temperature_c;
   const estimator::AlignmentState before = aligner_.solution().state;
-  const estimator::AlignmentState after = aligner_.add(to_measurement(sample));
+  const estimator::ImuMeasurement measurement = to_measurement(sample);
+  // During a calibration campaign the samples go to it, not to the aligner.
+  const estimator::AlignmentState after =
+      inputs_->on_measurement(measurement) ? aligner_.solution().state : aligner_.add(measurement);
   // The pacers run on every sample so that their grids never depend on state changes.
   const bool heading_due = heading_pacer_.due(sample.t_ns);
   const bool health_due = health_pacer_.due(sample.t_ns);
@@ -113,9 +121,11 @@ RunSummary Component::run() {
   std::int64_t last_stall_report_ns = last_sample_steady_ns;
   bool source_error = false;
   hal::ImuSample sample;
+  inputs_->start();
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     const hal::ReadStatus status = source_->read(sample, kReadTimeout);
     const std::int64_t now_ns = steady_ns();
+    inputs_->poll(now_ns);  // Command, Position: dds_take at a low rate, never waits
     if (status == hal::ReadStatus::kSample) {
       on_sample(sample);
       last_sample_steady_ns = now_ns;
@@ -147,6 +157,7 @@ RunSummary Component::run() {
                  : source_error        ? gyrocompass_SOURCE_ERROR
                                        : gyrocompass_SOURCE_OK);
   summary.readers_acked = publisher_.wait_for_acks(kFinalAckTimeout);
+  summary.readers_acked = inputs_->wait_for_acks(kFinalAckTimeout) && summary.readers_acked;
 
   summary.solution = aligner_.solution();
   summary.source_health = source_->health();

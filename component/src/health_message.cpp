@@ -30,6 +30,7 @@ gyrocompass_Health make_health(const HealthInputs& in) noexcept {
   msg.published_count = in.published_count;
   msg.publish_errors = in.publish_errors;
   msg.last_error = const_cast<char*>(in.last_error.c_str());
+  fill_input_health(msg, in.inputs);
   return msg;
 }
 

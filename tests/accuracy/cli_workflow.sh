@@ -31,6 +31,17 @@ awk -v h="$cal" 'BEGIN { d = h - 123.4; if (d < 0) d = -d; exit !(d < 3.0) }' ||
   fail "calibrated heading $cal vs 123.4"
 awk -v h="$raw" -v c="$cal" 'BEGIN { d = h - c; if (d < 0) d = -d; exit !(d > 2.0) }' ||
   fail "uncalibrated heading $raw should differ from calibrated $cal by degrees"
+# Against the truth and the reported sigma: calibrated within 3 sigma, uncalibrated beyond it
+# and at least 3x further from the truth.
+sigma=$("$bin" align --source "file://$work/run.kvh" --lat 49 --calibration "$work/cal.yaml" --json |
+  sed -n 's/.*"heading_std_deg":\([-0-9.e+]*\).*/\1/p')
+awk -v c="$cal" -v r="$raw" -v s="$sigma" 'BEGIN { dc = c - 123.4; if (dc < 0) dc = -dc;
+  dr = r - 123.4; if (dr < 0) dr = -dr; exit !(dc < 3 * s && dr > 3 * s && dr > 3 * dc) }' ||
+  fail "calibrated $cal / uncalibrated $raw vs truth 123.4 with sigma $sigma"
+# The same file through the config key bias.calibration_file.
+viakey=$("$bin" align --source "file://$work/run.kvh" --lat 49 \
+  --set "bias.calibration_file=$work/cal.yaml" --json | heading)
+[ "$viakey" = "$cal" ] || fail "bias.calibration_file gave $viakey, --calibration $cal"
 
 # 3. Too few poses: refused, exit 1, with found/needed.
 "$bin" simulate --out "$work/few.kvh" --poses "0,0,0;90,0,180;45,90,0" --hold 20 --transition 3 \
@@ -67,4 +78,4 @@ grep -q "135 pairs of bearings to different landmarks" "$work/bearing.txt" ||
   fail "pairs: $(cat "$work/bearing.txt")"
 mad=$(sed -n 's/.*mean absolute deviation \([0-9.]*\) deg.*/\1/p' "$work/bearing.txt")
 awk -v m="$mad" 'BEGIN { exit !(m < 1.5) }' || fail "calibrated pair deviation $mad deg"
-echo "cli workflow ok: calibrated heading $cal, uncalibrated $raw, ARW $arw, bearing MAD $mad"
+echo "cli workflow ok: calibrated heading $cal (sigma $sigma), uncalibrated $raw, ARW $arw, bearing MAD $mad"

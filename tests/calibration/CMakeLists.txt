@@ -6,6 +6,7 @@ gyrocompass_add_gtest(gyrocompass_calibration_tests
     static_detector_test.cpp
     bias_calibration_test.cpp
     calibration_acceptance_test.cpp
+    calibration_campaign_test.cpp
   LIBS gyrocompass::estimator gyrocompass::hal_sim GeographicLib::GeographicLib
   LABELS calibration)
 target_include_directories(gyrocompass_calibration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -27,6 +27,14 @@ gyrocompass_add_gtest(gyrocompass_component_tests
   LIBS gyrocompass::component gyrocompass_component_test_support
   LABELS component)
 
+# Inputs of the running component (Command, Position, Calibration, the campaign), domains 190-193.
+gyrocompass_add_gtest(gyrocompass_inputs_tests
+  SOURCES
+    input_validation_test.cpp
+    inputs_dds_test.cpp
+  LIBS gyrocompass::component gyrocompass::hal_sim gyrocompass_component_test_support
+  LABELS component)
+
 gyrocompass_add_gtest(gyrocompass_cli_tests
   SOURCES cli_test.cpp
   LIBS gyrocompass_component_test_support nlohmann_json::nlohmann_json

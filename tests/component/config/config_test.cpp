@@ -539,7 +539,7 @@ TEST(ConfigGenerated, GivenTheConfigurationDocThenItHoldsTheSchemaTable) {
 
 TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   const std::vector<KeyInfo> keys = schema();
-  ASSERT_EQ(keys.size(), 17U);
+  ASSERT_EQ(keys.size(), 18U);
   std::set<std::string> seen;
   for (const KeyInfo& k : keys) {
     EXPECT_TRUE(seen.insert(k.key).second) << "duplicate " << k.key;
@@ -556,6 +556,20 @@ TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   }
   EXPECT_EQ(keys[5].key, "alignment.block_s");
   EXPECT_EQ(keys[5].range, "[0.01, 1], <= alignment.window_s");
+}
+
+TEST(ConfigSchema, GivenTheCalibrationFileKeyThenEmptyMeansNoneAndAPathIsKept) {
+  Config c = parse_config("bias:\n  calibration_file: \"\"\n", "site.yaml");
+  EXPECT_EQ(c.calibration_file, "");
+  c = parse_config("bias:\n  calibration_file: cal/imu7.yaml\n", "site.yaml");
+  EXPECT_EQ(c.calibration_file, "cal/imu7.yaml");
+  EXPECT_FALSE(c == Config{});
+  set_key(c, "bias.calibration_file", "");
+  EXPECT_TRUE(c == Config{});
+  // still a string key: a map is refused with the key named
+  EXPECT_THROW((void)parse_config("bias:\n  calibration_file: {a: 1}\n", "site.yaml"), ConfigError);
+  // other string keys still refuse the empty string
+  EXPECT_THROW(set_key(c, "sensor_id", ""), ConfigError);
 }
 
 TEST(ConfigSchema, GivenAValueJustOutsideEachNumericRangeThenRefusedNamingTheKey) {

@@ -17,6 +17,9 @@
 
 namespace gyrocompass::component {
 
+class InputController;
+struct CalibrationRecord;
+
 /// How a run ended and what it produced.
 struct RunSummary {
   estimator::AlignmentSolution solution;  ///< the final solution (also published)
@@ -57,6 +60,11 @@ class Component {
   /// Runs until the source ends or stop() is called, then publishes the final state, waits
   /// (at most kFinalAckTimeout) for readers to acknowledge it and returns.
   RunSummary run();
+  /// The calibration in use (e.g. from --calibration FILE): its biases replace the
+  /// configuration's; it is what the Calibration topic carries (else the config biases, method
+  /// "config"). Call before run().
+  void use_calibration(const CalibrationRecord& record);
+
   /// Asks run() to return; async-signal-safe (an atomic store), callable from any thread.
   void stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
 
@@ -83,6 +91,9 @@ class Component {
   std::int64_t last_t_ns_ = 0;
   std::uint64_t publish_errors_seen_ = 0;
   std::string last_error_;  // most recent source or publish error
+  // Command/Position readers, Calibration writer, calibration campaign (acts on config_ and
+  // aligner_).
+  std::unique_ptr<InputController> inputs_;
 };
 
 }  // namespace gyrocompass::component

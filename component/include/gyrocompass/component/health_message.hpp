@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "gyrocompass/component/input_health.hpp"
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/source_health.hpp"
 
@@ -25,6 +26,7 @@ struct HealthInputs {
   std::uint64_t published_count = 0;  ///< DDS writes that succeeded, all topics
   std::uint64_t publish_errors = 0;   ///< DDS writes that failed, all topics
   const std::string& last_error;      ///< most recent source or publish error
+  InputHealth inputs{};               ///< Command/Position counters, the campaign (input_health.hpp)
 };
 
 /// Builds a Health sample; it points into the strings of `inputs` (keep them alive).

@@ -34,6 +34,8 @@ class Publisher {
   [[nodiscard]] std::uint64_t publish_errors() const noexcept { return publish_errors_; }
   /// Text of the most recent failed write, empty if none.
   [[nodiscard]] const std::string& last_error() const noexcept { return last_error_; }
+  /// The participant, for further entities on it (the Calibration writer, the input readers).
+  [[nodiscard]] const dds::Participant& participant() const noexcept { return participant_; }
 
  private:
   bool count(dds_return_t result, const char* topic) noexcept;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The five topic types of idl/gyrocompass.idl bound to their descriptors, and their topic names.
+// The topic types of idl/gyrocompass.idl bound to their descriptors, and their topic names.
 
 #include <gyrocompass.h>
 
@@ -14,6 +14,9 @@ inline constexpr const char* kAttitudeTopic = "gyrocompass/Attitude";
 inline constexpr const char* kImuSampleTopic = "gyrocompass/ImuSample";
 inline constexpr const char* kCalibrationTopic = "gyrocompass/Calibration";
 inline constexpr const char* kHealthTopic = "gyrocompass/Health";
+/// Inputs, subscribed by `gyrocompass run`.
+inline constexpr const char* kCommandTopic = "gyrocompass/Command";
+inline constexpr const char* kPositionTopic = "gyrocompass/Position";
 
 }  // namespace gyrocompass::component
 
@@ -40,6 +43,14 @@ struct TypeSupport<gyrocompass_Calibration> {
 template <>
 struct TypeSupport<gyrocompass_Health> {
   static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Health_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_Command> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Command_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_Position> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Position_desc; }
 };
 
 }  // namespace gyrocompass::component::dds

@@ -91,6 +91,9 @@ class StaticDetector {
   /// 3e+06x the noise model, ...". Empty when nothing was rejected.
   [[nodiscard]] std::vector<std::string> rejection_summary() const;
 
+  /// Length of the still run still open (not yet a pose or rejected) [s], untrimmed; 0 while
+  /// the IMU moves. A live campaign uses it to tell the operator how long to keep holding.
+  [[nodiscard]] double open_still_s() const noexcept { return run_duration_s_; }
   [[nodiscard]] std::uint64_t samples() const noexcept { return samples_; }
   [[nodiscard]] std::uint64_t invalid_samples() const noexcept { return invalid_samples_; }
   /// Median over still blocks of (sample variance / model variance), per sensor: how much

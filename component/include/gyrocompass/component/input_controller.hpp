@@ -1,0 +1,88 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrocompass/component/calibration_record.hpp"
+#include "gyrocompass/component/calibration_writer.hpp"
+#include "gyrocompass/component/dds/participant.hpp"
+#include "gyrocompass/component/input_health.hpp"
+#include "gyrocompass/component/input_subscriber.hpp"
+#include "gyrocompass/config/config.hpp"
+#include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
+#include "gyrocompass/estimator/static_aligner.hpp"
+
+namespace gyrocompass::component {
+
+/// The inputs side of `gyrocompass run`: the Command and Position readers, the Calibration
+/// writer and the calibration campaign. It acts on the component's configuration and aligner
+/// (both owned by the Component, which outlives it). Everything called from the sample loop is
+/// noexcept and never waits: the readers are polled with dds_take at kPollPeriod of wall time.
+class InputController {
+ public:
+  /// How often poll() takes from the readers (wall clock).
+  static constexpr std::chrono::milliseconds kPollPeriod{100};
+
+  /// @param config  the component's configuration: position and biases are updated in place
+  /// @param aligner the component's aligner (restarted, re-positioned, rebuilt with new biases)
+  /// @throws dds::Error when a DDS entity cannot be created.
+  InputController(const dds::Participant& participant, config::Config& config,
+                  estimator::StaticAligner& aligner);
+
+  /// The calibration in use (e.g. from a calibration file); its biases replace the
+  /// configuration's and the aligner is rebuilt. Published by start() or at once after it.
+  void use_calibration(const CalibrationRecord& record);
+  [[nodiscard]] const CalibrationRecord& calibration() const noexcept { return calibration_; }
+
+  /// Publishes the calibration in use (once, at the start of the run).
+  void start() noexcept;
+  /// Takes and handles the inputs that arrived, when kPollPeriod passed since the last poll
+  /// (`steady_ns`: steady clock now).
+  void poll(std::int64_t steady_ns) noexcept;
+  /// During a campaign the measurement goes to it (and true is returned: the aligner must not
+  /// get it); else false.
+  bool on_measurement(const estimator::ImuMeasurement& m) noexcept;
+
+  [[nodiscard]] InputHealth health() const noexcept;
+  [[nodiscard]] std::uint64_t published_count() const noexcept {
+    return writer_.published_count();
+  }
+  [[nodiscard]] std::uint64_t publish_errors() const noexcept { return writer_.publish_errors(); }
+  bool wait_for_acks(std::chrono::nanoseconds timeout) noexcept {
+    return writer_.wait_for_acks(timeout);
+  }
+
+ private:
+  void handle(const InputEvent& event) noexcept;
+  void reject(const InputEvent& event) noexcept;
+  void set_position(const PositionFix& fix) noexcept;
+  void start_campaign(std::uint32_t poses) noexcept;
+  void end_campaign() noexcept;
+  void publish_calibration() noexcept;
+  void rebuild_aligner() noexcept;
+
+  config::Config& config_;
+  estimator::StaticAligner& aligner_;
+  CalibrationWriter writer_;
+  InputSubscriber subscriber_;
+  CalibrationRecord calibration_;
+  bool started_ = false;
+  std::int64_t last_poll_ns_ = 0;
+  std::vector<InputEvent> events_;
+  std::unique_ptr<estimator::CalibrationCampaign> campaign_;
+  estimator::CampaignState campaign_state_ = estimator::CampaignState::kIdle;
+  std::uint32_t poses_collected_ = 0;
+  std::uint32_t poses_required_ = 0;
+  std::string campaign_prompt_;
+  std::string last_rejection_;
+  std::uint64_t commands_accepted_ = 0;
+  std::uint64_t commands_rejected_ = 0;
+  std::uint64_t positions_accepted_ = 0;
+  std::uint64_t positions_rejected_ = 0;
+};
+
+}  // namespace gyrocompass::component

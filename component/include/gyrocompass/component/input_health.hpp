@@ -1,0 +1,34 @@
+#pragma once
+
+#include <gyrocompass.h>
+
+#include <cstdint>
+#include <string>
+
+#include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
+
+namespace gyrocompass::component {
+
+/// What Health reports about the inputs and the campaign.
+struct InputHealth {
+  std::uint64_t commands_accepted = 0;
+  std::uint64_t commands_rejected = 0;
+  std::uint64_t positions_accepted = 0;
+  std::uint64_t positions_rejected = 0;
+  const std::string* last_rejection = nullptr;  ///< never null once an InputController exists
+  double latitude_deg = 0.0;                    ///< position in use
+  double height_m = 0.0;
+  estimator::CampaignState campaign_state = estimator::CampaignState::kIdle;
+  std::uint32_t poses_collected = 0;
+  std::uint32_t poses_required = 0;
+  const std::string* campaign_prompt = nullptr;  ///< never null once an InputController exists
+};
+
+/// The IDL value of a campaign state.
+[[nodiscard]] gyrocompass_CampaignState to_idl_campaign_state(estimator::CampaignState s) noexcept;
+
+/// Fills the inputs/campaign block of a Health sample (it points into the strings of `in`);
+/// null strings become "".
+void fill_input_health(gyrocompass_Health& msg, const InputHealth& in) noexcept;
+
+}  // namespace gyrocompass::component

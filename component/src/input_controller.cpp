@@ -1,0 +1,221 @@
+#include "gyrocompass/component/input_controller.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <exception>
+#include <utility>
+
+#include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
+
+namespace gyrocompass::component {
+
+namespace {
+
+const char* topic_name(InputEvent::Topic topic) noexcept {
+  return topic == InputEvent::Topic::kCommand ? "Command" : "Position";
+}
+
+}  // namespace
+
+InputController::InputController(const dds::Participant& participant, config::Config& config,
+                                 estimator::StaticAligner& aligner)
+    : config_(config),
+      aligner_(aligner),
+      writer_(participant),
+      subscriber_(participant, config.sensor_id),
+      calibration_(calibration_from_config(config)) {
+  events_.reserve(2 * dds::Reader<gyrocompass_Command>::kMaxBatch);
+  campaign_prompt_ = "no campaign";
+}
+
+void InputController::use_calibration(const CalibrationRecord& record) {
+  calibration_ = record;
+  apply_biases(calibration_, config_);
+  rebuild_aligner();
+  if (started_) publish_calibration();
+}
+
+void InputController::rebuild_aligner() noexcept {
+  try {
+    aligner_ = estimator::StaticAligner(config_.alignment, aligner_.earth());
+  } catch (const std::exception& e) {
+    // The biases were range-checked (config, calibration file, calibrate_biases); keep going
+    // with the old aligner rather than stopping the loop.
+    spdlog::error("new biases not applied: {}", e.what());
+  }
+}
+
+void InputController::publish_calibration() noexcept {
+  if (calibration_.computed_wall_ns == 0) calibration_.computed_wall_ns = wall_clock_ns();
+  const gyrocompass_Calibration msg =
+      make_calibration(calibration_, config_.sensor_id, to_idl_time(calibration_.computed_wall_ns));
+  if (!writer_.publish(msg)) spdlog::warn("{}", writer_.last_error());
+}
+
+void InputController::start() noexcept {
+  started_ = true;
+  publish_calibration();
+}
+
+void InputController::poll(std::int64_t steady_ns) noexcept {
+  if (steady_ns - last_poll_ns_ < std::chrono::nanoseconds(kPollPeriod).count()) return;
+  last_poll_ns_ = steady_ns;
+  events_.clear();
+  subscriber_.poll(events_);
+  for (const InputEvent& event : events_) handle(event);
+}
+
+void InputController::reject(const InputEvent& event) noexcept {
+  if (event.topic == InputEvent::Topic::kCommand) {
+    ++commands_rejected_;
+  } else {
+    ++positions_rejected_;
+  }
+  try {
+    last_rejection_ = std::string(topic_name(event.topic)) + " rejected: " + event.reason;
+  } catch (...) {
+    // Out of memory for the text: the counter still says it.
+  }
+  spdlog::warn("{}", last_rejection_);
+}
+
+void InputController::set_position(const PositionFix& fix) noexcept {
+  try {
+    aligner_.set_earth(estimator::EarthModel(fix.latitude_deg, fix.height_m));
+  } catch (const std::exception& e) {
+    // validate_position_fix() keeps the values inside EarthModel's ranges; should it not,
+    // the position is not used.
+    spdlog::error("position not applied: {}", e.what());
+    return;
+  }
+  config_.latitude_deg = fix.latitude_deg;
+  config_.height_m = fix.height_m;
+  spdlog::info("position from {}: latitude {} deg, longitude {} deg, height {} m (gravity {:.6f} "
+               "m/s^2)",
+               fix.source.empty() ? "?" : fix.source, fix.latitude_deg, fix.longitude_deg,
+               fix.height_m, aligner_.earth().gravity_m_s2());
+}
+
+void InputController::handle(const InputEvent& event) noexcept {
+  if (!event.ok) {
+    reject(event);
+    return;
+  }
+  if (event.topic == InputEvent::Topic::kPosition) {
+    ++positions_accepted_;
+    set_position(event.position);
+    return;
+  }
+  const CommandRequest& command = event.command;
+  spdlog::info("command {} (sequence {}, from {})", to_string(command.kind), command.sequence,
+               command.issuer.empty() ? "?" : command.issuer);
+  switch (command.kind) {
+    case CommandKind::kStartAlignment:
+      if (campaign_) {
+        campaign_.reset();
+        campaign_state_ = estimator::CampaignState::kFailed;
+        campaign_prompt_ = "campaign cancelled by start_alignment";
+        spdlog::info("{}", campaign_prompt_);
+      }
+      aligner_.restart();
+      ++commands_accepted_;
+      return;
+    case CommandKind::kSetPosition:
+      ++commands_accepted_;
+      set_position(command.position);
+      return;
+    case CommandKind::kStartCalibration:
+      start_campaign(command.poses);
+      return;
+  }
+}
+
+void InputController::start_campaign(std::uint32_t poses) noexcept {
+  estimator::CampaignConfig campaign;
+  campaign.poses_required = poses;
+  campaign.detector.noise = config_.alignment.noise;
+  campaign.calibration.noise = config_.alignment.noise;
+  try {
+    campaign_ = std::make_unique<estimator::CalibrationCampaign>(campaign, aligner_.earth());
+  } catch (const std::exception& e) {
+    try {
+      reject(InputEvent::refused(InputEvent::Topic::kCommand,
+                                 std::string("start_calibration: ") + e.what()));
+    } catch (...) {
+      ++commands_rejected_;
+    }
+    return;
+  }
+  ++commands_accepted_;
+  campaign_state_ = campaign_->progress().state;
+  poses_required_ = poses;
+  poses_collected_ = 0;
+  campaign_prompt_ = campaign_->progress().prompt;
+  // The heading of a turning IMU means nothing: the aligner starts again after the campaign.
+  aligner_.restart();
+  spdlog::info("calibration campaign: {} poses; {}", poses, campaign_prompt_);
+}
+
+void InputController::end_campaign() noexcept {
+  const estimator::CalibrationResult& result = campaign_->result();
+  if (result.ok) {
+    CalibrationRecord record;
+    record.gyro_bias_rad_s = result.gyro_bias_rad_s;
+    record.gyro_bias_std_rad_s = result.gyro_bias_std_rad_s;
+    record.accel_bias_m_s2 = result.accel_bias_m_s2;
+    record.accel_bias_std_m_s2 = result.accel_bias_std_m_s2;
+    try {
+      record.method = std::string("campaign ") + estimator::to_string(result.method);
+    } catch (...) {
+      record.method.clear();
+    }
+    record.poses = static_cast<std::uint32_t>(result.poses);
+    record.computed_wall_ns = wall_clock_ns();
+    calibration_ = std::move(record);
+    apply_biases(calibration_, config_);
+    publish_calibration();
+    spdlog::info("calibration campaign done: {}", campaign_prompt_);
+  } else {
+    spdlog::warn("calibration campaign failed: {}", campaign_prompt_);
+  }
+  campaign_.reset();
+  // Resume north seeking, with the new biases when there are some.
+  rebuild_aligner();
+}
+
+bool InputController::on_measurement(const estimator::ImuMeasurement& m) noexcept {
+  if (!campaign_) return false;
+  const bool ended = campaign_->add(m);
+  const estimator::CampaignProgress& progress = campaign_->progress();
+  poses_collected_ = static_cast<std::uint32_t>(progress.poses_collected);
+  campaign_state_ = progress.state;
+  if (progress.prompt != campaign_prompt_) {
+    try {
+      campaign_prompt_ = progress.prompt;
+    } catch (...) {
+      campaign_prompt_.clear();
+    }
+    // Printed when it changes: at most once per second of holding, and per pose.
+    spdlog::info("calibration campaign: {}", campaign_prompt_);
+  }
+  if (ended) end_campaign();
+  return true;
+}
+
+InputHealth InputController::health() const noexcept {
+  return InputHealth{.commands_accepted = commands_accepted_,
+                     .commands_rejected = commands_rejected_,
+                     .positions_accepted = positions_accepted_,
+                     .positions_rejected = positions_rejected_,
+                     .last_rejection = &last_rejection_,
+                     .latitude_deg = config_.latitude_deg,
+                     .height_m = config_.height_m,
+                     .campaign_state = campaign_state_,
+                     .poses_collected = poses_collected_,
+                     .poses_required = poses_required_,
+                     .campaign_prompt = &campaign_prompt_};
+}
+
+}  // namespace gyrocompass::component

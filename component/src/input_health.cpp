@@ -1,0 +1,40 @@
+#include "gyrocompass/component/input_health.hpp"
+
+namespace gyrocompass::component {
+
+namespace {
+char* text(const std::string* s) noexcept {
+  static char empty[] = "";
+  return s == nullptr ? empty : const_cast<char*>(s->c_str());  // Cyclone only reads strings
+}
+}  // namespace
+
+gyrocompass_CampaignState to_idl_campaign_state(estimator::CampaignState s) noexcept {
+  switch (s) {
+    case estimator::CampaignState::kIdle:
+      return gyrocompass_CAMPAIGN_IDLE;
+    case estimator::CampaignState::kCollecting:
+      return gyrocompass_CAMPAIGN_COLLECTING;
+    case estimator::CampaignState::kSucceeded:
+      return gyrocompass_CAMPAIGN_SUCCEEDED;
+    case estimator::CampaignState::kFailed:
+      return gyrocompass_CAMPAIGN_FAILED;
+  }
+  return gyrocompass_CAMPAIGN_IDLE;
+}
+
+void fill_input_health(gyrocompass_Health& msg, const InputHealth& in) noexcept {
+  msg.commands_accepted = in.commands_accepted;
+  msg.commands_rejected = in.commands_rejected;
+  msg.positions_accepted = in.positions_accepted;
+  msg.positions_rejected = in.positions_rejected;
+  msg.last_input_rejection = text(in.last_rejection);
+  msg.position_latitude_deg = in.latitude_deg;
+  msg.position_height_m = in.height_m;
+  msg.campaign_state = to_idl_campaign_state(in.campaign_state);
+  msg.poses_collected = in.poses_collected;
+  msg.poses_required = in.poses_required;
+  msg.campaign_prompt = text(in.campaign_prompt);
+}
+
+}  // namespace gyrocompass::component

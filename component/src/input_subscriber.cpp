@@ -1,0 +1,70 @@
+#include "gyrocompass/component/input_subscriber.hpp"
+
+#include <chrono>
+#include <exception>
+#include <utility>
+
+#include "gyrocompass/component/topic_types.hpp"
+
+namespace gyrocompass::component {
+
+namespace {
+// Cyclone ignores max_blocking_time on readers; its default, for clarity.
+constexpr std::chrono::milliseconds kReaderBlocking{100};
+constexpr int kCommandDepth = 16;
+}  // namespace
+
+dds::Qos command_reader_qos() {
+  dds::Qos qos;
+  qos.reliable(kReaderBlocking).keep_last(kCommandDepth).volatile_durability();
+  return qos;
+}
+
+dds::Qos position_reader_qos() {
+  dds::Qos qos;
+  qos.reliable(kReaderBlocking).keep_last(1).volatile_durability();
+  return qos;
+}
+
+InputSubscriber::InputSubscriber(const dds::Participant& participant, std::string sensor_id)
+    : sensor_id_(std::move(sensor_id)),
+      command_topic_(participant, kCommandTopic),
+      position_topic_(participant, kPositionTopic),
+      command_reader_(participant, command_topic_, command_reader_qos()),
+      position_reader_(participant, position_topic_, position_reader_qos()) {}
+
+void InputSubscriber::poll(std::vector<InputEvent>& events) noexcept {
+  auto failed = [&events](InputEvent::Topic topic, const char* what) noexcept {
+    try {
+      events.push_back(InputEvent::refused(topic, what));
+    } catch (...) {
+      // Out of memory: drop the report; the next poll tries again.
+    }
+  };
+  try {
+    (void)command_reader_.take([&](const gyrocompass_Command& msg, const dds_sample_info_t&) {
+      if (!addressed_to(msg.sensor_id, sensor_id_)) return;
+      Validated<CommandRequest> v = validate_command(msg);
+      InputEvent event = InputEvent::refused(InputEvent::Topic::kCommand, std::move(v.reason));
+      event.ok = v.ok;
+      event.command = std::move(v.value);
+      events.push_back(std::move(event));
+    });
+  } catch (const std::exception& e) {
+    failed(InputEvent::Topic::kCommand, e.what());
+  }
+  try {
+    (void)position_reader_.take([&](const gyrocompass_Position& msg, const dds_sample_info_t&) {
+      if (!addressed_to(msg.sensor_id, sensor_id_)) return;
+      Validated<PositionFix> v = validate_position(msg);
+      InputEvent event = InputEvent::refused(InputEvent::Topic::kPosition, std::move(v.reason));
+      event.ok = v.ok;
+      event.position = std::move(v.value);
+      events.push_back(std::move(event));
+    });
+  } catch (const std::exception& e) {
+    failed(InputEvent::Topic::kPosition, e.what());
+  }
+}
+
+}  // namespace gyrocompass::component

@@ -1,0 +1,115 @@
+#include "gyrocompass/component/input_validation.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <cmath>
+
+namespace gyrocompass::component {
+
+namespace {
+
+constexpr double kMaxLatitudeDeg = 89.0;  // as the config's position.latitude_deg
+constexpr double kMaxLongitudeDeg = 180.0;
+constexpr double kMinHeightM = -12000.0;  // as the config's position.height_m
+constexpr double kMaxHeightM = 20000.0;
+
+constexpr const char* kStartAlignment = "start_alignment";
+constexpr const char* kStartCalibration = "start_calibration";
+constexpr const char* kSetPosition = "set_position";
+
+std::string text_of(const char* s) { return s == nullptr ? std::string{} : std::string(s); }
+
+// "" when x is finite and in [lo, hi], else why not.
+std::string check_range(const char* field, double x, double lo, double hi, const char* unit) {
+  if (std::isfinite(x) && x >= lo && x <= hi) return {};
+  return fmt::format("{} = {}: {}, allowed [{}, {}] {}", field, x,
+                     std::isfinite(x) ? "out of range" : "not a finite number", lo, hi, unit);
+}
+
+}  // namespace
+
+const char* to_string(CommandKind kind) noexcept {
+  switch (kind) {
+    case CommandKind::kStartAlignment:
+      return kStartAlignment;
+    case CommandKind::kStartCalibration:
+      return kStartCalibration;
+    case CommandKind::kSetPosition:
+      return kSetPosition;
+  }
+  return "?";
+}
+
+bool addressed_to(const char* sensor_id, std::string_view own) noexcept {
+  if (sensor_id == nullptr) return false;
+  const std::string_view id(sensor_id);
+  return id == own || id == "*";
+}
+
+Validated<PositionFix> validate_position_fix(const PositionFix& fix) {
+  Validated<PositionFix> out;
+  for (const std::string& why :
+       {check_range("latitude_deg", fix.latitude_deg, -kMaxLatitudeDeg, kMaxLatitudeDeg, "deg"),
+        check_range("longitude_deg", fix.longitude_deg, -kMaxLongitudeDeg, kMaxLongitudeDeg,
+                    "deg"),
+        check_range("height_m", fix.height_m, kMinHeightM, kMaxHeightM, "m")}) {
+    if (!why.empty()) {
+      out.reason = why;
+      return out;
+    }
+  }
+  out.ok = true;
+  out.value = fix;
+  return out;
+}
+
+Validated<PositionFix> validate_position(const gyrocompass_Position& msg) {
+  return validate_position_fix(PositionFix{.latitude_deg = msg.latitude_deg,
+                                           .longitude_deg = msg.longitude_deg,
+                                           .height_m = msg.height_m,
+                                           .source = text_of(msg.source)});
+}
+
+Validated<CommandRequest> validate_command(const gyrocompass_Command& msg) {
+  Validated<CommandRequest> out;
+  CommandRequest& request = out.value;
+  request.sequence = msg.command_seq;
+  request.issuer = text_of(msg.issuer);
+  const std::string kind = text_of(msg.kind);
+  if (kind == kStartAlignment) {
+    request.kind = CommandKind::kStartAlignment;
+  } else if (kind == kStartCalibration) {
+    request.kind = CommandKind::kStartCalibration;
+    if (msg.poses != 0 && (msg.poses < kMinCampaignPoses || msg.poses > kMaxCampaignPoses)) {
+      out.reason = fmt::format("start_calibration: poses = {}: allowed 0 (default {}) or [{}, {}]",
+                               msg.poses, kDefaultCampaignPoses, kMinCampaignPoses,
+                               kMaxCampaignPoses);
+      return out;
+    }
+    request.poses = msg.poses == 0 ? kDefaultCampaignPoses : msg.poses;
+  } else if (kind == kSetPosition) {
+    request.kind = CommandKind::kSetPosition;
+    const Validated<PositionFix> fix =
+        validate_position_fix(PositionFix{.latitude_deg = msg.latitude_deg,
+                                          .longitude_deg = msg.longitude_deg,
+                                          .height_m = msg.height_m,
+                                          .source = request.issuer});
+    if (!fix.ok) {
+      out.reason = "set_position: " + fix.reason;
+      return out;
+    }
+    request.position = fix.value;
+  } else {
+    std::string shown = kind.substr(0, 64);
+    for (char& c : shown) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    }
+    out.reason = fmt::format("unknown command kind \"{}\", known: {}, {}, {}", shown,
+                             kStartAlignment, kStartCalibration, kSetPosition);
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace gyrocompass::component
