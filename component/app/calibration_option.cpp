@@ -30,11 +30,12 @@ std::optional<tools::CalibrationFile> apply_configured_calibration(config::Confi
   if (config.calibration_file.empty()) return std::nullopt;
   tools::CalibrationFile file = tools::load_calibration(config.calibration_file);
   tools::apply_calibration(file, config);
-  spdlog::info("calibration {} ({}, {} poses): gyro bias [{:.3e}, {:.3e}, {:.3e}] rad/s, accel "
-               "bias [{:.3e}, {:.3e}, {:.3e}] m/s^2",
-               config.calibration_file, file.method, file.poses, file.gyro_bias_rad_s.x(),
-               file.gyro_bias_rad_s.y(), file.gyro_bias_rad_s.z(), file.accel_bias_m_s2.x(),
-               file.accel_bias_m_s2.y(), file.accel_bias_m_s2.z());
+  spdlog::info(
+      "calibration {} ({}, {} poses): gyro bias [{:.3e}, {:.3e}, {:.3e}] rad/s, accel "
+      "bias [{:.3e}, {:.3e}, {:.3e}] m/s^2",
+      config.calibration_file, file.method, file.poses, file.gyro_bias_rad_s.x(),
+      file.gyro_bias_rad_s.y(), file.gyro_bias_rad_s.z(), file.accel_bias_m_s2.x(),
+      file.accel_bias_m_s2.y(), file.accel_bias_m_s2.z());
   return file;
 }
 

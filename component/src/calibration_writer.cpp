@@ -7,8 +7,7 @@
 namespace gyrocompass::component {
 
 CalibrationWriter::CalibrationWriter(const dds::Participant& participant)
-    : topic_(participant, kCalibrationTopic),
-      writer_(participant, topic_, status_writer_qos()) {}
+    : topic_(participant, kCalibrationTopic), writer_(participant, topic_, status_writer_qos()) {}
 
 bool CalibrationWriter::publish(const gyrocompass_Calibration& msg) noexcept {
   const dds_return_t result = writer_.write(msg, from_idl_time(msg.stamp));

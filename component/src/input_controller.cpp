@@ -92,10 +92,11 @@ void InputController::set_position(const PositionFix& fix) noexcept {
   }
   config_.latitude_deg = fix.latitude_deg;
   config_.height_m = fix.height_m;
-  spdlog::info("position from {}: latitude {} deg, longitude {} deg, height {} m (gravity {:.6f} "
-               "m/s^2)",
-               fix.source.empty() ? "?" : fix.source, fix.latitude_deg, fix.longitude_deg,
-               fix.height_m, aligner_.earth().gravity_m_s2());
+  spdlog::info(
+      "position from {}: latitude {} deg, longitude {} deg, height {} m (gravity {:.6f} "
+      "m/s^2)",
+      fix.source.empty() ? "?" : fix.source, fix.latitude_deg, fix.longitude_deg, fix.height_m,
+      aligner_.earth().gravity_m_s2());
 }
 
 void InputController::handle(const InputEvent& event) noexcept {

@@ -23,6 +23,20 @@ gyrocompass_CampaignState to_idl_campaign_state(estimator::CampaignState s) noex
   return gyrocompass_CAMPAIGN_IDLE;
 }
 
+const char* campaign_state_name(gyrocompass_CampaignState s) noexcept {
+  switch (s) {
+    case gyrocompass_CAMPAIGN_IDLE:
+      return "CAMPAIGN_IDLE";
+    case gyrocompass_CAMPAIGN_COLLECTING:
+      return "CAMPAIGN_COLLECTING";
+    case gyrocompass_CAMPAIGN_SUCCEEDED:
+      return "CAMPAIGN_SUCCEEDED";
+    case gyrocompass_CAMPAIGN_FAILED:
+      return "CAMPAIGN_FAILED";
+  }
+  return "?";
+}
+
 void fill_input_health(gyrocompass_Health& msg, const InputHealth& in) noexcept {
   msg.commands_accepted = in.commands_accepted;
   msg.commands_rejected = in.commands_rejected;

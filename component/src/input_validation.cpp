@@ -50,8 +50,7 @@ Validated<PositionFix> validate_position_fix(const PositionFix& fix) {
   Validated<PositionFix> out;
   for (const std::string& why :
        {check_range("latitude_deg", fix.latitude_deg, -kMaxLatitudeDeg, kMaxLatitudeDeg, "deg"),
-        check_range("longitude_deg", fix.longitude_deg, -kMaxLongitudeDeg, kMaxLongitudeDeg,
-                    "deg"),
+        check_range("longitude_deg", fix.longitude_deg, -kMaxLongitudeDeg, kMaxLongitudeDeg, "deg"),
         check_range("height_m", fix.height_m, kMinHeightM, kMaxHeightM, "m")}) {
     if (!why.empty()) {
       out.reason = why;
@@ -81,9 +80,9 @@ Validated<CommandRequest> validate_command(const gyrocompass_Command& msg) {
   } else if (kind == kStartCalibration) {
     request.kind = CommandKind::kStartCalibration;
     if (msg.poses != 0 && (msg.poses < kMinCampaignPoses || msg.poses > kMaxCampaignPoses)) {
-      out.reason = fmt::format("start_calibration: poses = {}: allowed 0 (default {}) or [{}, {}]",
-                               msg.poses, kDefaultCampaignPoses, kMinCampaignPoses,
-                               kMaxCampaignPoses);
+      out.reason =
+          fmt::format("start_calibration: poses = {}: allowed 0 (default {}) or [{}, {}]",
+                      msg.poses, kDefaultCampaignPoses, kMinCampaignPoses, kMaxCampaignPoses);
       return out;
     }
     request.poses = msg.poses == 0 ? kDefaultCampaignPoses : msg.poses;

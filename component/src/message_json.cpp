@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "gyrocompass/component/alignment_state.hpp"
+#include "gyrocompass/component/input_health.hpp"
 
 namespace gyrocompass::component {
 
@@ -96,7 +97,18 @@ nlohmann::json to_json(const gyrocompass_Health& msg) {
           {"temperature_c", msg.temperature_c},
           {"published_count", msg.published_count},
           {"publish_errors", msg.publish_errors},
-          {"last_error", text(msg.last_error)}};
+          {"last_error", text(msg.last_error)},
+          {"commands_accepted", msg.commands_accepted},
+          {"commands_rejected", msg.commands_rejected},
+          {"positions_accepted", msg.positions_accepted},
+          {"positions_rejected", msg.positions_rejected},
+          {"last_input_rejection", text(msg.last_input_rejection)},
+          {"position_latitude_deg", msg.position_latitude_deg},
+          {"position_height_m", msg.position_height_m},
+          {"campaign_state", campaign_state_name(msg.campaign_state)},
+          {"poses_collected", msg.poses_collected},
+          {"poses_required", msg.poses_required},
+          {"campaign_prompt", text(msg.campaign_prompt)}};
 }
 
 }  // namespace gyrocompass::component

@@ -30,6 +30,7 @@ gyrocompass_add_gtest(gyrocompass_component_tests
 # Inputs of the running component (Command, Position, Calibration, the campaign), domains 190-193.
 gyrocompass_add_gtest(gyrocompass_inputs_tests
   SOURCES
+    input_health_test.cpp
     input_validation_test.cpp
     inputs_dds_test.cpp
   LIBS gyrocompass::component gyrocompass::hal_sim gyrocompass_component_test_support

@@ -72,8 +72,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadPosition{kNaN, 0.0, 0.0, "latitude_deg = nan: not a finite number"},
         BadPosition{49.0, 180.5, 0.0, "longitude_deg = 180.5: out of range, allowed [-180, 180]"},
         BadPosition{49.0, kInf, 0.0, "longitude_deg = inf: not a finite number"},
-        BadPosition{49.0, 8.0, -12001.0, "height_m = -12001: out of range, allowed [-12000, "
-                                         "20000] m"},
+        BadPosition{49.0, 8.0, -12001.0,
+                    "height_m = -12001: out of range, allowed [-12000, "
+                    "20000] m"},
         BadPosition{49.0, 8.0, kNaN, "height_m = nan: not a finite number"}));
 
 TEST(PositionValidation, GivenNullStringsThenNothingCrashes) {

@@ -156,8 +156,8 @@ struct Peer {
     return false;
   }
 
-  void send_command(const std::string& target, const char* kind, double lat = 0.0,
-                    double lon = 0.0, double height = 0.0, std::uint32_t poses = 0) {
+  void send_command(const std::string& target, const char* kind, double lat = 0.0, double lon = 0.0,
+                    double height = 0.0, std::uint32_t poses = 0) {
     gyrocompass_Command msg{};
     msg.sensor_id = const_cast<char*>(target.c_str());
     msg.kind = const_cast<char*>(kind);
@@ -313,9 +313,9 @@ TEST_F(InputsDds, GivenCommandsAndPositionsThenValidOnesActAndBadOnesAreCountedA
   peer.send_position(id, 10.0, 20.0, 100.0);
   // THEN Health counts it and reports it in use
   HealthSeen h;
-  ASSERT_TRUE(peer.health_until(id, 10s, [](const HealthSeen& s) {
-    return s.positions_accepted == 1;
-  }, &h)) << "positions_accepted " << h.positions_accepted;
+  ASSERT_TRUE(peer.health_until(
+      id, 10s, [](const HealthSeen& s) { return s.positions_accepted == 1; }, &h))
+      << "positions_accepted " << h.positions_accepted;
   EXPECT_EQ(h.position_latitude_deg, 10.0);
   EXPECT_EQ(h.position_height_m, 100.0);
   EXPECT_EQ(h.positions_rejected, 0U);
@@ -330,8 +330,8 @@ TEST_F(InputsDds, GivenCommandsAndPositionsThenValidOnesActAndBadOnesAreCountedA
     peer.heading.take([&](const gyrocompass_Heading& s, const dds_sample_info_t&) {
       if (id != s.sensor_id || s.latitude_deg != 10.0 || s.averaging_time_s < 1.0) return;
       const estimator::AttitudeUncertainty u = estimator::predict_uncertainty(
-          config::Config{}.alignment.noise, s.averaging_time_s, 10.0 * kDeg,
-          earth10.gravity_m_s2(), earth10.earth_rate_rad_s());
+          config::Config{}.alignment.noise, s.averaging_time_s, 10.0 * kDeg, earth10.gravity_m_s2(),
+          earth10.earth_rate_rad_s());
       EXPECT_NEAR(s.heading_std_rad, u.heading_std_rad, 1e-12 * u.heading_std_rad);
       checked = true;
     });
@@ -349,10 +349,12 @@ TEST_F(InputsDds, GivenCommandsAndPositionsThenValidOnesActAndBadOnesAreCountedA
   peer.send_command("someone-else", "self_destruct");
   peer.send_position("someone-else", 1.0, 1.0, 1.0);
   // THEN each is rejected and counted, the position in use does not change, nothing crashes
-  ASSERT_TRUE(peer.health_until(id, 10s, [](const HealthSeen& s) {
-    return s.positions_rejected == 2 && s.commands_rejected == 3;
-  }, &h)) << "rejected: positions " << h.positions_rejected << ", commands "
-          << h.commands_rejected << "; last: " << h.last_input_rejection;
+  ASSERT_TRUE(peer.health_until(
+      id, 10s,
+      [](const HealthSeen& s) { return s.positions_rejected == 2 && s.commands_rejected == 3; },
+      &h))
+      << "rejected: positions " << h.positions_rejected << ", commands " << h.commands_rejected
+      << "; last: " << h.last_input_rejection;
   EXPECT_EQ(h.positions_accepted, 1U);
   EXPECT_EQ(h.commands_accepted, 0U);
   EXPECT_EQ(h.position_latitude_deg, 10.0);
@@ -366,9 +368,9 @@ TEST_F(InputsDds, GivenCommandsAndPositionsThenValidOnesActAndBadOnesAreCountedA
   peer.send_command(id, "set_position", -20.5, 30.0, -50.0);
   peer.send_command("*", "start_alignment");
   // THEN both are carried out
-  ASSERT_TRUE(peer.health_until(id, 10s, [](const HealthSeen& s) {
-    return s.commands_accepted == 2;
-  }, &h)) << "commands_accepted " << h.commands_accepted;
+  ASSERT_TRUE(peer.health_until(
+      id, 10s, [](const HealthSeen& s) { return s.commands_accepted == 2; }, &h))
+      << "commands_accepted " << h.commands_accepted;
   EXPECT_EQ(h.position_latitude_deg, -20.5);
   EXPECT_EQ(h.position_height_m, -50.0);
   EXPECT_EQ(h.commands_rejected, 3U);
@@ -393,8 +395,11 @@ TEST_F(InputsDds, GivenStartCalibrationThenTheCampaignPromptsSolvesPublishesAndR
   for (const hal::sim::SimPose& p : hal::sim::calibration_poses_12(20.0, 3.0)) {
     sim.poses.push_back(p);
   }
-  sim.poses.push_back(
-      {.heading_deg = 123.4, .pitch_deg = 2.0, .roll_deg = -3.0, .hold_s = 45.0, .transition_s = 3.0});
+  sim.poses.push_back({.heading_deg = 123.4,
+                       .pitch_deg = 2.0,
+                       .roll_deg = -3.0,
+                       .hold_s = 45.0,
+                       .transition_s = 3.0});
   Peer peer(kCampaignDomain);
   RunningComponent running(test_config(kCampaignDomain, id), sim);
   ASSERT_TRUE(peer.inputs_matched(5s));
@@ -409,10 +414,14 @@ TEST_F(InputsDds, GivenStartCalibrationThenTheCampaignPromptsSolvesPublishesAndR
   // THEN Health shows it collecting with prompts, and it ends solved with 12 poses
   HealthSeen h;
   std::set<std::string> prompts;
-  ASSERT_TRUE(peer.health_until(id, 60s, [](const HealthSeen& s) {
-    return s.campaign_state == gyrocompass_CAMPAIGN_SUCCEEDED ||
-           s.campaign_state == gyrocompass_CAMPAIGN_FAILED;
-  }, &h, &prompts)) << "campaign did not end; last prompt: " << h.campaign_prompt;
+  ASSERT_TRUE(peer.health_until(
+      id, 60s,
+      [](const HealthSeen& s) {
+        return s.campaign_state == gyrocompass_CAMPAIGN_SUCCEEDED ||
+               s.campaign_state == gyrocompass_CAMPAIGN_FAILED;
+      },
+      &h, &prompts))
+      << "campaign did not end; last prompt: " << h.campaign_prompt;
   ASSERT_EQ(h.campaign_state, gyrocompass_CAMPAIGN_SUCCEEDED) << h.campaign_prompt;
   EXPECT_EQ(h.poses_collected, 12U);
   EXPECT_EQ(h.poses_required, 12U);
@@ -444,7 +453,8 @@ TEST_F(InputsDds, GivenStartCalibrationThenTheCampaignPromptsSolvesPublishesAndR
   ASSERT_TRUE(running.wait_end(60s));
   const estimator::AlignmentSolution& s = running.summary().solution;
   ASSERT_EQ(s.state, estimator::AlignmentState::kAligned) << s.fault_reason;
-  const double error_rad = std::remainder(s.attitude.heading_rad - 123.4 * kDeg, 2.0 * std::numbers::pi);
+  const double error_rad =
+      std::remainder(s.attitude.heading_rad - 123.4 * kDeg, 2.0 * std::numbers::pi);
   EXPECT_LT(std::abs(error_rad), 3.0 * s.uncertainty.heading_std_rad)
       << "heading " << s.attitude.heading_rad / kDeg << " deg, sigma "
       << s.uncertainty.heading_std_rad / kDeg << " deg";

@@ -45,14 +45,14 @@ CalibrationCampaign::CalibrationCampaign(const CampaignConfig& config, const Ear
     : config_(config), earth_(earth), detector_(config.detector, earth) {
   const std::size_t least = accel_parameters(config.calibration.accel_model) + 3;
   if (config.poses_required < least || config.poses_required > kMaxPoses) {
-    throw std::invalid_argument("campaign poses_required = " +
-                                std::to_string(config.poses_required) + ": allowed [" +
-                                std::to_string(least) + ", " + std::to_string(kMaxPoses) + "]");
+    throw std::invalid_argument(
+        "campaign poses_required = " + std::to_string(config.poses_required) + ": allowed [" +
+        std::to_string(least) + ", " + std::to_string(kMaxPoses) + "]");
   }
   if (!(config.min_separation_deg >= 0.0 && config.min_separation_deg <= 90.0)) {
-    throw std::invalid_argument("campaign min_separation_deg = " +
-                                std::to_string(config.min_separation_deg) +
-                                ": allowed [0, 90] deg");
+    throw std::invalid_argument(
+        "campaign min_separation_deg = " + std::to_string(config.min_separation_deg) +
+        ": allowed [0, 90] deg");
   }
   // The options are checked here (calibrate_biases throws for options out of range); with no
   // poses it refuses without solving.
@@ -112,14 +112,16 @@ void CalibrationCampaign::update_prompt() noexcept {
   const double still_s = detector_.open_still_s();
   try {
     if (still_s <= 0.0) {
-      progress_.prompt = duplicates_ > 0 && n > 0
-                             ? "rotate to a new orientation: the last one repeated an earlier pose (" +
-                                   count_text(n, of) + ")"
-                             : "hold still in a new orientation (" + count_text(n, of) + ")";
+      progress_.prompt =
+          duplicates_ > 0 && n > 0
+              ? "rotate to a new orientation: the last one repeated an earlier pose (" +
+                    count_text(n, of) + ")"
+              : "hold still in a new orientation (" + count_text(n, of) + ")";
     } else if (still_s < hold_needed_s_) {
       const auto left_s = static_cast<long>(std::ceil(hold_needed_s_ - still_s));
-      progress_.prompt = "hold still: " + std::to_string(left_s) + " s more in this orientation (pose " +
-                         std::to_string(n + 1) + " of " + std::to_string(of) + ")";
+      progress_.prompt = "hold still: " + std::to_string(left_s) +
+                         " s more in this orientation (pose " + std::to_string(n + 1) + " of " +
+                         std::to_string(of) + ")";
     } else {
       progress_.prompt = "rotate to a new orientation (pose " + std::to_string(n + 1) + " of " +
                          std::to_string(of) + " held long enough)";
@@ -148,8 +150,9 @@ bool CalibrationCampaign::add(const ImuMeasurement& m) noexcept {
   }
   // The prompt changes with whole seconds of holding, a pose, or the start/end of a still run.
   const double still_s = detector_.open_still_s();
-  if (std::floor(still_s) != std::floor(still_before_s) || (still_s > 0.0) != (still_before_s > 0.0) ||
-      poses_.size() != poses_before || duplicates_ != duplicates_before) {
+  if (std::floor(still_s) != std::floor(still_before_s) ||
+      (still_s > 0.0) != (still_before_s > 0.0) || poses_.size() != poses_before ||
+      duplicates_ != duplicates_before) {
     update_prompt();
   }
   return false;

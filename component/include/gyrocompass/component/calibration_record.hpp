@@ -13,10 +13,10 @@ namespace gyrocompass::component {
 /// The sensor biases `gyrocompass run` subtracts from every sample, with where they came from;
 /// what the Calibration topic carries. Body frame = IMU case axes, SI units.
 struct CalibrationRecord {
-  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();       ///< [rad/s]
-  Eigen::Vector3d gyro_bias_std_rad_s = Eigen::Vector3d::Zero();   ///< 1-sigma [rad/s], 0 = unknown
-  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();       ///< [m/s^2]
-  Eigen::Vector3d accel_bias_std_m_s2 = Eigen::Vector3d::Zero();   ///< 1-sigma [m/s^2], 0 = unknown
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();      ///< [rad/s]
+  Eigen::Vector3d gyro_bias_std_rad_s = Eigen::Vector3d::Zero();  ///< 1-sigma [rad/s], 0 = unknown
+  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();      ///< [m/s^2]
+  Eigen::Vector3d accel_bias_std_m_s2 = Eigen::Vector3d::Zero();  ///< 1-sigma [m/s^2], 0 = unknown
   std::string method = "config";  ///< "config", the file's method, "campaign joint", ...
   std::uint32_t poses = 0;        ///< static poses used (0 when set from config)
   /// When it was computed: host wall clock [ns since the POSIX epoch]; 0 = not known (the
@@ -36,6 +36,7 @@ void apply_biases(const CalibrationRecord& record, config::Config& config) noexc
                                                        gyrocompass_Time stamp) noexcept;
 
 /// Exact comparison of the biases, sigmas, method and poses (not the time).
-[[nodiscard]] bool same_calibration(const CalibrationRecord& a, const CalibrationRecord& b) noexcept;
+[[nodiscard]] bool same_calibration(const CalibrationRecord& a,
+                                    const CalibrationRecord& b) noexcept;
 
 }  // namespace gyrocompass::component

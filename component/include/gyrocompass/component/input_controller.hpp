@@ -48,9 +48,7 @@ class InputController {
   bool on_measurement(const estimator::ImuMeasurement& m) noexcept;
 
   [[nodiscard]] InputHealth health() const noexcept;
-  [[nodiscard]] std::uint64_t published_count() const noexcept {
-    return writer_.published_count();
-  }
+  [[nodiscard]] std::uint64_t published_count() const noexcept { return writer_.published_count(); }
   [[nodiscard]] std::uint64_t publish_errors() const noexcept { return writer_.publish_errors(); }
   bool wait_for_acks(std::chrono::nanoseconds timeout) noexcept {
     return writer_.wait_for_acks(timeout);

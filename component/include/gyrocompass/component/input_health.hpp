@@ -27,6 +27,9 @@ struct InputHealth {
 /// The IDL value of a campaign state.
 [[nodiscard]] gyrocompass_CampaignState to_idl_campaign_state(estimator::CampaignState s) noexcept;
 
+/// "CAMPAIGN_IDLE", ... (the IDL enumerator names), "?" for a value out of range.
+[[nodiscard]] const char* campaign_state_name(gyrocompass_CampaignState s) noexcept;
+
 /// Fills the inputs/campaign block of a Health sample (it points into the strings of `in`);
 /// null strings become "".
 void fill_input_health(gyrocompass_Health& msg, const InputHealth& in) noexcept;

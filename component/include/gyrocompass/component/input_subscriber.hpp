@@ -20,9 +20,9 @@ struct InputEvent {
   enum class Topic : std::uint8_t { kCommand, kPosition };
   Topic topic = Topic::kCommand;
   bool ok = false;
-  std::string reason;       ///< why it was refused (ok false)
-  CommandRequest command;   ///< kCommand and ok
-  PositionFix position;     ///< kPosition and ok
+  std::string reason;      ///< why it was refused (ok false)
+  CommandRequest command;  ///< kCommand and ok
+  PositionFix position;    ///< kPosition and ok
 
   [[nodiscard]] static InputEvent refused(Topic topic, std::string why) {
     InputEvent e;

@@ -33,8 +33,8 @@ struct CommandRequest {
   CommandKind kind = CommandKind::kStartAlignment;
   std::uint32_t sequence = 0;
   std::string issuer;
-  PositionFix position;          ///< kSetPosition only
-  std::uint32_t poses = 0;       ///< kStartCalibration: poses to collect (0 in: the default)
+  PositionFix position;     ///< kSetPosition only
+  std::uint32_t poses = 0;  ///< kStartCalibration: poses to collect (0 in: the default)
 };
 
 /// Poses a campaign collects when Command.poses is 0, and the range of an explicit value.

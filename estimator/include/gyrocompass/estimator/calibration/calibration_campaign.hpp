@@ -29,8 +29,8 @@ struct CampaignConfig {
   /// A pose whose gravity direction (in the body) is within this angle of an earlier pose's
   /// is not counted: it adds little to the accelerometer fit [deg], [0, 90].
   double min_separation_deg = 10.0;
-  StaticDetectorConfig detector;    ///< segmentation (min_pose_s, trim_s, thresholds, noise)
-  CalibrationOptions calibration;   ///< method, model, conditioning limit
+  StaticDetectorConfig detector;   ///< segmentation (min_pose_s, trim_s, thresholds, noise)
+  CalibrationOptions calibration;  ///< method, model, conditioning limit
 };
 
 /// What the operator is told, as Health carries it.
@@ -75,7 +75,7 @@ class CalibrationCampaign {
   std::vector<StaticPose> poses_;  // distinct poses
   std::size_t detector_poses_seen_ = 0;
   std::size_t duplicates_ = 0;
-  double hold_needed_s_ = 0.0;     // still time that makes a pose: min_pose_s + 2 trim + a block
+  double hold_needed_s_ = 0.0;  // still time that makes a pose: min_pose_s + 2 trim + a block
   CampaignProgress progress_;
   CalibrationResult result_;
 };
