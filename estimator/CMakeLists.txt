@@ -11,7 +11,8 @@ add_library(gyrocompass_estimator STATIC
   src/calibration/calibration_campaign.cpp
   src/allan/allan_accumulator.cpp
   src/allan/noise_readout.cpp
-  src/bearing/bearing.cpp)
+  src/bearing/bearing.cpp
+  src/ros_frames.cpp)
 add_library(gyrocompass::estimator ALIAS gyrocompass_estimator)
 
 target_include_directories(gyrocompass_estimator

@@ -9,6 +9,7 @@ gyrocompass_add_gtest(gyrocompass_estimator_tests
     test_heading_sigma.cpp
     test_allan.cpp
     test_bearing.cpp
+    test_ros_frames.cpp
     alloc_counter.cpp
   LIBS gyrocompass::estimator GeographicLib::GeographicLib
   LABELS estimator)
