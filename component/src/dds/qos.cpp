@@ -62,4 +62,35 @@ Qos& Qos::transient_local(std::int32_t depth) {
   return *this;
 }
 
+Qos& Qos::deadline(std::chrono::nanoseconds period) {
+  dds_qset_deadline(qos_, to_duration(period));
+  return *this;
+}
+
+Qos& Qos::lifespan(std::chrono::nanoseconds duration) {
+  dds_qset_lifespan(qos_, to_duration(duration));
+  return *this;
+}
+
+Qos& Qos::liveliness_automatic(std::chrono::nanoseconds lease) {
+  dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, to_duration(lease));
+  return *this;
+}
+
+Qos& Qos::shared_ownership() {
+  dds_qset_ownership(qos_, DDS_OWNERSHIP_SHARED);
+  return *this;
+}
+
+Qos& Qos::exclusive_ownership(std::int32_t strength) {
+  dds_qset_ownership(qos_, DDS_OWNERSHIP_EXCLUSIVE);
+  dds_qset_ownership_strength(qos_, strength);
+  return *this;
+}
+
+Qos& Qos::partition(const std::string& name) {
+  dds_qset_partition1(qos_, name.c_str());
+  return *this;
+}
+
 }  // namespace gyrocompass::component::dds

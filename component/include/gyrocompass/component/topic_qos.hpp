@@ -1,18 +1,46 @@
 #pragma once
 
+#include <chrono>
+#include <cstdint>
+
 #include "gyrocompass/component/dds/qos.hpp"
 
 namespace gyrocompass::component {
 
-// QoS of this slice (docs/topics.md). Writers never block (reliability max_blocking_time 0): a
-// write that cannot be queued fails and is counted in Health instead of stalling the sample loop.
+// QoS per topic kind; docs/qos.md gives the reasons and what readers must request to match.
+// Writers never block (reliability max_blocking_time 0): a write that cannot be queued fails and
+// is counted in Health instead of stalling the sample loop.
 
-/// Heading, Attitude writers: RELIABLE (max_blocking_time 0), KEEP_LAST 1, VOLATILE.
+/// OWNERSHIP of Heading and Attitude (config dds.ownership). Readers must use the same kind.
+enum class Ownership : std::uint8_t {
+  kShared,     ///< every writer of an instance is delivered (DDS default, what ROS 2 uses)
+  kExclusive,  ///< redundant gyrocompasses: readers get the strongest live writer only
+};
+
+/// What the Heading/Attitude QoS is derived from.
+struct NavigationQosSettings {
+  double publish_rate_hz = 10.0;  ///< publish.heading_rate_hz [Hz], > 0
+  Ownership ownership = Ownership::kShared;
+  std::int32_t ownership_strength = 0;  ///< EXCLUSIVE only: the higher wins, >= 0
+};
+
+/// Time policies of Heading/Attitude for one publish rate.
+struct NavigationTiming {
+  std::chrono::nanoseconds deadline;  ///< offered deadline: 3 publish periods
+  std::chrono::nanoseconds lifespan;  ///< 5 publish periods (0.5 s at 10 Hz)
+  std::chrono::nanoseconds lease;     ///< automatic liveliness lease: 10 periods, at least 1 s
+};
+[[nodiscard]] NavigationTiming navigation_timing(double publish_rate_hz);
+
+/// Heading, Attitude writers: RELIABLE (max_blocking_time 0), KEEP_LAST 1, VOLATILE, DEADLINE,
+/// LIFESPAN, LIVELINESS AUTOMATIC (navigation_timing()), OWNERSHIP per `settings`.
 /// "Latest value" reliability: a superseded sample is not resent.
-[[nodiscard]] dds::Qos latest_value_writer_qos();
-/// Heading, Attitude readers: RELIABLE, KEEP_LAST `depth`, VOLATILE (matches the writer; the
-/// reader-side depth only decides how many unread samples it buffers).
-[[nodiscard]] dds::Qos latest_value_reader_qos(int depth = 16);
+[[nodiscard]] dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings = {});
+/// Heading, Attitude readers: RELIABLE, KEEP_LAST `depth`, VOLATILE, no deadline or liveliness
+/// request (they match any rate), OWNERSHIP `ownership` (must equal the writers'). The reader-side
+/// depth only decides how many unread samples it buffers.
+[[nodiscard]] dds::Qos latest_value_reader_qos(int depth = 16,
+                                               Ownership ownership = Ownership::kShared);
 
 /// Health (and Calibration) writers: RELIABLE (max_blocking_time 0), TRANSIENT_LOCAL,
 /// KEEP_LAST 1: a late-joining reader gets the latest report.
@@ -20,8 +48,13 @@ namespace gyrocompass::component {
 /// Health, Calibration readers: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST `depth`.
 [[nodiscard]] dds::Qos status_reader_qos(int depth = 16);
 
-/// ImuSample (raw stream, not published in this slice): BEST_EFFORT, KEEP_LAST `depth`,
-/// VOLATILE on both sides; a best-effort reader matches both a best-effort and a reliable writer.
+/// Partition of the raw ImuSample stream: readers outside it (a topside tool with default QoS)
+/// do not match, so the stream does not cross the tether unless asked for by name.
+inline constexpr const char* kOnboardPartition = "onboard";
+
+/// ImuSample (raw stream, off unless publish.imu_rate_hz > 0): BEST_EFFORT, KEEP_LAST `depth`,
+/// VOLATILE, partition kOnboardPartition on both sides; a best-effort reader matches both a
+/// best-effort and a reliable writer.
 [[nodiscard]] dds::Qos sensor_stream_qos(int depth = 64);
 
 }  // namespace gyrocompass::component

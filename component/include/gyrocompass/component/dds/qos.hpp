@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 
 namespace gyrocompass::component::dds {
 
@@ -28,6 +29,21 @@ class Qos {
   /// TRANSIENT_LOCAL: the writer keeps its latest samples for late-joining readers; the
   /// durability-service history is set to KEEP_LAST `depth` to match.
   Qos& transient_local(std::int32_t depth = 1);
+
+  /// DEADLINE: a writer offers, a reader requests, at least one sample per instance per `period`.
+  Qos& deadline(std::chrono::nanoseconds period);
+  /// LIFESPAN: a sample older than `duration` is neither resent nor delivered.
+  Qos& lifespan(std::chrono::nanoseconds duration);
+  /// LIVELINESS AUTOMATIC: the middleware asserts the writer alive; `lease` is how long a reader
+  /// waits without it before declaring the writer dead.
+  Qos& liveliness_automatic(std::chrono::nanoseconds lease);
+  /// OWNERSHIP SHARED (every writer of an instance is delivered).
+  Qos& shared_ownership();
+  /// OWNERSHIP EXCLUSIVE: a reader gets an instance from its strongest live writer only.
+  /// `strength` is a writer-side setting (readers ignore it).
+  Qos& exclusive_ownership(std::int32_t strength = 0);
+  /// PARTITION: one partition name (readers and writers match when their partitions overlap).
+  Qos& partition(const std::string& name);
 
   [[nodiscard]] const dds_qos_t* get() const noexcept { return qos_; }
 

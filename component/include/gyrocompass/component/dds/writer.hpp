@@ -17,8 +17,11 @@ namespace gyrocompass::component::dds {
 template <typename T>
 class Writer {
  public:
-  Writer(const Participant& participant, const Topic<T>& topic, const Qos& qos)
-      : entity_(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
+  /// @param listener status callbacks (copied by Cyclone; their argument must outlive the
+  ///                 writer), nullptr for none
+  Writer(const Participant& participant, const Topic<T>& topic, const Qos& qos,
+         const dds_listener_t* listener = nullptr)
+      : entity_(dds_create_writer(participant.handle(), topic.handle(), qos.get(), listener),
                 "creating writer for topic " + topic.name()) {}
 
   /// Writes with the current host time as source timestamp. Returns DDS_RETCODE_OK or an error.

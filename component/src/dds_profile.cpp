@@ -1,0 +1,73 @@
+#include "gyrocompass/component/dds_profile.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace gyrocompass::component {
+
+std::string tether_profile_fragment() {
+  const std::string_view xml = tether_profile_xml();
+  std::string out;
+  out.reserve(xml.size());
+  std::size_t i = 0;
+  while (i < xml.size()) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = xml.find("-->", i + 4);
+      i = end == std::string_view::npos ? xml.size() : end + 3;
+      continue;
+    }
+    if (xml.compare(i, 5, "<?xml") == 0) {
+      const std::size_t end = xml.find("?>", i);
+      i = end == std::string_view::npos ? xml.size() : end + 2;
+      continue;
+    }
+    out += xml[i];
+    ++i;
+  }
+  // Drop the whitespace between tags (indentation, newlines); text values have none.
+  std::string compact;
+  compact.reserve(out.size());
+  bool after_tag = true;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const char c = out[k];
+    const bool space = c == ' ' || c == '\n' || c == '\r' || c == '\t';
+    if (space && after_tag) {
+      const std::size_t next = out.find_first_not_of(" \n\r\t", k);
+      if (next == std::string::npos || out[next] == '<') {
+        k = (next == std::string::npos ? out.size() : next) - 1;
+        continue;
+      }
+    }
+    compact += c;
+    after_tag = c == '>';
+  }
+  return compact;
+}
+
+std::string cyclonedds_uri_for(std::string_view profile, std::string_view current) {
+  if (profile == "default") return std::string(current);
+  if (profile == "tether") {
+    std::string uri = tether_profile_fragment();
+    if (!current.empty()) {
+      uri += ',';
+      uri += current;
+    }
+    return uri;
+  }
+  throw std::invalid_argument("DDS profile \"" + std::string(profile) +
+                              "\" unknown, allowed: default, tether");
+}
+
+void select_dds_profile(std::string_view profile) {
+  const char* current = std::getenv("CYCLONEDDS_URI");
+  const std::string uri = cyclonedds_uri_for(profile, current == nullptr ? "" : current);
+  if (profile == "default") return;
+  if (::setenv("CYCLONEDDS_URI", uri.c_str(), 1) != 0) {
+    throw std::runtime_error(std::string("setting CYCLONEDDS_URI for the ") + std::string(profile) +
+                             " profile: " + std::strerror(errno));
+  }
+}
+
+}  // namespace gyrocompass::component

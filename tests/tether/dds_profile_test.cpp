@@ -1,0 +1,49 @@
+// The tether profile (packaging/cyclonedds-tether.xml) as `run --tether` hands it to Cyclone.
+
+#include "gyrocompass/component/dds_profile.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace gyrocompass {
+namespace {
+
+using component::cyclonedds_uri_for;
+using component::tether_profile_fragment;
+
+TEST(TetherProfile, FragmentIsOneUriElementWithTheTetherSettings) {
+  const std::string xml = tether_profile_fragment();
+  // One element of the comma-separated CYCLONEDDS_URI: no comma, no comment, no prolog.
+  EXPECT_EQ(xml.find(','), std::string::npos);
+  EXPECT_EQ(xml.find("<!--"), std::string::npos);
+  EXPECT_EQ(xml.find("<?xml"), std::string::npos);
+  EXPECT_EQ(xml.rfind("<CycloneDDS", 0), 0U) << xml.substr(0, 80);
+  EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(xml.find("<ParticipantIndex>auto</ParticipantIndex>"), std::string::npos);
+  EXPECT_NE(xml.find("<Peer Address=\"${GYROCOMPASS_PEERS:-localhost}\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<MaxMessageSize>1400B</MaxMessageSize>"), std::string::npos);
+  EXPECT_NE(xml.find("<LeaseDuration>30s</LeaseDuration>"), std::string::npos);
+  EXPECT_NE(xml.find("<WhcHigh>16kB</WhcHigh>"), std::string::npos);
+}
+
+TEST(TetherProfile, CallerSettingsComeAfterTheProfileSoThatTheyWin) {
+  const std::string mine = "file:///etc/site-dds.xml";
+  EXPECT_EQ(cyclonedds_uri_for("tether", mine), tether_profile_fragment() + "," + mine);
+  EXPECT_EQ(cyclonedds_uri_for("tether", ""), tether_profile_fragment());
+  EXPECT_EQ(cyclonedds_uri_for("default", mine), mine);
+  EXPECT_EQ(cyclonedds_uri_for("default", ""), "");
+}
+
+TEST(TetherProfile, UnknownProfileIsRefusedByName) {
+  try {
+    (void)cyclonedds_uri_for("satellite", "");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "DDS profile \"satellite\" unknown, allowed: default, tether");
+  }
+}
+
+}  // namespace
+}  // namespace gyrocompass

@@ -1,0 +1,132 @@
+#!/usr/bin/env bash
+# Tether test (docs/tether.md): a vehicle and a topside network namespace joined by a veth pair,
+# each end rate-limited to 100 kbit/s with tc tbf (netem is not available), loss injected by
+# Cyclone's Internal/Test/XmitLossiness on both ends. The vehicle runs `gyrocompass run --tether`
+# on the simulator; the topside runs gyrocompass_tether_receiver (readers of Heading, Attitude,
+# Health, as a topside display has) with the tether profile. For 0 % and 10 % loss it asserts
+# (issue 5 acceptance):
+#   - at least 95 % of the 10 Hz Heading samples delivered, every age below 500 ms, no stale one;
+#   - the bytes the vehicle sends on the link (ip statistics) at most a third of 100 kbit/s.
+# Prints the measured figures. Root only: exits 77 (ctest SKIP_RETURN_CODE) with a SKIPPED line
+# when namespaces cannot be made.
+#
+#   tether_netns_test.sh GYROCOMPASS RECEIVER [seconds per run, default 15] [loss list, default "0 100"]
+set -euo pipefail
+
+gyrocompass=${1:?usage: tether_netns_test.sh GYROCOMPASS RECEIVER [SECONDS] [LOSSES]}
+receiver=${2:?usage: tether_netns_test.sh GYROCOMPASS RECEIVER [SECONDS] [LOSSES]}
+run_s=${3:-15}
+losses=${4:-"0 100"}   # per mille, as XmitLossiness takes it
+rate=100kbit
+budget_bit_s=33333     # a third of 100 kbit/s
+min_fraction=0.95
+stale_ms=500
+skip=77
+
+tag="gct$$"
+ns_v="${tag}v"
+ns_t="${tag}t"
+if_v="${tag}a"
+if_t="${tag}b"
+addr_v=10.231.0.1
+addr_t=10.231.0.2
+pids=()
+workdir=$(mktemp -d)
+
+cleanup() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  ip netns del "$ns_v" 2>/dev/null || true
+  ip netns del "$ns_t" 2>/dev/null || true
+  rm -rf "$workdir"
+}
+trap cleanup EXIT
+
+if [[ $(id -u) -ne 0 ]]; then
+  echo "SKIPPED: the tether test needs root (network namespaces, veth, tc)"
+  exit $skip
+fi
+if ! ip netns add "$ns_v" 2>"$workdir/err"; then
+  echo "SKIPPED: cannot create a network namespace: $(cat "$workdir/err")"
+  exit $skip
+fi
+ip netns add "$ns_t"
+ip link add "$if_v" type veth peer name "$if_t"
+ip link set "$if_v" netns "$ns_v"
+ip link set "$if_t" netns "$ns_t"
+ip -n "$ns_v" addr add "$addr_v/24" dev "$if_v"
+ip -n "$ns_t" addr add "$addr_t/24" dev "$if_t"
+for ns_if in "$ns_v:$if_v" "$ns_t:$if_t"; do
+  ns=${ns_if%%:*}
+  dev=${ns_if#*:}
+  ip -n "$ns" link set lo up
+  ip -n "$ns" link set "$dev" up
+  # 100 kbit/s each way; a 2 kB bucket (above one 1400 B DDS message) and at most 500 ms queued.
+  tc -n "$ns" qdisc add dev "$dev" root tbf rate "$rate" burst 2kb latency 500ms
+done
+
+# Site settings after the tether profile (they win): pin the tether interface, inject loss.
+site_xml() {  # $1 interface, $2 loss per mille
+  printf '<CycloneDDS><Domain><General><Interfaces><NetworkInterface name="%s"/></Interfaces></General><Internal><Test><XmitLossiness>%s</XmitLossiness></Test></Internal></Domain></CycloneDDS>' "$1" "$2"
+}
+
+tx_bytes() { ip netns exec "$ns_v" cat "/sys/class/net/$if_v/statistics/tx_bytes"; }
+rx_bytes() { ip netns exec "$ns_v" cat "/sys/class/net/$if_v/statistics/rx_bytes"; }
+
+failures=0
+domain=0
+for loss in $losses; do
+  domain=$((domain + 1))
+  ip netns exec "$ns_v" env GYROCOMPASS_PEERS="localhost,$addr_t" \
+    CYCLONEDDS_URI="$(site_xml "$if_v" "$loss")" \
+    "$gyrocompass" run --tether --source "sim://?heading=123.4&duration=0" --window 5 \
+    --domain "$domain" --sensor-id "tether-test" >"$workdir/vehicle-$loss.log" 2>&1 &
+  vehicle=$!
+  pids+=("$vehicle")
+  tx0=$(tx_bytes)
+  rx0=$(rx_bytes)
+  ip netns exec "$ns_t" env GYROCOMPASS_PEERS="$addr_v" \
+    CYCLONEDDS_URI="$(site_xml "$if_t" "$loss")" \
+    "$receiver" --tether --domain "$domain" --duration "$run_s" --rate 10 \
+    --stale-ms "$stale_ms" >"$workdir/receiver-$loss.json" 2>"$workdir/receiver-$loss.err" || true
+  tx1=$(tx_bytes)
+  rx1=$(rx_bytes)
+  kill "$vehicle" 2>/dev/null || true
+  wait "$vehicle" 2>/dev/null || true
+
+  result=$(cat "$workdir/receiver-$loss.json")
+  if [[ -z "$result" ]]; then
+    echo "FAIL loss ${loss}/1000: the receiver printed nothing: $(cat "$workdir/receiver-$loss.err")"
+    tail -5 "$workdir/vehicle-$loss.log"
+    failures=$((failures + 1))
+    continue
+  fi
+  tx_bit_s=$(( (tx1 - tx0) * 8 / run_s ))
+  rx_bit_s=$(( (rx1 - rx0) * 8 / run_s ))
+  echo "loss ${loss}/1000 over ${run_s} s: vehicle->topside ${tx_bit_s} bit/s, topside->vehicle ${rx_bit_s} bit/s; receiver: $result"
+  verdict=$(python3 - "$result" "$tx_bit_s" "$budget_bit_s" "$min_fraction" "$stale_ms" <<'PY'
+import json, sys
+r = json.loads(sys.argv[1]); tx = int(sys.argv[2]); budget = int(sys.argv[3])
+fraction_min = float(sys.argv[4]); stale_ms = float(sys.argv[5])
+bad = []
+if r["slots_due"] < 50: bad.append(f"only {r['slots_due']} Heading slots seen (discovery too slow?)")
+if r["delivered_fraction"] < fraction_min: bad.append(f"delivered {r['delivered_fraction']:.3f} < {fraction_min}")
+if r["age_ms_max"] >= stale_ms: bad.append(f"max age {r['age_ms_max']:.0f} ms >= {stale_ms:.0f} ms")
+if r["stale"] != 0: bad.append(f"{r['stale']} stale samples")
+if r["attitude_received"] == 0 or r["health_received"] == 0: bad.append("no Attitude or no Health")
+if tx > budget: bad.append(f"link use {tx} bit/s > budget {budget} bit/s")
+print("; ".join(bad) if bad else "ok")
+PY
+)
+  if [[ "$verdict" != "ok" ]]; then
+    echo "FAIL loss ${loss}/1000: $verdict"
+    tail -5 "$workdir/vehicle-$loss.log"
+    failures=$((failures + 1))
+  fi
+done
+
+if [[ $failures -ne 0 ]]; then
+  echo "tether test: $failures run(s) failed"
+  exit 1
+fi
+echo "tether test: passed"
