@@ -1,17 +1,27 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages gyrocompass needs, only those that are missing.
-# Usage: scripts/setup.sh            (as root, or with sudo available)
+# Usage: scripts/setup.sh               (as root, or with sudo available)
+#        scripts/setup.sh --build-only  only what building the gyrocompass executable needs
+#                                       (the container's build stage, docker/Dockerfile)
 set -euo pipefail
 
-packages=(
+# Building the gyrocompass executable and libraries (GYROCOMPASS_BUILD_TESTS=OFF).
+build_packages=(
   build-essential cmake pkg-config
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libgeographiclib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev libspdlog-dev nlohmann-json3-dev
+)
+# Everything else: tests, benchmarks, fuzzing, plots, network test tools.
+packages=(
+  "${build_packages[@]}"
+  libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev iproute2
   gnuplot-nox
 )
+if [ "${1:-}" = "--build-only" ]; then
+  packages=("${build_packages[@]}")
+fi
 
 missing=()
 for p in "${packages[@]}"; do
