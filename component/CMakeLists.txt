@@ -65,7 +65,8 @@ add_executable(gyrocompass
   app/calibration_option.cpp
   app/calibrate_command.cpp
   app/allan_command.cpp
-  app/bearing_command.cpp)
+  app/bearing_command.cpp
+  app/send_command.cpp)
 target_link_libraries(gyrocompass PRIVATE
   gyrocompass::component
   gyrocompass::tools

@@ -1,6 +1,6 @@
 // gyrocompass: north-seeking attitude and heading reference on DDS.
 // Subcommands: run, align, echo, simulate (commands.hpp); calibrate, allan, bearing
-// (tool_commands.hpp).
+// (tool_commands.hpp); send (send_command.hpp).
 // Exit codes: 0 success, 1 runtime error (bad file, source, config, DDS), 2 usage error.
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "send_command.hpp"
 #include "tool_commands.hpp"
 
 namespace {
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     gyrocompass::app::CalibrateCommand calibrate(app);
     gyrocompass::app::AllanCommand allan(app);
     gyrocompass::app::BearingCommand bearing(app);
+    gyrocompass::app::SendCommand send(app);
 
     try {
       app.parse(argc, argv);
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
     if (calibrate.selected()) return calibrate.execute();
     if (allan.selected()) return allan.execute();
     if (bearing.selected()) return bearing.execute();
+    if (send.selected()) return send.execute();
     print_error("no subcommand");
     return kExitUsage;
   } catch (const std::exception& e) {

@@ -36,6 +36,12 @@ gyrocompass_add_gtest(gyrocompass_inputs_tests
   LIBS gyrocompass::component gyrocompass::hal_sim gyrocompass_component_test_support
   LABELS component)
 
+# `gyrocompass send` against `gyrocompass run` (child processes, DDS domain 194).
+add_test(NAME gyrocompass_inputs_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs_cli.sh $<TARGET_FILE:gyrocompass>
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML})
+set_tests_properties(gyrocompass_inputs_cli PROPERTIES LABELS "cli;e2e" TIMEOUT 120)
+
 gyrocompass_add_gtest(gyrocompass_cli_tests
   SOURCES cli_test.cpp
   LIBS gyrocompass_component_test_support nlohmann_json::nlohmann_json

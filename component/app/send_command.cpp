@@ -1,0 +1,118 @@
+#include "send_command.hpp"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "gyrocompass/component/dds/participant.hpp"
+#include "gyrocompass/component/dds/qos.hpp"
+#include "gyrocompass/component/dds/topic.hpp"
+#include "gyrocompass/component/dds/writer.hpp"
+#include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/input_validation.hpp"
+#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/component/topic_types.hpp"
+
+namespace gyrocompass::app {
+
+namespace {
+
+// Matches the component's RELIABLE, VOLATILE readers; never blocks longer than the ack wait.
+component::dds::Qos input_writer_qos() {
+  component::dds::Qos qos;
+  qos.reliable(std::chrono::milliseconds(100)).keep_last(1).volatile_durability();
+  return qos;
+}
+
+template <typename T>
+int send_one(std::uint32_t domain_id, const char* topic_name, const T& msg, double timeout_s) {
+  using namespace component;
+  const dds::Participant participant(domain_id);
+  const dds::Topic<T> topic(participant, topic_name);
+  dds::Writer<T> writer(participant, topic, input_writer_qos());
+  const auto timeout = std::chrono::duration<double>(timeout_s);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  dds_publication_matched_status_t matched{};
+  while (std::chrono::steady_clock::now() < until) {
+    if (dds_get_publication_matched_status(writer.handle(), &matched) >= 0 &&
+        matched.current_count > 0) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (matched.current_count == 0) {
+    throw std::runtime_error(fmt::format("no gyrocompass reads {} on DDS domain {} (waited {} s)",
+                                         topic_name, domain_id, timeout_s));
+  }
+  const dds_return_t rc = writer.write(msg, from_idl_time(msg.stamp));
+  if (rc < 0)
+    throw std::runtime_error(fmt::format("writing {}: {}", topic_name, dds_strretcode(rc)));
+  if (writer.wait_for_acks(std::chrono::duration_cast<std::chrono::nanoseconds>(timeout)) !=
+      DDS_RETCODE_OK) {
+    throw std::runtime_error(fmt::format("{} not acknowledged within {} s", topic_name, timeout_s));
+  }
+  spdlog::info("sent {} to {} reader(s) on domain {}", topic_name, matched.current_count,
+               domain_id);
+  return 0;
+}
+
+}  // namespace
+
+SendCommand::SendCommand(CLI::App& parent) {
+  command_ = parent.add_subcommand(
+      "send", "Send one Command or Position to running gyrocompasses (docs/topics.md)");
+  command_->add_option("--topic", topic_, "Command or Position")
+      ->check(CLI::IsMember({"Command", "Position"}))
+      ->capture_default_str();
+  command_->add_option("--kind", kind_,
+                       "Command kind: start_alignment, start_calibration, set_position");
+  command_->add_option("--sensor-id", sensor_id_, "target gyrocompass, or * for all")
+      ->capture_default_str();
+  command_->add_option("--lat", latitude_deg_, "latitude [deg] (set_position, Position)");
+  command_->add_option("--lon", longitude_deg_, "longitude [deg] (set_position, Position)");
+  command_->add_option("--height", height_m_, "height above WGS84 [m] (set_position, Position)");
+  command_->add_option("--poses", poses_, "start_calibration: poses, 0 = 12, else [6, 100]");
+  command_->add_option("--source", source_, "Position.source")->capture_default_str();
+  command_->add_option("--issuer", issuer_, "Command.issuer")->capture_default_str();
+  command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  command_->add_option("--timeout", timeout_s_, "wait for a reader and its acknowledgement [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+int SendCommand::execute() {
+  using namespace component;
+  const gyrocompass_Time stamp = to_idl_time(wall_clock_ns());
+  if (topic_ == "Position") {
+    gyrocompass_Position msg{};
+    msg.sensor_id = sensor_id_.data();
+    msg.stamp = stamp;
+    msg.latitude_deg = latitude_deg_;
+    msg.longitude_deg = longitude_deg_;
+    msg.height_m = height_m_;
+    msg.source = source_.data();
+    const auto v = validate_position(msg);
+    if (!v.ok) throw std::invalid_argument("Position: " + v.reason);
+    return send_one(domain_id_, kPositionTopic, msg, timeout_s_);
+  }
+  gyrocompass_Command msg{};
+  msg.sensor_id = sensor_id_.data();
+  msg.stamp = stamp;
+  msg.command_seq = 1;
+  msg.kind = kind_.data();
+  msg.latitude_deg = latitude_deg_;
+  msg.longitude_deg = longitude_deg_;
+  msg.height_m = height_m_;
+  msg.poses = poses_;
+  msg.issuer = issuer_.data();
+  const auto v = validate_command(msg);
+  if (!v.ok) throw std::invalid_argument("Command: " + v.reason);
+  return send_one(domain_id_, kCommandTopic, msg, timeout_s_);
+}
+
+}  // namespace gyrocompass::app

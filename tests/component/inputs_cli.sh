@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# `gyrocompass send` against `gyrocompass run` (child processes, DDS domain 194, loopback):
+# a Position and a set_position Command are applied, a bad one is refused locally and, sent as an
+# unknown kind, counted by the component; Health (echo) shows the counters; Calibration (echo)
+# reaches a late reader. Usage: inputs_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML
+set -euo pipefail
+bin=$1
+export CYCLONEDDS_URI="file://$2"
+domain=194
+id="inputs-cli-$$"
+work=$(mktemp -d)
+run_pid=
+cleanup() { [ -n "$run_pid" ] && kill "$run_pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$work"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; [ -f "$work/run.err" ] && tail -20 "$work/run.err" >&2; exit 1; }
+
+"$bin" run --source 'sim://?duration=40&speed=realtime' --domain $domain --sensor-id "$id" \
+  --set 'bias.gyro_rad_s=[1e-6, 0, 0]' 2>"$work/run.err" &
+run_pid=$!
+
+# Refused locally, before anything is sent: exit 1 with the reason.
+if "$bin" send --domain $domain --sensor-id "$id" --topic Position --lat 95 2>"$work/bad.err"; then
+  fail "latitude 95 accepted"
+fi
+grep -q "Position: latitude_deg = 95: out of range, allowed \[-89, 89\] deg" "$work/bad.err" ||
+  fail "local refusal text: $(cat "$work/bad.err")"
+
+"$bin" send --domain $domain --sensor-id "$id" --topic Position --lat 12.5 --lon 7 --height 40 \
+  --timeout 10 2>/dev/null || fail "Position not delivered"
+"$bin" send --domain $domain --sensor-id "$id" --kind set_position --lat -3.25 --height 10 \
+  2>/dev/null || fail "set_position not delivered"
+"$bin" send --domain $domain --sensor-id "*" --kind start_alignment 2>/dev/null ||
+  fail "start_alignment not delivered"
+sleep 2.5  # a Health report (1 Hz) after the inputs were polled (100 ms)
+"$bin" echo --domain $domain --topic Health --count 1 --timeout 10 >"$work/health.json" ||
+  fail "no Health"
+grep -q '"positions_accepted":1' "$work/health.json" || fail "positions: $(cat "$work/health.json")"
+grep -q '"commands_accepted":2' "$work/health.json" || fail "commands: $(cat "$work/health.json")"
+grep -q '"position_latitude_deg":-3.25' "$work/health.json" || fail "latitude in use"
+grep -q "position from operator: latitude 12.5 deg, longitude 7 deg, height 40 m" "$work/run.err" || fail "no position log line"
+
+# A late reader gets the Calibration in use (config biases, method config).
+"$bin" echo --domain $domain --topic Calibration --count 1 --timeout 10 >"$work/cal.json" ||
+  fail "no Calibration"
+grep -q '"method":"config"' "$work/cal.json" || fail "calibration: $(cat "$work/cal.json")"
+grep -q '"gyro_bias_rad_s":\[1e-06,0.0,0.0\]' "$work/cal.json" ||
+  grep -q '"gyro_bias_rad_s":\[1e-6,0,0\]' "$work/cal.json" ||
+  grep -q '"gyro_bias_rad_s":\[1e-06,0,0\]' "$work/cal.json" || fail "biases: $(cat "$work/cal.json")"
+echo "inputs cli ok"
