@@ -18,3 +18,10 @@ target_include_directories(gyrocompass_idl
     "${CMAKE_CURRENT_BINARY_DIR}"
     "$<TARGET_PROPERTY:CycloneDDS::ddsc,INTERFACE_INCLUDE_DIRECTORIES>")
 set_target_properties(gyrocompass_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ROS 2 message types of the optional ROS 2 mirror (idl/ros2/ros2_messages.idl, rmw naming:
+# pkg::msg::dds_::Type_), generated like the topic types, without type information.
+idlc_generate(TARGET gyrocompass_ros2_idl_generated
+  FILES "${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_messages.idl"
+  NO_TYPE_INFO)
+target_link_libraries(gyrocompass_idl PRIVATE gyrocompass_ros2_idl_generated)

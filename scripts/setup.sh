@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev iproute2
   gnuplot-nox
+  libfastrtps-dev fastddsgen default-jre-headless openssl
 )
 if [ "${1:-}" = "--build-only" ]; then
   packages=("${build_packages[@]}")
