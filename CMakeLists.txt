@@ -25,6 +25,9 @@ add_subdirectory(estimator)
 add_subdirectory(component/nmea)
 add_subdirectory(component)
 
+# cmake --install: binary, libraries, headers, IDL, config, systemd unit, CMake package; CPack.
+include(GyrocompassInstall)
+
 if(GYROCOMPASS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

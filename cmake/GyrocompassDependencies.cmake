@@ -15,15 +15,12 @@ gyrocompass_require(yaml-cpp libyaml-cpp-dev)
 gyrocompass_require(spdlog libspdlog-dev)
 gyrocompass_require(nlohmann_json nlohmann-json3-dev 3)
 
-# GeographicLib 2.1 on Debian ships only a Find module (in /usr/share/cmake/geographiclib);
-# wrap its variables in an imported target so that consumers link a target like any other.
-list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
-gyrocompass_require(GeographicLib libgeographiclib-dev)
-if(NOT TARGET GeographicLib::GeographicLib)
-  add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
-  set_target_properties(GeographicLib::GeographicLib PROPERTIES
-    IMPORTED_LOCATION "${GeographicLib_LIBRARIES}"
-    INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
+# GeographicLib 2.1 on Debian ships only a Find module: GyrocompassGeographicLib.cmake wraps it in
+# the imported target GeographicLib::GeographicLib (also installed for find_package(gyrocompass)).
+include(GyrocompassGeographicLib)
+gyrocompass_find_geographiclib()
+if(NOT GeographicLib_FOUND)
+  message(FATAL_ERROR "gyrocompass: GeographicLib not found; install Debian package 'libgeographiclib-dev' (scripts/setup.sh does)")
 endif()
 
 find_package(Threads REQUIRED)
