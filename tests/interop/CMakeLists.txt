@@ -1,0 +1,56 @@
+# Interoperability tests (label "interop"): a Fast DDS 2.9 subscriber, generated at build time by
+# fastddsgen from the project's own IDL (idl/gyrocompass.idl and idl/ros2/ros2_messages.idl),
+# receives what `gyrocompass run` (Cyclone DDS) publishes. DDS domains 180-181 (183: the
+# Cyclone-only ROS 2 mirror test).
+# Built only when Fast DDS (Debian libfastrtps-dev) and fastddsgen are installed; otherwise the
+# test is registered anyway and reports itself SKIPPED.
+
+# The ROS 2 mirror's conversions and DDS names, with Cyclone only (always built).
+gyrocompass_add_gtest(gyrocompass_ros2_mirror_tests
+  SOURCES ros2_mirror_test.cpp
+  LIBS gyrocompass::component gyrocompass_component_test_support
+  LABELS interop)
+
+find_package(fastrtps 2.9 QUIET)
+find_package(fastcdr QUIET)
+find_program(GYROCOMPASS_FASTDDSGEN fastddsgen)
+
+if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND OR NOT GYROCOMPASS_FASTDDSGEN)
+  message(STATUS "interop: Fast DDS 2.9 or fastddsgen not found; the Fast DDS test is skipped")
+  add_test(NAME FastDdsInterop.Skipped
+    COMMAND ${CMAKE_COMMAND} -E echo
+      "SKIPPED: Fast DDS 2.9 (libfastrtps-dev) or fastddsgen not installed (scripts/setup.sh)")
+  set_tests_properties(FastDdsInterop.Skipped PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS "interop")
+  return()
+endif()
+
+# fastddsgen: one .cxx/.h pair and one PubSubTypes pair per IDL file.
+set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/fastdds")
+set(gen_sources)
+foreach(idl "${PROJECT_SOURCE_DIR}/idl/gyrocompass.idl" "${PROJECT_SOURCE_DIR}/idl/ros2/ros2_messages.idl")
+  get_filename_component(stem "${idl}" NAME_WE)
+  set(outputs "${gen_dir}/${stem}.cxx" "${gen_dir}/${stem}.h"
+              "${gen_dir}/${stem}PubSubTypes.cxx" "${gen_dir}/${stem}PubSubTypes.h")
+  add_custom_command(OUTPUT ${outputs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
+    COMMAND "${GYROCOMPASS_FASTDDSGEN}" -replace -d "${gen_dir}" "${idl}"
+    DEPENDS "${idl}"
+    COMMENT "fastddsgen ${stem}.idl"
+    VERBATIM)
+  list(APPEND gen_sources "${gen_dir}/${stem}.cxx" "${gen_dir}/${stem}PubSubTypes.cxx")
+endforeach()
+
+# Generated code is not ours: no project warning set; its headers are included as SYSTEM.
+add_library(gyrocompass_fastdds_types STATIC ${gen_sources})
+target_include_directories(gyrocompass_fastdds_types SYSTEM PUBLIC "${gen_dir}")
+target_link_libraries(gyrocompass_fastdds_types PUBLIC fastrtps fastcdr)
+
+gyrocompass_add_gtest(gyrocompass_interop_tests
+  SOURCES fastdds_interop_test.cpp
+  LIBS gyrocompass_fastdds_types gyrocompass::estimator gyrocompass_component_test_support
+  LABELS interop)
+target_include_directories(gyrocompass_interop_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(gyrocompass_interop_tests PRIVATE
+  GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
+add_dependencies(gyrocompass_interop_tests gyrocompass)
