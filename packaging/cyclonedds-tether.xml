@@ -35,7 +35,7 @@
       <LeaseDuration>30s</LeaseDuration>
       <!-- SPDP re-announcement: how soon a participant dropped during a long outage is found
            again; each round costs one ~300 B message per peer and index. -->
-      <SPDPInterval>5s</SPDPInterval>
+      <SPDPInterval>15s</SPDPInterval>
     </Discovery>
     <Internal>
       <!-- Writer history cache: 500 kB by default is ~40 s of backlog at 100 kbit/s; keep the

@@ -136,7 +136,7 @@ void expect_failover(std::uint32_t domain, int stop_signal, const char* tag) {
   const auto t1 = reader.first_from(Sender::kWeak, 5000ms);
   ASSERT_TRUE(t1.has_value()) << "the reader never followed the weaker gyrocompass";
   const auto switch_ms = std::chrono::duration_cast<std::chrono::milliseconds>(*t1 - t0);
-  RecordProperty("switch_ms", static_cast<int>(switch_ms.count()));
+  ::testing::Test::RecordProperty("switch_ms", static_cast<int>(switch_ms.count()));
   std::printf("%s: reader followed the weaker gyrocompass %lld ms after the signal\n", tag,
               static_cast<long long>(switch_ms.count()));
   // THEN the reader follows the weaker one within the lease
