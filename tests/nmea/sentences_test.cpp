@@ -83,7 +83,7 @@ TEST(NmeaPgyro, StatusFields) {
                                           .heading_std_deg = std::nullopt,
                                           .progress = 0.426}));
   ASSERT_TRUE(c);
-  EXPECT_EQ(c->fields, (std::vector<std::string>{"COLLECTING", "V", "", "42", "0"}));
+  EXPECT_EQ(c->fields, (std::vector<std::string>{"COLLECTING", "V", "", "43", "0"}));
 }
 
 TEST(NmeaSentences, FitTheMaximumLength) {

@@ -77,7 +77,7 @@ std::string pgyro(const Status& status) {
   body += ',';
   const double progress =
       std::isfinite(status.progress) ? std::clamp(status.progress, 0.0, 1.0) : 0.0;
-  body += fixed(std::floor(progress * 100.0), 0);
+  body += fixed(std::round(progress * 100.0), 0);  // 0.999 of the window reads 100
   body += ',';
   body += std::to_string(status.motion_restarts);
   return sentence(body);

@@ -37,7 +37,7 @@ struct PitchRoll {
 
 /// Status: "$PGYRO,<state>,<A|V>,<heading sigma deg>,<progress %>,<motion restarts>*hh".
 /// state: WAITING | COLLECTING | ALIGNED | MOTION_DETECTED | FAULT; A = heading valid (ALIGNED), V
-/// = not; sigma with 0.01 deg (empty when unknown), progress 0..100 with no decimals.
+/// = not; sigma with 0.01 deg (empty when unknown), progress 0..100 rounded to whole percent.
 struct Status {
   std::string_view state = "WAITING";
   bool heading_valid = false;
