@@ -52,8 +52,53 @@ publish:
   heading_rate_hz: 10.0
   # Health publish rate; [0.01, 10] Hz
   health_rate_hz: 1.0
+  # Attitude rate (device time), plus every state change; 0 = with every Heading; 1 on a slow tether (docs/tether.md); [0, 100] Hz
+  attitude_rate_hz: 0.0
+  # raw ImuSample rate, decimated on the writer by device time, in the onboard partition; 0 = not published; [0, 1000] Hz
+  imu_rate_hz: 0.0
 
-# DDS participant
+# DDS participant: domain, transport profile, ownership
 dds:
   # DDS domain; [0, 232]
   domain_id: 0
+  # transport profile: default (CYCLONEDDS_URI as given) or tether (the shipped tether profile ahead of CYCLONEDDS_URI, docs/tether.md); one of default, tether
+  profile: "default"
+  # Heading/Attitude ownership: shared, or exclusive for redundant gyrocompasses (readers must ask for the same, docs/qos.md); one of shared, exclusive
+  ownership: "shared"
+  # exclusive ownership: readers follow the strongest live writer; [0, 2147483647]
+  ownership_strength: 0
+
+# NMEA 0183 output to a serial port or UDP (docs/nmea.md)
+nmea:
+  # send NMEA 0183 sentences (HDT, PHTRO, PGYRO) to nmea.destination; one of false, true
+  enabled: "false"
+  # udp://HOST:PORT (one datagram per sentence) or serial:///dev/ttyX?baud=4800 (4800..115200 baud, 8N1); 1..1024 chars
+  destination: "udp://127.0.0.1:10110"
+  # sentence groups per second of device time; (0, 100] Hz
+  rate_hz: 1.0
+  # before ALIGNED: invalid sends HDT with an empty heading, silent leaves HDT (and PHTRO without attitude) out; one of invalid, silent
+  when_not_aligned: "invalid"
+
+# ROS 2 mirror topics (docs/interop.md)
+ros2:
+  # publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data and std_msgs/Float64 on rt/<namespace>/heading (docs/interop.md); one of false, true
+  enabled: "false"
+  # ROS 2 namespace of the mirror topics, without leading slash; 1..64 chars of [A-Za-z0-9_/]
+  namespace: "gyrocompass"
+
+# DDS Security (docs/security.md)
+security:
+  # run with DDS Security (Cyclone plugins); needs every security file below (scripts/make-security.sh, docs/security.md); one of false, true
+  enabled: "false"
+  # identity CA certificate (PEM); file path, "" = none; 0..4096 chars
+  identity_ca: ""
+  # this participant's certificate (PEM), signed by the identity CA; file path, "" = none; 0..4096 chars
+  identity_certificate: ""
+  # this participant's private key (PEM); file path, "" = none; 0..4096 chars
+  private_key: ""
+  # permissions CA certificate (PEM); file path, "" = none; 0..4096 chars
+  permissions_ca: ""
+  # governance XML signed by the permissions CA (S/MIME); file path, "" = none; 0..4096 chars
+  governance: ""
+  # permissions XML signed by the permissions CA (S/MIME); file path, "" = none; 0..4096 chars
+  permissions: ""

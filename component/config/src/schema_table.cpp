@@ -18,6 +18,10 @@ bool sensor_id_char(char c) {
          c == '.' || c == '-';
 }
 
+// A ROS 2 namespace as one or more "/"-separated tokens of [A-Za-z0-9_] (no leading slash).
+bool ros_namespace_char(char c) { return sensor_id_char(c) && c != '.' && c != '-'; }
+bool ros_namespace_or_slash_char(char c) { return ros_namespace_char(c) || c == '/'; }
+
 // Noise is stored in SI units (NoiseModel) but configured in datasheet units. Setting goes through
 // NoiseModel::from_datasheet; reading back divides by the SI value of one datasheet unit, so the
 // conversion constants live in one place (the estimator).
@@ -46,6 +50,11 @@ constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false};
 #define GC_VECTOR(member)                                                    \
   .get_vector = [](const Config& c) -> Eigen::Vector3d { return (member); }, \
   .set_vector = [](Config& c, const Eigen::Vector3d& v) { (member) = v; }
+
+constexpr std::array<std::string_view, 2> kDdsProfiles = {"default", "tether"};
+constexpr std::array<std::string_view, 2> kBooleans = {"false", "true"};
+constexpr std::array<std::string_view, 2> kNmeaNotAligned = {"invalid", "silent"};
+constexpr std::array<std::string_view, 2> kOwnershipKinds = {"shared", "exclusive"};
 
 // THE schema. Order = order in files and docs; keep the keys of a section together.
 const std::array kEntries = {
@@ -143,12 +152,137 @@ const std::array kEntries = {
           .unit = "Hz",
           .description = "Health publish rate",
           GC_NUMBER(c.health_rate_hz)},
+    Entry{.key = "publish.attitude_rate_hz",
+          .bounds = closed(0, 100),
+          .unit = "Hz",
+          .description = "Attitude rate (device time), plus every state change; 0 = with every "
+                         "Heading; 1 on a slow tether (docs/tether.md)",
+          GC_NUMBER(c.attitude_rate_hz)},
+    Entry{.key = "publish.imu_rate_hz",
+          .bounds = closed(0, 1000),
+          .unit = "Hz",
+          .description = "raw ImuSample rate, decimated on the writer by device time, in the "
+                         "onboard partition; 0 = not published",
+          GC_NUMBER(c.imu_rate_hz)},
     Entry{.key = "dds.domain_id",
           .kind = Kind::kInteger,
           .bounds = closed(0, 232),
           .description = "DDS domain",
           .get_number = [](const Config& c) -> double { return c.domain_id; },
           .set_number = [](Config& c, double v) { c.domain_id = static_cast<std::uint32_t>(v); }},
+    Entry{.key = "dds.profile",
+          .kind = Kind::kString,
+          .bounds = closed(1, 16),
+          .description = "transport profile: default (CYCLONEDDS_URI as given) or tether (the "
+                         "shipped tether profile ahead of CYCLONEDDS_URI, docs/tether.md)",
+          .choices = kDdsProfiles,
+          .get_string = [](const Config& c) { return c.dds_profile; },
+          .set_string = [](Config& c, const std::string& v) { c.dds_profile = v; }},
+    Entry{.key = "dds.ownership",
+          .kind = Kind::kString,
+          .bounds = closed(1, 16),
+          .description = "Heading/Attitude ownership: shared, or exclusive for redundant "
+                         "gyrocompasses (readers must ask for the same, docs/qos.md)",
+          .choices = kOwnershipKinds,
+          .get_string = [](const Config& c) { return c.ownership; },
+          .set_string = [](Config& c, const std::string& v) { c.ownership = v; }},
+    Entry{.key = "dds.ownership_strength",
+          .kind = Kind::kInteger,
+          .bounds = closed(0, 2147483647),
+          .description = "exclusive ownership: readers follow the strongest live writer",
+          .get_number = [](const Config& c) -> double { return c.ownership_strength; },
+          .set_number = [](Config& c, double v) {
+            c.ownership_strength = static_cast<std::int32_t>(v);
+          }},
+    Entry{.key = "nmea.enabled",
+          .kind = Kind::kString,
+          .bounds = closed(4, 5),
+          .description = "send NMEA 0183 sentences (HDT, PHTRO, PGYRO) to nmea.destination",
+          .choices = kBooleans,
+          .get_string = [](const Config& c) -> std::string {
+            return c.nmea.enabled ? "true" : "false";
+          },
+          .set_string = [](Config& c, const std::string& v) { c.nmea.enabled = v == "true"; }},
+    Entry{.key = "nmea.destination",
+          .kind = Kind::kString,
+          .bounds = closed(1, 1024),
+          .description = "udp://HOST:PORT (one datagram per sentence) or "
+                         "serial:///dev/ttyX?baud=4800 (4800..115200 baud, 8N1)",
+          .get_string = [](const Config& c) { return c.nmea.destination; },
+          .set_string = [](Config& c, const std::string& v) { c.nmea.destination = v; }},
+    Entry{.key = "nmea.rate_hz",
+          .bounds = left_open(0, 100),
+          .unit = "Hz",
+          .description = "sentence groups per second of device time",
+          GC_NUMBER(c.nmea.rate_hz)},
+    Entry{.key = "nmea.when_not_aligned",
+          .kind = Kind::kString,
+          .bounds = closed(1, 16),
+          .description = "before ALIGNED: invalid sends HDT with an empty heading, silent leaves "
+                         "HDT (and PHTRO without attitude) out",
+          .choices = kNmeaNotAligned,
+          .get_string = [](const Config& c) { return c.nmea.when_not_aligned; },
+          .set_string = [](Config& c, const std::string& v) { c.nmea.when_not_aligned = v; }},
+    Entry{.key = "ros2.enabled",
+          .kind = Kind::kString,
+          .bounds = closed(4, 5),
+          .description = "publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data "
+                         "and std_msgs/Float64 on rt/<namespace>/heading (docs/interop.md)",
+          .choices = kBooleans,
+          .get_string = [](const Config& c) -> std::string { return c.ros2.enabled ? "true" : "false"; },
+          .set_string = [](Config& c, const std::string& v) { c.ros2.enabled = v == "true"; }},
+    Entry{.key = "ros2.namespace",
+          .kind = Kind::kString,
+          .bounds = closed(1, 64),
+          .description = "ROS 2 namespace of the mirror topics, without leading slash",
+          .charset = "A-Za-z0-9_/",
+          .char_ok = &ros_namespace_or_slash_char,
+          .get_string = [](const Config& c) { return c.ros2.ros_namespace; },
+          .set_string = [](Config& c, const std::string& v) { c.ros2.ros_namespace = v; }},
+    Entry{.key = "security.enabled",
+          .kind = Kind::kString,
+          .bounds = closed(4, 5),
+          .description = "run with DDS Security (Cyclone plugins); needs every security file "
+                         "below (scripts/make-security.sh, docs/security.md)",
+          .choices = kBooleans,
+          .get_string = [](const Config& c) -> std::string { return c.security.enabled ? "true" : "false"; },
+          .set_string = [](Config& c, const std::string& v) { c.security.enabled = v == "true"; }},
+    Entry{.key = "security.identity_ca",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "identity CA certificate (PEM); file path, \"\" = none",
+          .get_string = [](const Config& c) { return c.security.identity_ca; },
+          .set_string = [](Config& c, const std::string& v) { c.security.identity_ca = v; }},
+    Entry{.key = "security.identity_certificate",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "this participant's certificate (PEM), signed by the identity CA; file path, \"\" = none",
+          .get_string = [](const Config& c) { return c.security.identity_certificate; },
+          .set_string = [](Config& c, const std::string& v) { c.security.identity_certificate = v; }},
+    Entry{.key = "security.private_key",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "this participant's private key (PEM); file path, \"\" = none",
+          .get_string = [](const Config& c) { return c.security.private_key; },
+          .set_string = [](Config& c, const std::string& v) { c.security.private_key = v; }},
+    Entry{.key = "security.permissions_ca",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "permissions CA certificate (PEM); file path, \"\" = none",
+          .get_string = [](const Config& c) { return c.security.permissions_ca; },
+          .set_string = [](Config& c, const std::string& v) { c.security.permissions_ca = v; }},
+    Entry{.key = "security.governance",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "governance XML signed by the permissions CA (S/MIME); file path, \"\" = none",
+          .get_string = [](const Config& c) { return c.security.governance; },
+          .set_string = [](Config& c, const std::string& v) { c.security.governance = v; }},
+    Entry{.key = "security.permissions",
+          .kind = Kind::kString,
+          .bounds = closed(0, 4096),
+          .description = "permissions XML signed by the permissions CA (S/MIME); file path, \"\" = none",
+          .get_string = [](const Config& c) { return c.security.permissions; },
+          .set_string = [](Config& c, const std::string& v) { c.security.permissions = v; }},
 };
 
 #undef GC_NUMBER
@@ -160,7 +294,10 @@ const std::array kSections = {
     Section{"noise", "IMU white noise, in datasheet units (KVH 1750 defaults)"},
     Section{"bias", "sensor biases, e.g. captured at start-up and persisted"},
     Section{"publish", "DDS publish rates"},
-    Section{"dds", "DDS participant"},
+    Section{"dds", "DDS participant: domain, transport profile, ownership"},
+    Section{"nmea", "NMEA 0183 output to a serial port or UDP (docs/nmea.md)"},
+    Section{"ros2", "ROS 2 mirror topics (docs/interop.md)"},
+    Section{"security", "DDS Security (docs/security.md)"},
 };
 
 std::string_view parent_of(std::string_view key) {
@@ -279,6 +416,14 @@ std::string range_text(const Entry& e, bool with_unit) {
   std::string r;
   switch (e.kind) {
     case Kind::kString:
+      if (!e.choices.empty()) {
+        r = "one of";
+        for (std::size_t i = 0; i < e.choices.size(); ++i) {
+          r += (i == 0 ? " " : ", ");
+          r += e.choices[i];
+        }
+        return r;
+      }
       r = format_number(e.bounds.min) + ".." + format_number(e.bounds.max) + " chars";
       if (!e.charset.empty()) r += " of [" + std::string(e.charset) + "]";
       return r;
@@ -382,6 +527,12 @@ std::optional<std::string> check_number(const Entry& e, double x) {
 }
 
 std::optional<std::string> check_string(const Entry& e, const std::string& s) {
+  if (!e.choices.empty()) {
+    for (const std::string_view choice : e.choices) {
+      if (s == choice) return std::nullopt;
+    }
+    return "not allowed, allowed " + range_text(e, false);
+  }
   const auto length = static_cast<double>(s.size());
   const std::string allowed = "allowed " + range_text(e, false);
   if (s.empty() && e.bounds.min > 0) return "empty, " + allowed;

@@ -33,6 +33,8 @@ struct Entry {
   /// Strings only: the allowed characters, as shown to the user ("" = any), and the test.
   std::string_view charset = {};
   bool (*char_ok)(char) = nullptr;
+  /// Strings only: the allowed values (empty = any string within bounds/charset).
+  std::span<const std::string_view> choices = {};
   /// Accessors; only those of `kind` are set (numbers and integers share get/set_number).
   std::string (*get_string)(const Config&) = nullptr;
   void (*set_string)(Config&, const std::string&) = nullptr;

@@ -220,7 +220,7 @@ TEST_F(ConfigFileTest, GivenAMisspeltKeyThenTheNearestKeyAndTheSiblingsAreSugges
   EXPECT_THAT(load_error("window_s: 30\n"),
               HasSubstr("unknown key 'window_s' (did you mean 'alignment.window_s'? known "
                         "top-level keys: sensor_id, source, position, alignment, noise, bias, "
-                        "publish, dds)"));
+                        "publish, dds, nmea, ros2, security)"));
   EXPECT_THAT(load_error("positon:\n  latitude_deg: 3\n"),
               HasSubstr("unknown key 'positon' (did you mean 'position'?"));
   // Nothing close: no guess, but the list.
@@ -539,7 +539,7 @@ TEST(ConfigGenerated, GivenTheConfigurationDocThenItHoldsTheSchemaTable) {
 
 TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   const std::vector<KeyInfo> keys = schema();
-  ASSERT_EQ(keys.size(), 18U);
+  ASSERT_EQ(keys.size(), 36U);
   std::set<std::string> seen;
   for (const KeyInfo& k : keys) {
     EXPECT_TRUE(seen.insert(k.key).second) << "duplicate " << k.key;

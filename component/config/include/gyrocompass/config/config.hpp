@@ -16,6 +16,34 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The optional NMEA 0183 output of `gyrocompass run` (docs/nmea.md).
+struct NmeaConfig {
+  bool enabled = false;  ///< send NMEA sentences
+  /// udp://HOST:PORT or serial:///dev/ttyX[?baud=4800] (nmea::parse_destination)
+  std::string destination = "udp://127.0.0.1:10110";
+  double rate_hz = 1.0;                     ///< sentence groups per second of device time, (0, 100]
+  std::string when_not_aligned = "invalid";  ///< "invalid" (empty HDT field) | "silent" (no HDT)
+};
+
+/// The optional ROS 2 mirror of `gyrocompass run` (docs/interop.md): sensor_msgs/Imu on
+/// rt/<namespace>/imu/data and std_msgs/Float64 on rt/<namespace>/heading.
+struct Ros2Config {
+  bool enabled = false;                ///< publish the mirror topics
+  std::string ros_namespace = "gyrocompass";  ///< ROS namespace, no leading "/", 1..64 chars
+};
+
+/// DDS Security (docs/security.md): file paths of the PKI and the signed documents made by
+/// scripts/make-security.sh. All are needed when enabled.
+struct SecurityConfig {
+  bool enabled = false;              ///< run the participant with the Cyclone security plugins
+  std::string identity_ca;           ///< identity CA certificate (PEM)
+  std::string identity_certificate;  ///< this participant's certificate (PEM)
+  std::string private_key;           ///< this participant's private key (PEM)
+  std::string permissions_ca;        ///< permissions CA certificate (PEM)
+  std::string governance;            ///< governance document signed by the permissions CA
+  std::string permissions;           ///< permissions document signed by the permissions CA
+};
+
 /// Everything `gyrocompass run` and `align` need. Defaults are the embedded defaults.
 struct Config {
   /// Key of every published sample; 1..64 chars of [A-Za-z0-9_.-].
@@ -32,6 +60,19 @@ struct Config {
   double heading_rate_hz = 10.0;  ///< Heading + Attitude publish rate [Hz], [0.1, 100]
   double health_rate_hz = 1.0;    ///< Health publish rate [Hz], [0.01, 10]
   std::uint32_t domain_id = 0;    ///< DDS domain, [0, 232]
+  NmeaConfig nmea;                ///< NMEA 0183 output (off by default)
+  // DDS tether profile, ownership and the raw stream (docs/qos.md, docs/tether.md).
+  /// Transport profile: "default" (CYCLONEDDS_URI as given) or "tether" (the shipped tether
+  /// profile, packaging/cyclonedds-tether.xml, ahead of CYCLONEDDS_URI).
+  std::string dds_profile = "default";
+  std::string ownership = "shared";    ///< Heading/Attitude OWNERSHIP: "shared" or "exclusive"
+  std::int32_t ownership_strength = 0; ///< EXCLUSIVE: the strongest live writer wins, >= 0
+  double imu_rate_hz = 0.0;            ///< ImuSample rate [Hz], [0, 1000]; 0 = not published
+  /// Attitude rate [Hz], [0, 100]: 0 = with every Heading (default); else on its own
+  /// device-time grid and on every state change. 1 on a 100 kbit/s tether (docs/tether.md).
+  double attitude_rate_hz = 0.0;
+  Ros2Config ros2;          ///< ROS 2 mirror (off by default)
+  SecurityConfig security;  ///< DDS Security (off by default)
 };
 
 /// Loads and validates a YAML file (schema in docs/configuration.md). Keys not given keep the
