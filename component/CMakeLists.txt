@@ -33,13 +33,26 @@ add_library(gyrocompass_component STATIC
   src/idl_time.cpp
   src/imu_measurement.cpp
   src/message_json.cpp
+  src/nmea_output.cpp
   src/offline_alignment.cpp
   src/publisher.cpp
   src/rate_meter.cpp
   src/signal_stopper.cpp
   src/stamp_clock.cpp
-  src/topic_qos.cpp)
+  src/topic_qos.cpp
+  src/dds_security.cpp
+  src/ros2_imu_message.cpp
+  src/ros2_mirror.cpp
+  src/writer_status.cpp
+  src/dds_profile.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/tether_profile_xml.cpp")
 add_library(gyrocompass::component ALIAS gyrocompass_component)
+# The shipped tether profile, embedded for `run --tether` (dds_profile.hpp).
+set(GYROCOMPASS_TETHER_XML_FILE "${PROJECT_SOURCE_DIR}/packaging/cyclonedds-tether.xml")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${GYROCOMPASS_TETHER_XML_FILE}")
+file(READ "${GYROCOMPASS_TETHER_XML_FILE}" GYROCOMPASS_TETHER_XML)
+configure_file(src/tether_profile_xml.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/tether_profile_xml.cpp"
+  @ONLY)
 target_include_directories(gyrocompass_component PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(gyrocompass_component
@@ -49,6 +62,7 @@ target_link_libraries(gyrocompass_component
     gyrocompass::config
     gyrocompass::estimator
     gyrocompass::hal
+    gyrocompass::nmea
     Eigen3::Eigen
     nlohmann_json::nlohmann_json
   PRIVATE

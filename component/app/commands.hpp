@@ -23,6 +23,7 @@ class RunCommand {
  private:
   CLI::App* command_;
   ConfigOverrides overrides_;
+  bool tether_ = false;  // --tether: dds.profile = tether
 };
 
 /// `gyrocompass align`: offline north seeking of a recording, no DDS.
@@ -51,6 +52,8 @@ class EchoCommand {
   std::uint64_t count_ = 0;
   double timeout_s_ = 0.0;
   std::uint32_t domain_id_ = 0;
+  bool tether_ = false;     // --tether: the tether DDS profile
+  bool exclusive_ = false;  // --exclusive: EXCLUSIVE ownership reader for Heading/Attitude
 };
 
 /// `gyrocompass simulate`: writes a simulated recording.

@@ -10,6 +10,7 @@
 #include "gyrocompass/component/dds/participant.hpp"
 #include "gyrocompass/component/dds/reader.hpp"
 #include "gyrocompass/component/dds/topic.hpp"
+#include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/message_json.hpp"
 #include "gyrocompass/component/signal_stopper.hpp"
 #include "gyrocompass/component/stop_flag.hpp"
@@ -89,18 +90,26 @@ EchoCommand::EchoCommand(CLI::App& parent) {
   command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  command_->add_flag("--tether", tether_,
+                     "use the shipped tether DDS profile (peers from GYROCOMPASS_PEERS, "
+                     "docs/tether.md)");
+  command_->add_flag("--exclusive", exclusive_,
+                     "Heading/Attitude: EXCLUSIVE ownership reader, to match gyrocompasses run "
+                     "with dds.ownership=exclusive (docs/qos.md)");
 }
 
 int EchoCommand::execute() {
   using namespace gyrocompass::component;
   const EchoLimits limits{count_, timeout_s_};
+  if (tether_) select_dds_profile("tether");
+  const Ownership ownership = exclusive_ ? Ownership::kExclusive : Ownership::kShared;
   if (topic_ == "Heading") {
-    return echo_topic<gyrocompass_Heading>(domain_id_, kHeadingTopic, latest_value_reader_qos(),
-                                           limits);
+    return echo_topic<gyrocompass_Heading>(domain_id_, kHeadingTopic,
+                                           latest_value_reader_qos(16, ownership), limits);
   }
   if (topic_ == "Attitude") {
-    return echo_topic<gyrocompass_Attitude>(domain_id_, kAttitudeTopic, latest_value_reader_qos(),
-                                            limits);
+    return echo_topic<gyrocompass_Attitude>(domain_id_, kAttitudeTopic,
+                                            latest_value_reader_qos(16, ownership), limits);
   }
   if (topic_ == "Health") {
     return echo_topic<gyrocompass_Health>(domain_id_, kHealthTopic, status_reader_qos(), limits);

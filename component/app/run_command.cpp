@@ -7,6 +7,8 @@
 #include "commands.hpp"
 #include "gyrocompass/component/calibration_record.hpp"
 #include "gyrocompass/component/component.hpp"
+#include "gyrocompass/component/dds_profile.hpp"
+#include "gyrocompass/component/dds_security.hpp"
 #include "gyrocompass/component/offline_alignment.hpp"
 #include "gyrocompass/component/signal_stopper.hpp"
 #include "gyrocompass/hal/open_source.hpp"
@@ -19,11 +21,18 @@ RunCommand::RunCommand(CLI::App& parent) {
       "Run the component: read the IMU, seek north, publish Heading, Attitude and Health on DDS "
       "until the source ends or SIGINT/SIGTERM");
   overrides_.add_to(*command_, {.source_required = false, .domain = true, .sensor_id = true});
+  command_->add_flag("--tether", tether_,
+                     "use the shipped tether DDS profile (unicast peers from GYROCOMPASS_PEERS, "
+                     "docs/tether.md); same as --set dds.profile=tether");
 }
 
 int RunCommand::execute() {
   config::Config config = overrides_.build();
+  if (tether_) config.dds_profile = "tether";
   const auto calibration = apply_configured_calibration(config);
+  // Before the participant exists: Cyclone reads CYCLONEDDS_URI when the domain is created.
+  component::select_dds_profile(config.dds_profile);
+  component::select_dds_security(config.security);
   component::Component component(config, hal::open_source(config.source));
   if (calibration) component.use_calibration(calibration_record(*calibration));
   const component::SignalStopper stopper(component);

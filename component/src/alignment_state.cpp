@@ -48,4 +48,20 @@ const char* source_state_name(gyrocompass_SourceState state) noexcept {
   return "UNKNOWN";
 }
 
+const char* device_state_name(gyrocompass_DeviceState state) noexcept {
+  switch (state) {
+    case gyrocompass_DEVICE_NOT_APPLICABLE:
+      return "DEVICE_NOT_APPLICABLE";
+    case gyrocompass_DEVICE_CONNECTED:
+      return "DEVICE_CONNECTED";
+    case gyrocompass_DEVICE_STALLED:
+      return "DEVICE_STALLED";
+    case gyrocompass_DEVICE_DISCONNECTED:
+      return "DEVICE_DISCONNECTED";
+    case gyrocompass_DEVICE_RECONNECTING:
+      return "DEVICE_RECONNECTING";
+  }
+  return "UNKNOWN";
+}
+
 }  // namespace gyrocompass::component

@@ -13,6 +13,8 @@
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 #include "gyrocompass/component/input_controller.hpp"
+#include "gyrocompass/component/nmea_output.hpp"
+#include "gyrocompass/component/ros2_mirror.hpp"
 
 namespace gyrocompass::component {
 
@@ -22,6 +24,15 @@ std::int64_t steady_ns() noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+PublisherSettings publisher_settings(const config::Config& c) {
+  return {.domain_id = c.domain_id,
+          .navigation = {.publish_rate_hz = c.heading_rate_hz,
+                         .ownership = c.ownership == "exclusive" ? Ownership::kExclusive
+                                                                 : Ownership::kShared,
+                         .ownership_strength = c.ownership_strength},
+          .imu_samples = c.imu_rate_hz > 0.0};
 }
 
 }  // namespace
@@ -42,32 +53,62 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
       source_description_(source_->describe()),
       nominal_rate_hz_(source_->nominal_rate_hz()),
       aligner_(config_.alignment, estimator::EarthModel(config_.latitude_deg, config_.height_m)),
-      publisher_(config_.domain_id),
+      publisher_(publisher_settings(config_)),
       console_(console ? std::move(console)
                        : std::make_unique<ConsoleStatus>(::isatty(STDERR_FILENO) == 1)),
       heading_pacer_(config_.heading_rate_hz),
+      attitude_pacer_(config_.attitude_rate_hz > 0.0 ? config_.attitude_rate_hz
+                                                     : config_.heading_rate_hz),
       health_pacer_(config_.health_rate_hz) {
   spdlog::info("source {}; sensor_id {}; latitude {} deg, height {} m; window {} s; DDS domain {}",
                source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
                config_.alignment.window_s, config_.domain_id);
+  nmea_ = make_nmea_output(config_.nmea);
+  if (config_.ros2.enabled) {
+    ros2_ = std::make_unique<Ros2Mirror>(publisher_.participant(), config_.ros2.ros_namespace,
+                                         config_.alignment.gyro_bias_rad_s,
+                                         config_.alignment.accel_bias_m_s2);
+  }
+  if (config_.imu_rate_hz > 0.0) imu_pacer_.emplace(config_.imu_rate_hz);
   inputs_ = std::make_unique<InputController>(publisher_.participant(), config_, aligner_);
+  spdlog::info("DDS profile {}; Heading/Attitude ownership {} (strength {}); ImuSample {}",
+               config_.dds_profile, config_.ownership, config_.ownership_strength,
+               imu_pacer_
+                   ? fmt::format("{} Hz in partition {}", config_.imu_rate_hz, kOnboardPartition)
+                   : std::string("off"));
 }
 
 Component::~Component() = default;
 
-void Component::use_calibration(const CalibrationRecord& record) { inputs_->use_calibration(record); }
+void Component::use_calibration(const CalibrationRecord& record) {
+  inputs_->use_calibration(record);
+}
 
-void Component::publish_solution() {
-  const estimator::AlignmentSolution& solution = aligner_.solution();
+void Component::publish_solution(bool source_fault) {
+  estimator::AlignmentSolution solution = aligner_.solution();
+  // No IMU data: the last estimate goes out marked FAULT so that readers stop trusting it.
+  if (source_fault) solution.state = estimator::AlignmentState::kFault;
   const gyrocompass_Time stamp = to_idl_time(stamp_clock_.host_ns(solution.t_ns));
-  publisher_.publish(make_heading(solution, config_.sensor_id, stamp, config_.alignment.window_s,
-                                  config_.latitude_deg));
-  publisher_.publish(make_attitude(solution, config_.sensor_id, stamp));
+  const gyrocompass_Heading heading = make_heading(
+      solution, config_.sensor_id, stamp, config_.alignment.window_s, config_.latitude_deg);
+  const gyrocompass_Attitude attitude = make_attitude(solution, config_.sensor_id, stamp);
+  publisher_.publish(heading);
+  // Attitude on its own grid (publish.attitude_rate_hz, a divisor of the Heading rate on a
+  // tether), and always on a state change, a fault and at the end.
+  if (attitude_due_ || source_fault || solution.state != last_attitude_state_ || final_publish_) {
+    publisher_.publish(attitude);
+    last_attitude_state_ = solution.state;
+  }
+  attitude_due_ = false;
+  if (ros2_) ros2_->publish(heading, attitude);
   console_->update(solution, last_t_ns_);
 }
 
 void Component::publish_health(gyrocompass_SourceState source_state) {
   const hal::SourceHealth health = source_->health();
+  const std::string bit_summary = health.bit.summary();
+  const PublisherStatus dds_status = publisher_.status();
+  log_dds_status(dds_status);
   if (publisher_.publish_errors() != publish_errors_seen_) {
     publish_errors_seen_ = publisher_.publish_errors();
     last_error_ = publisher_.last_error();
@@ -86,8 +127,35 @@ void Component::publish_health(gyrocompass_SourceState source_state) {
                             .published_count = publisher_.published_count(),
                             .publish_errors = publisher_.publish_errors(),
                             .last_error = last_error_,
+                            .bit_summary = bit_summary,
+                            .dds_status = dds_status,
                             .inputs = inputs_->health()};
   publisher_.publish(make_health(inputs));
+}
+
+void Component::log_dds_status(const PublisherStatus& status) {
+  const WriterStatusCounts now = status.total();
+  const WriterStatusCounts& seen = dds_status_seen_;
+  if (now.reader_matches != seen.reader_matches || now.matched_readers != seen.matched_readers) {
+    spdlog::info("DDS readers matched: Heading {}, Attitude {}, Health {} ({} matches since start)",
+                 status.heading.matched_readers, status.attitude.matched_readers,
+                 status.health.matched_readers, now.reader_matches);
+  }
+  if (now.incompatible_qos != seen.incompatible_qos) {
+    spdlog::warn(
+        "DDS: {} reader(s) refused for incompatible QoS (last policy: {}); see docs/qos.md",
+        now.incompatible_qos - seen.incompatible_qos,
+        dds_qos_policy_name(now.last_incompatible_policy));
+  }
+  if (now.deadlines_missed != seen.deadlines_missed) {
+    spdlog::warn("DDS: {} offered deadline(s) missed on Heading/Attitude",
+                 now.deadlines_missed - seen.deadlines_missed);
+  }
+  if (now.liveliness_lost != seen.liveliness_lost) {
+    spdlog::warn("DDS: writer liveliness lost {} time(s)",
+                 now.liveliness_lost - seen.liveliness_lost);
+  }
+  dds_status_seen_ = now;
 }
 
 void Component::note_source_error() {
@@ -104,14 +172,22 @@ void Component::on_sample(const hal::ImuSample& sample) {
   temperature_c_ = sample.temperature_c;
   const estimator::AlignmentState before = aligner_.solution().state;
   const estimator::ImuMeasurement measurement = to_measurement(sample);
+  if (ros2_) ros2_->add(measurement);
   // During a calibration campaign the samples go to it, not to the aligner.
   const estimator::AlignmentState after =
       inputs_->on_measurement(measurement) ? aligner_.solution().state : aligner_.add(measurement);
   // The pacers run on every sample so that their grids never depend on state changes.
   const bool heading_due = heading_pacer_.due(sample.t_ns);
+  attitude_due_ =
+      attitude_pacer_.due(sample.t_ns) || attitude_due_ || config_.attitude_rate_hz == 0.0;
   const bool health_due = health_pacer_.due(sample.t_ns);
   if (heading_due || after != before) publish_solution();
   if (health_due) publish_health(gyrocompass_SOURCE_OK);
+  if (imu_pacer_ && imu_pacer_->due(sample.t_ns)) {
+    publisher_.publish(
+        make_imu_sample(sample, config_.sensor_id, to_idl_time(stamp_clock_.host_ns(sample.t_ns))));
+  }
+  if (nmea_) nmea_->update(sample.t_ns, to_nmea_fix(aligner_.solution()));
 }
 
 RunSummary Component::run() {
@@ -148,16 +224,23 @@ RunSummary Component::run() {
         after_ns - last_stall_report_ns >= health_period_ns) {
       last_stall_report_ns = after_ns;
       publish_health(source_error ? gyrocompass_SOURCE_ERROR : gyrocompass_SOURCE_STALLED);
+      if (stamp_clock_.anchored()) publish_solution(/*source_fault=*/true);
     }
   }
 
   // Final state: Heading, Attitude and Health once more, then give readers time to get them.
+  final_publish_ = true;
   if (stamp_clock_.anchored()) publish_solution();
   publish_health(summary.end_of_stream ? gyrocompass_SOURCE_ENDED
                  : source_error        ? gyrocompass_SOURCE_ERROR
                                        : gyrocompass_SOURCE_OK);
   summary.readers_acked = publisher_.wait_for_acks(kFinalAckTimeout);
   summary.readers_acked = inputs_->wait_for_acks(kFinalAckTimeout) && summary.readers_acked;
+  if (ros2_) {
+    summary.readers_acked = ros2_->wait_for_acks(kFinalAckTimeout) && summary.readers_acked;
+    spdlog::info("ROS 2 mirror: {} samples written, {} write errors", ros2_->published_count(),
+                 ros2_->publish_errors());
+  }
 
   summary.solution = aligner_.solution();
   summary.source_health = source_->health();

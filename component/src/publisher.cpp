@@ -7,14 +7,36 @@
 
 namespace gyrocompass::component {
 
-Publisher::Publisher(std::uint32_t domain_id)
-    : participant_(domain_id),
+Publisher::Publisher(std::uint32_t domain_id) : Publisher(PublisherSettings{.domain_id = domain_id}) {}
+
+Publisher::Publisher(const PublisherSettings& settings)
+    : participant_(settings.domain_id),
       heading_topic_(participant_, kHeadingTopic),
       attitude_topic_(participant_, kAttitudeTopic),
       health_topic_(participant_, kHealthTopic),
-      heading_writer_(participant_, heading_topic_, latest_value_writer_qos()),
-      attitude_writer_(participant_, attitude_topic_, latest_value_writer_qos()),
-      health_writer_(participant_, health_topic_, status_writer_qos()) {}
+      heading_writer_(participant_, heading_topic_, latest_value_writer_qos(settings.navigation),
+                      heading_status_.listener()),
+      attitude_writer_(participant_, attitude_topic_, latest_value_writer_qos(settings.navigation),
+                       attitude_status_.listener()),
+      health_writer_(participant_, health_topic_, status_writer_qos(), health_status_.listener()) {
+  if (settings.imu_samples) {
+    imu_sample_topic_.emplace(participant_, kImuSampleTopic);
+    imu_sample_writer_.emplace(participant_, *imu_sample_topic_, sensor_stream_qos(1),
+                               imu_sample_status_.listener());
+  }
+}
+
+PublisherStatus Publisher::status() const noexcept {
+  return {.heading = heading_status_.counts(),
+          .attitude = attitude_status_.counts(),
+          .health = health_status_.counts(),
+          .imu_sample = imu_sample_status_.counts()};
+}
+
+bool Publisher::publish(const gyrocompass_ImuSample& msg) noexcept {
+  if (!imu_sample_writer_) return false;
+  return count(imu_sample_writer_->write(msg, from_idl_time(msg.stamp)), kImuSampleTopic);
+}
 
 bool Publisher::count(dds_return_t result, const char* topic) noexcept {
   if (result >= 0) {

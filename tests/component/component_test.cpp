@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -92,6 +93,13 @@ class ScriptedSource : public hal::ImuSource {
     hal::SourceHealth h;
     h.frames_ok = delivered_;
     h.crc_errors = 3;
+    // a live link that dropped once while stalled and came back
+    const bool in_stall = script_.stall_after != 0 && delivered_ == script_.stall_after && !stalled_;
+    h.device_state = in_stall ? hal::DeviceState::kStalled : hal::DeviceState::kConnected;
+    h.stalls = script_.stall_after != 0 && delivered_ >= script_.stall_after ? 1 : 0;
+    h.measured_rate_hz = 962.4;
+    h.rate_used_hz = 962.4;
+    h.over_temperature_limit_c = 75.0;
     return h;
   }
   std::string describe() const override { return "scripted static IMU"; }
@@ -126,6 +134,8 @@ std::vector<T> drain(dds::Reader<T>& reader, const std::string& sensor_id) {
       if constexpr (std::is_same_v<T, gyrocompass_Health>) {
         copy.source = nullptr;
         copy.last_error = nullptr;
+        copy.can_last_error = nullptr;
+        copy.bit_summary = nullptr;
       }
       out.push_back(copy);
     });
@@ -241,7 +251,20 @@ TEST_F(ComponentTest, ReportsAStalledSourceOnTheWallClock) {
   script.samples = 1000;
   script.stall_after = 500;
   script.stall = 2500ms;
+  // Heading has a 0.5 s lifespan: collect it while the run goes on, not afterwards
+  std::vector<gyrocompass_AlignmentState> heading_states;
+  std::atomic<bool> running{true};
+  std::thread collector([&] {
+    while (running.load()) {
+      if (!sub.heading.wait(50ms)) continue;
+      sub.heading.take([&](const gyrocompass_Heading& h, const dds_sample_info_t&) {
+        if (id == h.sensor_id) heading_states.push_back(h.state);
+      });
+    }
+  });
   const RunSummary summary = run(test_config(kStallDomain, id), script);
+  running.store(false);
+  collector.join();
   EXPECT_TRUE(summary.end_of_stream);
   const auto reports = drain(sub.health, id);
   const auto stalled = std::count_if(reports.begin(), reports.end(), [](const auto& h) {
@@ -250,6 +273,19 @@ TEST_F(ComponentTest, ReportsAStalledSourceOnTheWallClock) {
   EXPECT_GE(stalled, 1);
   EXPECT_LE(stalled, 3);
   EXPECT_EQ(reports.back().source_state, gyrocompass_SOURCE_ENDED);
+  // the device link fields of the source reach Health
+  for (const auto& h : reports) {
+    EXPECT_EQ(h.device_state, h.source_state == gyrocompass_SOURCE_STALLED
+                                  ? gyrocompass_DEVICE_STALLED
+                                  : gyrocompass_DEVICE_CONNECTED);
+    EXPECT_DOUBLE_EQ(h.device_rate_hz, 962.4);
+    EXPECT_DOUBLE_EQ(h.rate_used_hz, 962.4);
+  }
+  EXPECT_EQ(reports.back().stalls, 1u);
+  // AND while no data arrives, Heading goes out marked FAULT; after the stall it is not
+  ASSERT_FALSE(heading_states.empty());
+  EXPECT_EQ(std::count(heading_states.begin(), heading_states.end(), gyrocompass_FAULT), stalled);
+  EXPECT_NE(heading_states.back(), gyrocompass_FAULT);
 }
 
 TEST_F(ComponentTest, StopEndsTheRunWithoutTheEndOfTheStream) {

@@ -159,6 +159,27 @@ TEST(HealthConversion, CopiesEveryCounter) {
   h.parse_errors = 17;
   h.io_errors = 18;
   h.axis_invalid = {1, 2, 3, 4, 5, 6};
+  h.measured_rate_hz = 962.41;
+  h.rate_used_hz = 962.41;
+  h.rate_implausible = true;
+  h.arrival_jitter_s = 4.5e-4;
+  h.timing_outliers = 19;
+  h.sequence_gap_events = 20;
+  h.over_temperature = true;
+  h.over_temperature_limit_c = 70.0;
+  h.over_temperature_frames = 21;
+  h.device_state = hal::DeviceState::kReconnecting;
+  h.disconnects = 22;
+  h.reconnects = 23;
+  h.reconnect_failures = 24;
+  h.stalls = 25;
+  h.can_error_frames = 26;
+  h.can_dropped_messages = 27;
+  h.can_ignored_frames = 28;
+  h.can_last_error = "bus-off";
+  h.bit.queried = true;
+  h.bit.status.fill(0x7F);
+  const std::string bit_summary = h.bit.summary();
   const std::string id = "imu-1";
   const std::string source = "kvh file x.kvh";
   const std::string error = "writing gyrocompass/Heading: Timeout";
@@ -174,7 +195,8 @@ TEST(HealthConversion, CopiesEveryCounter) {
                                               .temperature_c = 40.0,
                                               .published_count = 600,
                                               .publish_errors = 2,
-                                              .last_error = error});
+                                              .last_error = error,
+                                              .bit_summary = bit_summary});
   EXPECT_EQ(std::string(msg.sensor_id), id);
   EXPECT_EQ(std::string(msg.source), source);
   EXPECT_EQ(std::string(msg.last_error), error);
@@ -196,6 +218,39 @@ TEST(HealthConversion, CopiesEveryCounter) {
   EXPECT_DOUBLE_EQ(msg.temperature_c, 40.0);
   EXPECT_EQ(msg.published_count, 600U);
   EXPECT_EQ(msg.publish_errors, 2U);
+  // the device time line and link block
+  EXPECT_DOUBLE_EQ(msg.device_rate_hz, 962.41);
+  EXPECT_DOUBLE_EQ(msg.rate_used_hz, 962.41);
+  EXPECT_TRUE(msg.rate_implausible);
+  EXPECT_DOUBLE_EQ(msg.arrival_jitter_s, 4.5e-4);
+  EXPECT_EQ(msg.timing_outliers, 19U);
+  EXPECT_EQ(msg.sequence_gap_events, 20U);
+  EXPECT_TRUE(msg.over_temperature);
+  EXPECT_DOUBLE_EQ(msg.over_temperature_limit_c, 70.0);
+  EXPECT_EQ(msg.over_temperature_frames, 21U);
+  EXPECT_EQ(msg.device_state, gyrocompass_DEVICE_RECONNECTING);
+  EXPECT_EQ(msg.disconnects, 22U);
+  EXPECT_EQ(msg.reconnects, 23U);
+  EXPECT_EQ(msg.reconnect_failures, 24U);
+  EXPECT_EQ(msg.stalls, 25U);
+  EXPECT_EQ(msg.can_error_frames, 26U);
+  EXPECT_EQ(msg.can_dropped_messages, 27U);
+  EXPECT_EQ(msg.can_ignored_frames, 28U);
+  EXPECT_EQ(std::string(msg.can_last_error), "bus-off");
+  EXPECT_TRUE(msg.bit_queried);
+  EXPECT_TRUE(msg.bit_passed);
+  EXPECT_EQ(std::string(msg.bit_summary), "pass");
+}
+
+TEST(HealthConversion, DeviceStatesMapOneToOne) {
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kNotApplicable),
+            gyrocompass_DEVICE_NOT_APPLICABLE);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kConnected), gyrocompass_DEVICE_CONNECTED);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kStalled), gyrocompass_DEVICE_STALLED);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kDisconnected),
+            gyrocompass_DEVICE_DISCONNECTED);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kReconnecting),
+            gyrocompass_DEVICE_RECONNECTING);
 }
 
 TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {

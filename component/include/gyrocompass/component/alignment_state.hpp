@@ -14,5 +14,7 @@ namespace gyrocompass::component {
 
 /// "SOURCE_OK", "SOURCE_STALLED", "SOURCE_ERROR", "SOURCE_ENDED".
 [[nodiscard]] const char* source_state_name(gyrocompass_SourceState state) noexcept;
+/// "DEVICE_CONNECTED", ... (the IDL enumerator name).
+[[nodiscard]] const char* device_state_name(gyrocompass_DeviceState state) noexcept;
 
 }  // namespace gyrocompass::component

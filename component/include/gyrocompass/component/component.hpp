@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "gyrocompass/component/console_status.hpp"
@@ -15,8 +16,13 @@
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
 
+namespace gyrocompass::nmea {
+class Output;
+}  // namespace gyrocompass::nmea
+
 namespace gyrocompass::component {
 
+class Ros2Mirror;
 class InputController;
 struct CalibrationRecord;
 
@@ -70,9 +76,12 @@ class Component {
 
  private:
   void on_sample(const hal::ImuSample& sample);
-  void publish_solution();
+  /// Heading and Attitude of the current solution; source_fault marks them FAULT (no data).
+  void publish_solution(bool source_fault = false);
   void publish_health(gyrocompass_SourceState source_state);
   void note_source_error();
+  /// Logs what changed in the writers' listener counts since the last call (from the loop).
+  void log_dds_status(const PublisherStatus& status);
 
   config::Config config_;
   std::unique_ptr<hal::ImuSource> source_;
@@ -83,6 +92,10 @@ class Component {
   std::unique_ptr<ConsoleStatus> console_;
   StampClock stamp_clock_;
   DeviceTimePacer heading_pacer_;
+  DeviceTimePacer attitude_pacer_;  // publish.attitude_rate_hz
+  bool attitude_due_ = false;       // the attitude grid passed since the last Attitude
+  bool final_publish_ = false;      // the end of run(): Attitude goes out with the last Heading
+  estimator::AlignmentState last_attitude_state_ = estimator::AlignmentState::kWaiting;
   DeviceTimePacer health_pacer_;
   RateMeter rate_meter_;
   std::atomic<bool> stop_requested_{false};
@@ -91,6 +104,10 @@ class Component {
   std::int64_t last_t_ns_ = 0;
   std::uint64_t publish_errors_seen_ = 0;
   std::string last_error_;  // most recent source or publish error
+  std::optional<DeviceTimePacer> imu_pacer_;  // ImuSample decimation (publish.imu_rate_hz > 0)
+  WriterStatusCounts dds_status_seen_;        // listener counts at the last log_dds_status()
+  std::unique_ptr<nmea::Output> nmea_;  // NMEA 0183 output (nmea.enabled), else nullptr
+  std::unique_ptr<Ros2Mirror> ros2_;     // ROS 2 mirror (ros2.enabled), else nullptr
   // Command/Position readers, Calibration writer, calibration campaign (acts on config_ and
   // aligner_).
   std::unique_ptr<InputController> inputs_;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gyrocompass/component/input_health.hpp"
+#include "gyrocompass/component/writer_status.hpp"
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/source_health.hpp"
 
@@ -26,8 +27,13 @@ struct HealthInputs {
   std::uint64_t published_count = 0;  ///< DDS writes that succeeded, all topics
   std::uint64_t publish_errors = 0;   ///< DDS writes that failed, all topics
   const std::string& last_error;      ///< most recent source or publish error
+  const std::string& bit_summary;     ///< source.bit.summary() (made by the caller: it allocates)
+  PublisherStatus dds_status{};       ///< writer listener counts (Publisher::status())
   InputHealth inputs{};               ///< Command/Position counters, the campaign (input_health.hpp)
 };
+
+/// The IDL value of a HAL device link state.
+[[nodiscard]] gyrocompass_DeviceState to_idl_device_state(hal::DeviceState state) noexcept;
 
 /// Builds a Health sample; it points into the strings of `inputs` (keep them alive).
 [[nodiscard]] gyrocompass_Health make_health(const HealthInputs& inputs) noexcept;

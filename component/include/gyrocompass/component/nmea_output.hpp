@@ -1,0 +1,21 @@
+#pragma once
+
+#include <memory>
+
+#include "gyrocompass/config/config.hpp"
+#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/nmea/output.hpp"
+
+namespace gyrocompass::component {
+
+/// The NMEA 0183 output configured by `nmea.*` (docs/nmea.md), or nullptr when nmea.enabled is
+/// false. Opens the destination (resolves the UDP host, opens the serial port) once.
+/// @throws config::ConfigError naming nmea.destination or nmea.when_not_aligned and what is
+///         allowed; std::runtime_error when the destination cannot be opened.
+[[nodiscard]] std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config);
+
+/// The solution in NMEA terms: heading valid only when ALIGNED; pitch and roll (and the
+/// predicted heading sigma) while the attitude is valid in COLLECTING or ALIGNED.
+[[nodiscard]] nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept;
+
+}  // namespace gyrocompass::component

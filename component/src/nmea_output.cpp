@@ -1,0 +1,54 @@
+#include "gyrocompass/component/nmea_output.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "gyrocompass/component/heading_message.hpp"
+#include "gyrocompass/nmea/destination.hpp"
+#include "gyrocompass/nmea/sinks.hpp"
+
+namespace gyrocompass::component {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+}  // namespace
+
+std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config) {
+  if (!config.enabled) return nullptr;
+  nmea::OutputOptions options{.rate_hz = config.rate_hz};
+  nmea::Destination destination;
+  try {
+    options.when_not_aligned = nmea::parse_not_aligned(config.when_not_aligned);
+    destination = nmea::parse_destination(config.destination);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(std::string("nmea: ") + e.what());
+  }
+  auto output = std::make_unique<nmea::Output>(options, nmea::open_sink(destination));
+  spdlog::info("NMEA 0183 to {} at {} Hz (HDT, PHTRO, PGYRO; before ALIGNED: {})",
+               nmea::to_string(destination), config.rate_hz,
+               nmea::to_string(options.when_not_aligned));
+  return output;
+}
+
+nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept {
+  using estimator::AlignmentState;
+  const bool levelled = solution.attitude_valid && (solution.state == AlignmentState::kCollecting ||
+                                                    solution.state == AlignmentState::kAligned);
+  nmea::Fix fix;
+  fix.aligned = levelled && solution.state == AlignmentState::kAligned;
+  fix.attitude_valid = levelled;
+  fix.heading_deg = heading_rad_to_deg(solution.attitude.heading_rad);
+  fix.pitch_deg = solution.attitude.pitch_rad * kDegPerRad;
+  fix.roll_deg = solution.attitude.roll_rad * kDegPerRad;
+  fix.state = estimator::to_string(solution.state);
+  if (levelled) fix.heading_std_deg = solution.uncertainty.heading_std_rad * kDegPerRad;
+  fix.progress = solution.progress;
+  fix.motion_restarts = solution.motion_restarts;
+  return fix;
+}
+
+}  // namespace gyrocompass::component
