@@ -53,6 +53,10 @@
       </BurstSize>
       <!-- Repair a lost sample before the next one (100 ms at 10 Hz) supersedes it. -->
       <NackDelay>10ms</NackDelay>
+      <!-- Heartbeats of unacknowledged data: at 10 Hz the next sample reveals a gap anyway
+           (and carries a piggybacked heartbeat), so the periodic ones are spaced out; each
+           costs an 80 B packet on the link. -->
+      <HeartbeatInterval min="200ms" minsched="200ms" max="2s">500ms</HeartbeatInterval>
     </Internal>
   </Domain>
 </CycloneDDS>

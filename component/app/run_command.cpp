@@ -1,4 +1,5 @@
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 
 #include <memory>
 #include <stdexcept>
@@ -29,6 +30,10 @@ RunCommand::RunCommand(CLI::App& parent) {
 int RunCommand::execute() {
   config::Config config = overrides_.build();
   if (tether_) config.dds_profile = "tether";
+  if (component::apply_tether_rates(config)) {
+    spdlog::info("tether profile: Heading {} Hz, Attitude {} Hz, Health {} Hz (docs/tether.md)",
+                 config.heading_rate_hz, config.attitude_rate_hz, config.health_rate_hz);
+  }
   const auto calibration = apply_configured_calibration(config);
   // Before the participant exists: Cyclone reads CYCLONEDDS_URI when the domain is created.
   component::select_dds_profile(config.dds_profile);

@@ -70,4 +70,19 @@ void select_dds_profile(std::string_view profile) {
   }
 }
 
+bool apply_tether_rates(config::Config& config) noexcept {
+  if (config.dds_profile != "tether") return false;
+  const config::Config defaults;
+  bool changed = false;
+  if (config.attitude_rate_hz == defaults.attitude_rate_hz) {
+    config.attitude_rate_hz = kTetherAttitudeRateHz;
+    changed = true;
+  }
+  if (config.health_rate_hz == defaults.health_rate_hz) {
+    config.health_rate_hz = kTetherHealthRateHz;
+    changed = true;
+  }
+  return changed;
+}
+
 }  // namespace gyrocompass::component

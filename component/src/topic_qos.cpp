@@ -15,6 +15,10 @@ constexpr int kDeadlinePeriods = 3;
 constexpr int kLifespanPeriods = 5;
 constexpr int kLeasePeriods = 10;
 constexpr std::chrono::seconds kMinLease{1};
+// Writer history of Heading/Attitude: readers keep the latest value (KEEP_LAST 1), but the
+// writer keeps the last 3 so that a sample lost on a lossy tether can still be repaired when
+// the next one reveals the gap (with 1 it would be replaced before the NACK arrives).
+constexpr int kNavigationWriterDepth = 3;
 }  // namespace
 
 NavigationTiming navigation_timing(double publish_rate_hz) {
@@ -30,7 +34,7 @@ dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings) {
   const NavigationTiming timing = navigation_timing(settings.publish_rate_hz);
   dds::Qos qos;
   qos.reliable(kNeverBlock)
-      .keep_last(1)
+      .keep_last(kNavigationWriterDepth)
       .volatile_durability()
       .deadline(timing.deadline)
       .lifespan(timing.lifespan)

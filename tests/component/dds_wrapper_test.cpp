@@ -136,7 +136,7 @@ TEST(TopicQos, SliceQosAsDocumented) {
   int32_t depth = 0;
   ASSERT_TRUE(dds_qget_history(heading.get(), &history, &depth));
   EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
-  EXPECT_EQ(depth, 1);
+  EXPECT_EQ(depth, 3);  // the writer keeps 3 for repairs on a lossy link; readers keep 1
   dds_durability_kind_t durability{};
   ASSERT_TRUE(dds_qget_durability(heading.get(), &durability));
   EXPECT_EQ(durability, DDS_DURABILITY_VOLATILE);

@@ -12,6 +12,9 @@ namespace {
 
 using component::cyclonedds_uri_for;
 using component::tether_profile_fragment;
+using component::apply_tether_rates;
+using component::kTetherAttitudeRateHz;
+using component::kTetherHealthRateHz;
 
 TEST(TetherProfile, FragmentIsOneUriElementWithTheTetherSettings) {
   const std::string xml = tether_profile_fragment();
@@ -43,6 +46,28 @@ TEST(TetherProfile, UnknownProfileIsRefusedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "DDS profile \"satellite\" unknown, allowed: default, tether");
   }
+}
+
+TEST(TetherRates, TheTetherSetSlowsAttitudeAndHealthLeftAtTheirDefaults) {
+  config::Config config;
+  config.dds_profile = "tether";
+  EXPECT_TRUE(apply_tether_rates(config));
+  EXPECT_DOUBLE_EQ(config.attitude_rate_hz, kTetherAttitudeRateHz);
+  EXPECT_DOUBLE_EQ(config.health_rate_hz, kTetherHealthRateHz);
+  EXPECT_DOUBLE_EQ(config.heading_rate_hz, config::Config{}.heading_rate_hz);
+}
+
+TEST(TetherRates, RatesSetByTheUserAndOtherProfilesAreKept) {
+  config::Config config;
+  config.dds_profile = "tether";
+  config.attitude_rate_hz = 5.0;
+  config.health_rate_hz = 0.5;
+  EXPECT_FALSE(apply_tether_rates(config));
+  EXPECT_DOUBLE_EQ(config.attitude_rate_hz, 5.0);
+  EXPECT_DOUBLE_EQ(config.health_rate_hz, 0.5);
+  config::Config plain;
+  EXPECT_FALSE(apply_tether_rates(plain));
+  EXPECT_DOUBLE_EQ(plain.health_rate_hz, config::Config{}.health_rate_hz);
 }
 
 }  // namespace

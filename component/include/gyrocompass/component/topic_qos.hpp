@@ -32,7 +32,7 @@ struct NavigationTiming {
 };
 [[nodiscard]] NavigationTiming navigation_timing(double publish_rate_hz);
 
-/// Heading, Attitude writers: RELIABLE (max_blocking_time 0), KEEP_LAST 1, VOLATILE, DEADLINE,
+/// Heading, Attitude writers: RELIABLE (max_blocking_time 0), KEEP_LAST 3, VOLATILE, DEADLINE,
 /// LIFESPAN, LIVELINESS AUTOMATIC (navigation_timing()), OWNERSHIP per `settings`.
 /// "Latest value" reliability: a superseded sample is not resent.
 [[nodiscard]] dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings = {});
