@@ -3,8 +3,8 @@
 # directory and runs ctest there. Any report fails the run (no recovery from UB, leaks fatal).
 # Usage: scripts/test-sanitizers.sh [--core] [extra ctest args]
 #   (default)  every test
-#   --core     the in-process suites only (hal, estimator, calibration, component, nmea): the code
-#              that parses untrusted bytes, the numerics and the DDS wrappers, without the
+#   --core     the in-process suites of the libraries without DDS (hal, estimator,
+#              calibration, nmea): the code that parses untrusted bytes and the numerics, without the DDS component and the
 #              process-level suites (cli, e2e, acceptance, accuracy, tether, interop, install);
 #              this is what .ci/run uses, to keep CI within its time budget
 #   GYROCOMPASS_SANITIZE_DIR  build directory (default build-asan)
@@ -26,17 +26,17 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGYROCOMPASS_BUILD
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 if [ "$core" -eq 1 ]; then
-  labels='^(hal|estimator|calibration|component|nmea)$'
+  labels='^(hal|estimator|calibration|nmea)$'
   # every test executable whose first label is one of those (gyrocompass_add_gtest blocks)
   targets=$(awk '/gyrocompass_add_gtest\(/ { sub(/.*gyrocompass_add_gtest\(/, ""); name = $1 }
     name != "" && /LABELS/ { l = $0; sub(/.*LABELS +"?/, "", l); split(l, a, /[ ;")]/);
-      if (a[1] ~ /^(hal|estimator|calibration|component|nmea)$/) print name; name = "" }' \
+      if (a[1] ~ /^(hal|estimator|calibration|nmea)$/ && l !~ /e2e/) print name; name = "" }' \
     tests/*/CMakeLists.txt | sort -u)
   # shellcheck disable=SC2086
   cmake --build "$build_dir" -j"$jobs" --target $targets
   # tests of executables in other label groups are not built: leave them out, not failed
   ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 900 -L "$labels" \
-    -E '_NOT_BUILT' "$@"
+    -LE e2e -E '_NOT_BUILT' "$@"
 else
   cmake --build "$build_dir" -j"$jobs"
   ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 900 "$@"

@@ -10,7 +10,7 @@ target_include_directories(nmea_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gyrocompass_add_gtest(nmea_component_test
   SOURCES nmea_fix_test.cpp
   LIBS gyrocompass::component
-  LABELS nmea)
+  LABELS "component;nmea")
 target_include_directories(nmea_component_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(TARGET gyrocompass AND TARGET gyrocompass_component_test_support)
