@@ -31,9 +31,14 @@ grep -q "Position: latitude_deg = 95: out of range, allowed \[-89, 89\] deg" "$w
   2>/dev/null || fail "set_position not delivered"
 "$bin" send --domain $domain --sensor-id "*" --kind start_alignment 2>/dev/null ||
   fail "start_alignment not delivered"
-sleep 2.5  # a Health report (1 Hz) after the inputs were polled (100 ms)
-"$bin" echo --domain $domain --topic Health --count 1 --timeout 10 >"$work/health.json" ||
-  fail "no Health"
+# Health goes out at 1 Hz and the inputs are polled every 100 ms: wait for the first report that
+# shows both commands (up to 15 s, for a loaded machine), then check every counter in it.
+for _ in $(seq 15); do
+  sleep 1
+  "$bin" echo --domain $domain --topic Health --count 1 --timeout 10 >"$work/health.json" ||
+    fail "no Health"
+  grep -q '"commands_accepted":2' "$work/health.json" && break
+done
 grep -q '"positions_accepted":1' "$work/health.json" || fail "positions: $(cat "$work/health.json")"
 grep -q '"commands_accepted":2' "$work/health.json" || fail "commands: $(cat "$work/health.json")"
 grep -q '"position_latitude_deg":-3.25' "$work/health.json" || fail "latitude in use"
