@@ -1,5 +1,6 @@
 #include "gyrocompass/component/input_subscriber.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <utility>
@@ -42,29 +43,36 @@ void InputSubscriber::poll(std::vector<InputEvent>& events) noexcept {
     }
   };
   try {
-    (void)command_reader_.take([&](const gyrocompass_Command& msg, const dds_sample_info_t&) {
+    (void)command_reader_.take([&](const gyrocompass_Command& msg, const dds_sample_info_t& info) {
       if (!addressed_to(msg.sensor_id, sensor_id_)) return;
       Validated<CommandRequest> v = validate_command(msg);
       InputEvent event = InputEvent::refused(InputEvent::Topic::kCommand, std::move(v.reason));
       event.ok = v.ok;
       event.command = std::move(v.value);
+      event.source_timestamp_ns = info.source_timestamp;
       events.push_back(std::move(event));
     });
   } catch (const std::exception& e) {
     failed(InputEvent::Topic::kCommand, e.what());
   }
   try {
-    (void)position_reader_.take([&](const gyrocompass_Position& msg, const dds_sample_info_t&) {
+    (void)position_reader_.take([&](const gyrocompass_Position& msg, const dds_sample_info_t& info) {
       if (!addressed_to(msg.sensor_id, sensor_id_)) return;
       Validated<PositionFix> v = validate_position(msg);
       InputEvent event = InputEvent::refused(InputEvent::Topic::kPosition, std::move(v.reason));
       event.ok = v.ok;
       event.position = std::move(v.value);
+      event.source_timestamp_ns = info.source_timestamp;
       events.push_back(std::move(event));
     });
   } catch (const std::exception& e) {
     failed(InputEvent::Topic::kPosition, e.what());
   }
+  // Carried out in the order written; refusals of a failed take (timestamp 0) come first.
+  // std::sort: no allocation, so nothing to throw here.
+  std::sort(events.begin(), events.end(), [](const InputEvent& a, const InputEvent& b) {
+    return a.source_timestamp_ns < b.source_timestamp_ns;
+  });
 }
 
 }  // namespace gyrocompass::component
