@@ -50,7 +50,7 @@ void ReconnectingChannel::drop(std::string reason, Clock::time_point now) noexce
   next_attempt_ = now + backoff_.next();
 }
 
-bool ReconnectingChannel::try_reopen(Clock::time_point now) noexcept {
+bool ReconnectingChannel::try_reopen() noexcept {
   std::unique_ptr<ByteChannel> link;
   std::string failure;
   try {
@@ -69,7 +69,9 @@ bool ReconnectingChannel::try_reopen(Clock::time_point now) noexcept {
     ++reconnect_failures_;
     state_ = DeviceState::kReconnecting;
     last_error_ = std::move(failure);
-    next_attempt_ = now + backoff_.next();
+    // The backoff counts from the end of the failed attempt: an open that took long (a slow
+    // driver, an exception unwound under a sanitizer) does not shorten the wait before the next.
+    next_attempt_ = Clock::now() + backoff_.next();
     return false;
   }
   link_ = std::move(link);
@@ -89,7 +91,7 @@ ChannelRead ReconnectingChannel::read_some(std::span<std::uint8_t> buffer,
       std::this_thread::sleep_until(std::min(deadline, next_attempt_));
       if (Clock::now() < next_attempt_) return {ChannelStatus::kTimeout, 0};
     }
-    if (!try_reopen(Clock::now())) return {ChannelStatus::kError, 0};
+    if (!try_reopen()) return {ChannelStatus::kError, 0};
   }
 
   const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now());

@@ -58,7 +58,7 @@ class ReconnectingChannel final : public ByteChannel {
   /// Drops the link: kDisconnected, disconnects++, next attempt after the backoff.
   void drop(std::string reason, Clock::time_point now) noexcept;
   /// Tries to reopen; true on success.
-  bool try_reopen(Clock::time_point now) noexcept;
+  bool try_reopen() noexcept;
 
   ChannelFactory reopen_;
   ReconnectOptions options_;
