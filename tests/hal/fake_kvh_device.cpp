@@ -91,6 +91,16 @@ void FakeKvhDevice::unplug() {
   close_pty();
 }
 
+void FakeKvhDevice::go_silent_after(std::uint64_t frames) {
+  const std::lock_guard lock(mutex_);
+  silent_from_ = frames;
+}
+
+void FakeKvhDevice::resume() {
+  const std::lock_guard lock(mutex_);
+  silent_from_ = UINT64_MAX;
+}
+
 void FakeKvhDevice::replug() {
   const std::lock_guard lock(mutex_);
   if (master_ < 0) open_pty();
@@ -216,7 +226,7 @@ void FakeKvhDevice::queue_frame() {
     item.bytes[kCorruptByte] ^= 0x5A;
     item.kind = Kind::kCorrupt;
   }
-  if (master_ < 0 || queue_.size() >= kMaxQueuedItems) {
+  if (master_ < 0 || n >= silent_from_ || queue_.size() >= kMaxQueuedItems) {
     ++frames_lost_;
     return;
   }
@@ -224,13 +234,25 @@ void FakeKvhDevice::queue_frame() {
 }
 
 void FakeKvhDevice::write_pending() {
-  while (master_ >= 0 && !queue_.empty()) {
-    Item& item = queue_.front();
-    const ssize_t put =
-        ::write(master_, item.bytes.data() + item.written, item.bytes.size() - item.written);
-    if (put <= 0) return;  // EAGAIN: the pty is full
-    item.written += static_cast<std::size_t>(put);
-    if (item.written < item.bytes.size()) return;
+  // Everything due goes out in one write, as a USB serial adapter hands the host one transfer:
+  // a device thread that fell behind must not trickle a burst out frame by frame, or the reader
+  // would see the first frames of the burst arrive late, which no real device clock does.
+  if (master_ < 0 || queue_.empty()) return;
+  std::vector<std::uint8_t> bytes;
+  for (const Item& item : queue_) {
+    bytes.insert(bytes.end(), item.bytes.begin() + static_cast<std::ptrdiff_t>(item.written),
+                 item.bytes.end());
+  }
+  const ssize_t put = ::write(master_, bytes.data(), bytes.size());
+  if (put <= 0) return;  // EAGAIN: the pty is full
+  auto left = static_cast<std::size_t>(put);
+  std::size_t done = 0;
+  while (done < queue_.size() && left > 0) {
+    Item& item = queue_[done];
+    const std::size_t take = std::min(left, item.bytes.size() - item.written);
+    item.written += take;
+    left -= take;
+    if (item.written < item.bytes.size()) break;
     if (item.kind == Kind::kCorrupt) {
       ++corrupted_sent_;
       ++frames_sent_;
@@ -239,9 +261,10 @@ void FakeKvhDevice::write_pending() {
     } else if (item.kind == Kind::kFrame) {
       ++frames_sent_;
     }
-    queue_.erase(queue_.begin());
-    sent_changed_.notify_all();
+    ++done;
   }
+  queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(done));
+  sent_changed_.notify_all();
 }
 
 void FakeKvhDevice::run() {

@@ -49,6 +49,13 @@ class FakeKvhDevice {
 
   /// Closes the pty (the reader sees a hang-up) and removes the link.
   void unplug();
+  /// The line goes dead after `frames` frames in all: later frames are still produced on the
+  /// device clock (the sequence counter runs on) but lost, until resume(). Lets a test read every
+  /// byte sent before it pulls the plug, and hold the stream after replug() until the reader has
+  /// opened the new port (an open flushes what arrived before it, as on a real serial port).
+  void go_silent_after(std::uint64_t frames);
+  /// Ends go_silent_after(): the next frame due on the clock is sent.
+  void resume();
   /// A new pty; the link points at its slave.
   void replug();
   /// Lets the stream run up to `total` frames in all (ends a hold).
@@ -61,7 +68,7 @@ class FakeKvhDevice {
   [[nodiscard]] std::uint64_t corrupted_sent() const { return corrupted_sent_.load(); }
   /// "Invalid" frames sent after a configuration change (status 0, must never be decoded).
   [[nodiscard]] std::uint64_t invalid_sent() const { return invalid_sent_.load(); }
-  /// Frames the paced device produced while unplugged (lost).
+  /// Frames the paced device produced while unplugged or silent (lost).
   [[nodiscard]] std::uint64_t frames_lost() const { return frames_lost_.load(); }
   /// Every command line received, in order (upper case, without CR LF).
   [[nodiscard]] std::vector<std::string> commands() const;
@@ -102,6 +109,7 @@ class FakeKvhDevice {
   std::uint64_t next_frame_ = 0;  // frames generated (including lost ones)
   std::uint8_t sequence_ = 0;
   std::uint64_t limit_ = 0;
+  std::uint64_t silent_from_ = UINT64_MAX;  // frames from this number on are lost
   bool held_ = false;
   std::chrono::steady_clock::time_point start_;
   std::atomic<std::uint64_t> frames_sent_{0};
