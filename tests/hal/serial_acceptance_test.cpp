@@ -108,8 +108,8 @@ class Reader {
 
   std::uint64_t samples_ = 0;
   int errors_ = 0;
-  std::vector<std::int64_t> jumps_;  // t_ns steps of more than one 1 ms period
-  std::int64_t span_periods_ = 0;    // sum of all steps, in whole periods
+  std::vector<std::int64_t> jumps_;       // t_ns steps of more than one 1 ms period
+  std::int64_t span_periods_ = 0;         // sum of all steps, in whole periods
   std::int64_t max_period_error_ns_ = 0;  // largest deviation of a one-period step from 1 ms
   std::int64_t first_t_ns_ = 0;
   std::int64_t last_t_ns() const { return last_t_ns_; }
@@ -225,11 +225,11 @@ TEST(SerialAcceptance, RealTimeSixtySecondsAt1kHzWithCorruptionAndADisconnect) {
 
   // AND the heading converges to within 3 sigma of the truth
   expect_heading_within_3_sigma(reader);
-  std::printf("60 s at 1 kHz in real time: %.2f s wall, measured %.4f Hz, %llu frames lost on the "
-              "dead line, %llu reconnect failures\n",
-              std::chrono::duration<double>(Clock::now() - wall_start).count(),
-              h.measured_rate_hz, static_cast<unsigned long long>(lost),
-              static_cast<unsigned long long>(h.reconnect_failures));
+  std::printf(
+      "60 s at 1 kHz in real time: %.2f s wall, measured %.4f Hz, %llu frames lost on the "
+      "dead line, %llu reconnect failures\n",
+      std::chrono::duration<double>(Clock::now() - wall_start).count(), h.measured_rate_hz,
+      static_cast<unsigned long long>(lost), static_cast<unsigned long long>(h.reconnect_failures));
 }
 
 TEST(SerialAcceptance, ReplayOfSixtySecondsWithCorruptionAndADisconnectIsAllAccountedFor) {
