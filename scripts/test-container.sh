@@ -4,6 +4,8 @@
 # FROM THE HOST that Heading arrives and reaches ALIGNED near the simulated heading.
 #
 # Usage: scripts/test-container.sh            (as root; installs podman/debootstrap/runc if missing)
+#        scripts/test-container.sh --prepare  only steps 1-2 (tools and the base image), so that a
+#                                             caller can run the slow debootstrap in the background
 # Env:   GYROCOMPASS_HOST_BUILD  build dir with bin/gyrocompass for the host side (default: build;
 #                                configured and built (target gyrocompass only) when missing)
 #        GYROCOMPASS_BASE_CACHE  cache of the debootstrapped rootfs tarball
@@ -12,6 +14,8 @@
 set -uo pipefail
 
 cd "$(dirname "$0")/.."
+prepare_only=0
+if [ "${1:-}" = "--prepare" ]; then prepare_only=1; fi
 repo=$(pwd)
 start_s=$(date +%s)
 image=localhost/gyrocompass:test
@@ -68,6 +72,10 @@ if ! podman image exists "$base"; then
 fi
 # FROM debian:bookworm resolves to this local image (no registry is reachable here).
 podman tag "$base" docker.io/library/debian:bookworm || fail "podman tag"
+if [ "$prepare_only" -eq 1 ]; then
+  log "base image $base ready ($(elapsed) s)"
+  exit 0
+fi
 
 # 3. Build the image from the sources as the work tree has them (tracked and new files, as git
 #    sees them; no build directories).

@@ -1,4 +1,5 @@
-# cmake -DBUILD_DIR=... -DCONSUMER_SOURCE_DIR=... -DWORK_DIR=... [-DCXX_COMPILER=...] -P run_consumer.cmake
+# cmake -DBUILD_DIR=... -DCONSUMER_SOURCE_DIR=... -DWORK_DIR=... [-DCXX_COMPILER=...] [-DC_COMPILER=...]
+#       [-DCONSUMER_FLAGS=...] [-DCONSUMER_LINK_FLAGS=...] -P run_consumer.cmake
 foreach(var BUILD_DIR CONSUMER_SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_consumer.cmake: -D${var}= is required")
@@ -34,7 +35,16 @@ endif()
 
 set(compiler_arg)
 if(CXX_COMPILER)
-  set(compiler_arg "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
+  list(APPEND compiler_arg "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
+endif()
+if(C_COMPILER)
+  list(APPEND compiler_arg "-DCMAKE_C_COMPILER=${C_COMPILER}")
+endif()
+if(CONSUMER_FLAGS)
+  list(APPEND compiler_arg "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_C_FLAGS=${CONSUMER_FLAGS}")
+endif()
+if(CONSUMER_LINK_FLAGS)
+  list(APPEND compiler_arg "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINK_FLAGS}")
 endif()
 run("configure consumer" ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build"
     "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release ${compiler_arg})

@@ -47,7 +47,7 @@ target_include_directories(gyrocompass_fastdds_types SYSTEM PUBLIC "${gen_dir}")
 target_link_libraries(gyrocompass_fastdds_types PUBLIC fastrtps fastcdr)
 
 gyrocompass_add_gtest(gyrocompass_interop_tests
-  SOURCES fastdds_interop_test.cpp
+  SOURCES fastdds_interop_test.cpp fastdds_asan_options.cpp
   LIBS gyrocompass_fastdds_types gyrocompass::estimator gyrocompass_component_test_support
   LABELS interop)
 target_include_directories(gyrocompass_interop_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
