@@ -18,6 +18,12 @@ constexpr double kNanosecondsPerSecond = 1e9;
 constexpr double kRateUpdateFraction = 1e-7;
 // Smoothing time constant of the host time offset [s].
 constexpr double kHostOffsetTauS = 10.0;
+// A read that waited this many periods for its bytes saw a quiet line (a gap worth a counter
+// wrap is at least half the 128-frame counter period long). The read that ends a quiet spell
+// must bring at most this many frames: a live line that comes back delivers a frame or a USB
+// transfer (16 ms) at a time; a bigger chunk is a backlog (the reader or the host fell behind),
+// whose arrival time says nothing about how long the line was quiet.
+constexpr double kQuietPeriods = 32.0;
 
 std::chrono::milliseconds remaining(Pacer::Clock::time_point deadline) noexcept {
   const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Pacer::Clock::now());
@@ -64,7 +70,7 @@ double KvhStreamSource::arrival_estimate_ns(std::size_t frames_behind) const noe
 
 void KvhStreamSource::hint_next_frame() noexcept {
   const std::size_t frames_buffered = decoder_.buffered_bytes() / kFormatASize;
-  if (frames_buffered == 0 || !have_last_frame_arrival_) return;
+  if (frames_buffered == 0 || !have_last_frame_arrival_ || !chunk_after_quiet_) return;
   const double period_ns = kNanosecondsPerSecond / decoder_.config().rate_hz;
   decoder_.hint_frames_elapsed((arrival_estimate_ns(frames_buffered - 1) - last_frame_arrival_ns_) /
                                period_ns);
@@ -74,6 +80,7 @@ void KvhStreamSource::time_decoded_frame() noexcept {
   const double arrival_ns = arrival_estimate_ns(decoder_.buffered_bytes() / kFormatASize);
   last_frame_arrival_ns_ = arrival_ns;
   have_last_frame_arrival_ = true;
+  chunk_after_quiet_ = false;
   rate_estimator_.add(decoder_.frame_index(), std::llround(arrival_ns));
   if (rate_estimator_.valid()) {
     const double measured = rate_estimator_.measured_rate_hz();
@@ -114,10 +121,22 @@ bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus
       return false;
     }
     const auto area = decoder_.write_area();
+    const auto call_start = Pacer::Clock::now();
     const ChannelRead got = channel_->read_some(area, remaining(deadline));
     switch (got.status) {
       case ChannelStatus::kData: {
         const std::lock_guard lock(mutex_);
+        const double waited_s =
+            std::chrono::duration<double>(Pacer::Clock::now() - call_start).count();
+        if (waited_s * decoder_.config().rate_hz >= kQuietPeriods) line_quiet_ = true;
+        const bool backlog =
+            static_cast<double>(got.bytes) > kQuietPeriods * static_cast<double>(kFormatASize);
+        if (line_quiet_) {
+          chunk_after_quiet_ = !backlog;  // holds until a frame decodes
+        } else if (backlog) {
+          chunk_after_quiet_ = false;
+        }
+        line_quiet_ = false;
         decoder_.commit(got.bytes);
         if (got.host_time_ns != 0 && options_.measure_rate) {
           live_ = true;
@@ -125,9 +144,12 @@ bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus
         }
         break;
       }
-      case ChannelStatus::kTimeout:
+      case ChannelStatus::kTimeout: {
+        const std::lock_guard lock(mutex_);
+        line_quiet_ = true;
         status = ReadStatus::kTimeout;
         return false;
+      }
       case ChannelStatus::kEnd: {
         const std::lock_guard lock(mutex_);
         decoder_.finish();
@@ -144,6 +166,7 @@ bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus
         const std::lock_guard lock(mutex_);
         ++io_errors_;
         last_error_ = std::move(text);
+        line_quiet_ = true;
         rate_estimator_.new_segment();
         status = ReadStatus::kError;
         return false;

@@ -176,6 +176,76 @@ TEST(KvhStreamTiming, ADisconnectLongerThanTheCounterPeriodKeepsDeviceTime) {
   EXPECT_NEAR(health.measured_rate_hz, kTrueRateHz, kTrueRateHz * 1e-4);
 }
 
+/// Frames [first, first + count) of a 1000 Hz device, each read the moment it arrives.
+void feed_on_time(StampedChannel& channel, std::int64_t first, std::int64_t count,
+                  std::int64_t t0_ns) {
+  for (std::int64_t k = first; k < first + count; ++k) {
+    StampedChannel::Chunk chunk;
+    test::append(chunk.bytes, rotating_frame(k, 1000.0));
+    chunk.host_time_ns = t0_ns + k * 1'000'000;
+    channel.push(std::move(chunk));
+  }
+}
+
+TEST(KvhStreamTiming, ABacklogReadLateIsNotMistakenForLostFrames) {
+  // GIVEN 3 s of a 1000 Hz device read on time, then a reader that fell 200 ms behind: frames
+  // 3000-3199 were waiting in the driver and come out in two reads, both at 3.2 s; then on time
+  // again. Once straight after data, once after a read that timed out (a reader woken late
+  // from its wait looks the same: it waited, then found a backlog).
+  for (const bool after_timeout : {false, true}) {
+    SCOPED_TRACE(after_timeout ? "after a timeout" : "straight after data");
+    auto channel = std::make_unique<StampedChannel>();
+    const std::int64_t t0_ns = 1'000'000'000'000;
+    feed_on_time(*channel, 0, 3000, t0_ns);
+    if (after_timeout) channel->push({{}, 0, ChannelStatus::kTimeout});
+    for (std::int64_t first : {3000, 3100}) {
+      StampedChannel::Chunk chunk;
+      for (std::int64_t k = first; k < first + 100; ++k) {
+        test::append(chunk.bytes, rotating_frame(k, 1000.0));
+      }
+      chunk.host_time_ns = t0_ns + std::int64_t{3200} * 1'000'000;
+      channel->push(std::move(chunk));
+    }
+    feed_on_time(*channel, 3200, 1000, t0_ns);
+    KvhStreamSource source(std::move(channel), KvhDecoderConfig{}, KvhStreamOptions{});
+    const std::vector<ImuSample> samples = read_all(source);
+    // THEN no frame is counted lost (the late arrivals look like a 102-frame gap, which would
+    // have added a whole counter period of 128 lost frames), and device time runs evenly
+    ASSERT_EQ(samples.size(), 4200u);
+    EXPECT_EQ(source.health().sequence_gaps, 0u);
+    EXPECT_EQ(source.health().sequence_gap_events, 0u);
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      ASSERT_NEAR(static_cast<double>(samples[i].t_ns - samples[i - 1].t_ns), 1e6, 1e3) << i;
+    }
+  }
+}
+
+TEST(KvhStreamTiming, AQuietLineLongerThanTheCounterPeriodIsRecoveredFromArrivalTimes) {
+  // GIVEN 3 s read on time, then the line goes quiet (reads time out) while the device loses
+  // 300 frames (2 whole counter periods + 44), then the stream again, read on time
+  auto channel = std::make_unique<StampedChannel>();
+  const std::int64_t t0_ns = 1'000'000'000'000;
+  feed_on_time(*channel, 0, 3000, t0_ns);
+  for (int i = 0; i < 3; ++i) channel->push({{}, 0, ChannelStatus::kTimeout});
+  feed_on_time(*channel, 3300, 1000, t0_ns);
+  KvhStreamSource source(std::move(channel), KvhDecoderConfig{}, KvhStreamOptions{});
+  std::vector<ImuSample> samples;
+  ImuSample sample;
+  int timeouts = 0;
+  for (;;) {
+    const ReadStatus status = source.read(sample, milliseconds(10));
+    if (status == ReadStatus::kSample) samples.push_back(sample);
+    if (status == ReadStatus::kTimeout) ++timeouts;
+    if (status == ReadStatus::kEndOfStream) break;
+  }
+  // THEN the 300 lost frames are counted, not 300 mod 128 = 44, and device time skips 301 periods
+  EXPECT_EQ(timeouts, 3);
+  ASSERT_EQ(samples.size(), 4000u);
+  EXPECT_EQ(source.health().sequence_gaps, 300u);
+  EXPECT_EQ(source.health().sequence_gap_events, 1u);
+  EXPECT_NEAR(static_cast<double>(samples[3000].t_ns - samples[2999].t_ns), 301e6, 1e4);
+}
+
 TEST(KvhStreamTiming, OverTemperatureIsCountedAgainstTheLimit) {
   auto channel = std::make_unique<StampedChannel>();
   StampedChannel::Chunk chunk;

@@ -92,6 +92,11 @@ class KvhStreamSource final : public ImuSource {
   std::int64_t read_arrival_ns_ = 0;    // host time of the last channel read with data
   double last_frame_arrival_ns_ = 0.0;  // estimate for the last decoded frame
   bool have_last_frame_arrival_ = false;
+  // Whole counter periods are recovered from arrival times only across a quiet line: a read
+  // that timed out or failed, or one that waited a while for its bytes, since the last data.
+  // Bytes that were already waiting (a reader that fell behind) say nothing about lost frames.
+  bool line_quiet_ = false;        // seen since the last chunk
+  bool chunk_after_quiet_ = false;  // the next decoded frame is the first after a quiet line
   double host_offset_ns_ = 0.0;  // smoothed arrival - t_ns
   bool have_host_offset_ = false;
   // temperature
