@@ -12,7 +12,9 @@ gyrocompass_add_gtest(gyrocompass_qos_tests
 gyrocompass_add_gtest(gyrocompass_redundancy_tests
   SOURCES redundancy_test.cpp
   LIBS gyrocompass::component gyrocompass_component_test_support
-  LABELS redundancy)
+  LABELS redundancy
+  # Failover is timed against a 1 s lease: run alone, not beside the sanitized suite.
+  PROPERTIES RUN_SERIAL TRUE)
 target_compile_definitions(gyrocompass_redundancy_tests PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(gyrocompass_redundancy_tests gyrocompass)

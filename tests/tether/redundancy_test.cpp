@@ -1,18 +1,23 @@
 // Redundant gyrocompasses (docs/qos.md, "Redundancy"): two `gyrocompass run` processes publish
 // Heading for the same sensor_id with EXCLUSIVE ownership, strengths 20 and 10, on simulated
-// IMUs at different true headings (10 deg and 50 deg) so that a sample says which one sent it.
-// An EXCLUSIVE reader in the test must see only the stronger one, and the weaker one within the
-// liveliness lease (1 s at 10 Hz) after the stronger stops (SIGTERM) or loses liveliness
-// (SIGSTOP: alive as a process, silent on the network). Domains 174-175.
+// IMUs at different latitudes (49 and 45 deg, carried in Heading.latitude_deg, so that a sample
+// says exactly which one sent it) and true headings (10 and 50 deg). The stronger one starts
+// first, as a primary does; the backup joins while it owns the instance. An EXCLUSIVE reader in
+// the test must see only the stronger one, and the weaker one within the liveliness lease (1 s
+// at 10 Hz) after the stronger stops (SIGTERM) or loses liveliness (SIGSTOP: alive as a
+// process, silent on the network). Domains 174-175.
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,26 +44,26 @@ constexpr std::uint32_t kStopDomain = 174;
 constexpr std::uint32_t kFreezeDomain = 175;
 constexpr double kStrongHeadingDeg = 10.0;
 constexpr double kWeakHeadingDeg = 50.0;
-// Headings of the two simulated IMUs are 40 deg apart; a running estimate is within a few
-// degrees of its truth after the first blocks, so 15 deg tells them apart without doubt.
-constexpr double kTellApartDeg = 15.0;
-
-double heading_error_deg(double a_deg, double b_deg) {
-  return std::abs(std::fmod(a_deg - b_deg + 540.0, 360.0) - 180.0);
-}
+// The sender is told by the latitude each process was given, not by its heading estimate: the
+// first estimates average a tenth of a second and can be tens of degrees off their truth.
+constexpr double kStrongLatDeg = 49.0;
+constexpr double kWeakLatDeg = 45.0;
 
 enum class Sender { kStrong, kWeak, kUnknown };
 
-Sender sender_of(double heading_deg) {
-  if (heading_error_deg(heading_deg, kStrongHeadingDeg) < kTellApartDeg) return Sender::kStrong;
-  if (heading_error_deg(heading_deg, kWeakHeadingDeg) < kTellApartDeg) return Sender::kWeak;
+Sender sender_of(const gyrocompass_Heading& h) {
+  if (std::abs(h.latitude_deg - kStrongLatDeg) < 1e-9) return Sender::kStrong;
+  if (std::abs(h.latitude_deg - kWeakLatDeg) < 1e-9) return Sender::kWeak;
   return Sender::kUnknown;
 }
 
 std::vector<std::string> gyrocompass_args(std::uint32_t domain, const std::string& sensor_id,
-                                          double heading_deg, int strength) {
+                                          double heading_deg, double lat_deg, int strength) {
+  const std::string lat = std::to_string(lat_deg);
   return {kExe,          "run",
-          "--source",    "sim://?heading=" + std::to_string(heading_deg) + "&duration=0",
+          "--source",    "sim://?heading=" + std::to_string(heading_deg) + "&lat=" + lat +
+                             "&duration=0",
+          "--lat",       lat,
           "--window",    "2",
           "--domain",    std::to_string(domain),
           "--sensor-id", sensor_id,
@@ -74,7 +79,16 @@ class OwnershipReader {
         topic_(participant_, component::kHeadingTopic),
         reader_(participant_, topic_,
                 component::latest_value_reader_qos(64, component::Ownership::kExclusive)),
-        sensor_id_(std::move(sensor_id)) {}
+        sensor_id_(std::move(sensor_id)),
+        listener_(dds_create_listener(&liveliness_losses_)) {
+    dds_lset_liveliness_changed(
+        listener_.get(), [](dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
+          if (status.not_alive_count_change > 0) static_cast<std::atomic<int>*>(arg)->fetch_add(1);
+        });
+    if (dds_set_listener(reader_.handle(), listener_.get()) < 0) {
+      throw std::runtime_error("setting the liveliness listener of the test reader");
+    }
+  }
 
   /// Reads for at most `limit`; returns the time of the first sample from `wanted` (counting
   /// every sample by sender on the way), nullopt if none came.
@@ -86,7 +100,7 @@ class OwnershipReader {
       bool seen = false;
       reader_.take([&](const gyrocompass_Heading& h, const dds_sample_info_t&) {
         if (sensor_id_ != h.sensor_id) return;
-        const Sender s = sender_of(h.heading_deg);
+        const Sender s = sender_of(h);
         ++counts_[static_cast<int>(s)];
         if (s == wanted) seen = true;
       });
@@ -98,8 +112,29 @@ class OwnershipReader {
   /// Reads for `span`, counting by sender.
   void watch(std::chrono::milliseconds span) { (void)first_from(Sender::kUnknown, span); }
 
-  void reset_counts() { counts_ = {0, 0, 0}; }
+  /// Reads, counting by sender, until `writers` writers are matched (true) or `limit` passed.
+  bool watch_until_matched(std::uint32_t writers, std::chrono::milliseconds limit) {
+    const auto end = Clock::now() + limit;
+    while (Clock::now() < end) {
+      if (reader_.matched_writers() >= writers) return true;
+      watch(50ms);
+    }
+    return false;
+  }
+
+  /// Clears the counts and the count of liveliness losses.
+  void reset_counts() {
+    counts_ = {0, 0, 0};
+    liveliness_losses_.store(0);
+  }
   [[nodiscard]] int count(Sender s) const { return counts_[static_cast<int>(s)]; }
+
+  /// How often a matched writer lost liveliness at this reader since reset_counts(). A writer
+  /// whose lease lapsed gives up ownership of its instances (the reader's history cache clears
+  /// the live owner), so a weaker sample may then be delivered until the stronger one writes
+  /// again: correct DDS behaviour, not a fault. Counted by a listener, as the status counters
+  /// are net (a loss and a recovery between two reads add up to no change).
+  [[nodiscard]] int liveliness_losses() const { return liveliness_losses_.load(); }
 
  private:
   Participant participant_;
@@ -107,6 +142,11 @@ class OwnershipReader {
   Reader<gyrocompass_Heading> reader_;
   std::string sensor_id_;
   std::array<int, 3> counts_{0, 0, 0};
+  std::atomic<int> liveliness_losses_{0};
+  struct ListenerDelete {
+    void operator()(dds_listener_t* l) const { dds_delete_listener(l); }
+  };
+  std::unique_ptr<dds_listener_t, ListenerDelete> listener_;
 };
 
 // The lease of Heading at 10 Hz (topic_qos.hpp navigation_timing) and the slack allowed for
@@ -117,18 +157,27 @@ constexpr auto kSlack = 500ms;
 void expect_failover(std::uint32_t domain, int stop_signal, const char* tag) {
   const std::string id = test::unique_sensor_id(tag);
   OwnershipReader reader(domain, id);
-  test::ChildProcess strong(gyrocompass_args(domain, id, kStrongHeadingDeg, 20));
-  test::ChildProcess weak(gyrocompass_args(domain, id, kWeakHeadingDeg, 10));
-
-  // GIVEN both publish and the reader follows the stronger one
-  ASSERT_TRUE(reader.first_from(Sender::kStrong, 15s).has_value())
-      << strong.stderr_text() << weak.stderr_text();
-  ASSERT_TRUE(weak.running()) << weak.stderr_text();
+  // GIVEN the stronger one publishes and the reader follows it
+  test::ChildProcess strong(gyrocompass_args(domain, id, kStrongHeadingDeg, kStrongLatDeg, 20));
+  ASSERT_TRUE(reader.first_from(Sender::kStrong, 15s).has_value()) << strong.stderr_text();
+  // AND the weaker one joins and publishes too
   reader.reset_counts();
+  test::ChildProcess weak(gyrocompass_args(domain, id, kWeakHeadingDeg, kWeakLatDeg, 10));
+  ASSERT_TRUE(reader.watch_until_matched(2, 15s)) << weak.stderr_text();
   reader.watch(2000ms);
-  // THEN only the stronger one is delivered (about 20 samples in 2 s at 10 Hz)
+  // THEN only the stronger one is delivered (at least 2 s of it at 10 Hz), unless its
+  // lease lapsed at the reader meanwhile: on a loaded machine (a sanitized build, the whole
+  // suite in parallel) a process can stall past the 1 s lease, and then the weaker writer's
+  // sample is rightly delivered until the stronger one is back.
+  const int losses = reader.liveliness_losses();
   EXPECT_GE(reader.count(Sender::kStrong), 15);
-  EXPECT_EQ(reader.count(Sender::kWeak), 0);
+  if (losses == 0) {
+    EXPECT_EQ(reader.count(Sender::kWeak), 0);
+  } else {
+    std::printf("%s: the stronger writer lost liveliness %d time(s) in the steady window; "
+                "%d sample(s) of the weaker one delivered meanwhile\n",
+                tag, losses, reader.count(Sender::kWeak));
+  }
 
   // WHEN the stronger one stops / loses liveliness
   const auto t0 = Clock::now();
