@@ -137,12 +137,13 @@ class OwnershipReader {
   [[nodiscard]] int liveliness_losses() const { return liveliness_losses_.load(); }
 
  private:
+  // Declared first so that it outlives the reader whose listener increments it.
+  std::atomic<int> liveliness_losses_{0};
   Participant participant_;
   Topic<gyrocompass_Heading> topic_;
   Reader<gyrocompass_Heading> reader_;
   std::string sensor_id_;
   std::array<int, 3> counts_{0, 0, 0};
-  std::atomic<int> liveliness_losses_{0};
   struct ListenerDelete {
     void operator()(dds_listener_t* l) const { dds_delete_listener(l); }
   };
