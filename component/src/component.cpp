@@ -29,6 +29,7 @@ std::int64_t steady_ns() noexcept {
 PublisherSettings publisher_settings(const config::Config& c) {
   return {.domain_id = c.domain_id,
           .navigation = {.publish_rate_hz = c.heading_rate_hz,
+                         .attitude_rate_hz = c.attitude_rate_hz,
                          .ownership = c.ownership == "exclusive" ? Ownership::kExclusive
                                                                  : Ownership::kShared,
                          .ownership_strength = c.ownership_strength},

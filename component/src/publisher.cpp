@@ -7,7 +7,8 @@
 
 namespace gyrocompass::component {
 
-Publisher::Publisher(std::uint32_t domain_id) : Publisher(PublisherSettings{.domain_id = domain_id}) {}
+Publisher::Publisher(std::uint32_t domain_id)
+    : Publisher(PublisherSettings{.domain_id = domain_id}) {}
 
 Publisher::Publisher(const PublisherSettings& settings)
     : participant_(settings.domain_id),
@@ -16,7 +17,8 @@ Publisher::Publisher(const PublisherSettings& settings)
       health_topic_(participant_, kHealthTopic),
       heading_writer_(participant_, heading_topic_, latest_value_writer_qos(settings.navigation),
                       heading_status_.listener()),
-      attitude_writer_(participant_, attitude_topic_, latest_value_writer_qos(settings.navigation),
+      attitude_writer_(participant_, attitude_topic_,
+                       latest_value_writer_qos(settings.navigation, NavigationTopic::kAttitude),
                        attitude_status_.listener()),
       health_writer_(participant_, health_topic_, status_writer_qos(), health_status_.listener()) {
   if (settings.imu_samples) {

@@ -30,8 +30,16 @@ NavigationTiming navigation_timing(double publish_rate_hz) {
           .lease = std::max<std::chrono::nanoseconds>(kLeasePeriods * period, kMinLease)};
 }
 
-dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings) {
-  const NavigationTiming timing = navigation_timing(settings.publish_rate_hz);
+NavigationTiming navigation_timing(const NavigationQosSettings& settings, NavigationTopic topic) {
+  const NavigationTiming heading = navigation_timing(settings.publish_rate_hz);
+  if (topic == NavigationTopic::kHeading || settings.attitude_rate_hz <= 0.0) return heading;
+  NavigationTiming attitude = navigation_timing(settings.attitude_rate_hz);
+  attitude.lease = heading.lease;
+  return attitude;
+}
+
+dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings, NavigationTopic topic) {
+  const NavigationTiming timing = navigation_timing(settings, topic);
   dds::Qos qos;
   qos.reliable(kNeverBlock)
       .keep_last(kNavigationWriterDepth)

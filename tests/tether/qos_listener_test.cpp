@@ -74,6 +74,45 @@ TEST_F(QosTest, NavigationTimingFollowsThePublishRate) {
   EXPECT_EQ(slow.lease, 20s);
 }
 
+TEST_F(QosTest, AttitudeTimingFollowsItsOwnRateAndTheLeaseFollowsHeading) {
+  // GIVEN the tether rates: Heading 10 Hz, Attitude 1 Hz
+  const component::NavigationQosSettings tether{.publish_rate_hz = 10.0, .attitude_rate_hz = 1.0};
+  const auto heading = component::navigation_timing(tether, component::NavigationTopic::kHeading);
+  const auto attitude = component::navigation_timing(tether, component::NavigationTopic::kAttitude);
+  // THEN Heading keeps its 10 Hz timing, Attitude offers 3 of its own 1 s periods as deadline
+  // and 5 as lifespan, and both share Heading's lease
+  EXPECT_EQ(heading.deadline, 300ms);
+  EXPECT_EQ(heading.lifespan, 500ms);
+  EXPECT_EQ(attitude.deadline, 3s);
+  EXPECT_EQ(attitude.lifespan, 5s);
+  EXPECT_EQ(attitude.lease, heading.lease);
+  // AND with Attitude on every Heading (rate 0) both have the same timing
+  const component::NavigationQosSettings same{.publish_rate_hz = 20.0, .attitude_rate_hz = 0.0};
+  const auto with_heading =
+      component::navigation_timing(same, component::NavigationTopic::kAttitude);
+  EXPECT_EQ(with_heading.deadline, 150ms);
+  EXPECT_EQ(with_heading.lifespan, 250ms);
+}
+
+TEST_F(QosTest, AttitudeAtItsConfiguredRateMissesNoDeadline) {
+  // GIVEN the tether rates (Heading 10 Hz, Attitude 1 Hz); a 300 ms deadline on Attitude would
+  // be missed about 3 times per second
+  Publisher publisher(
+      PublisherSettings{.domain_id = kDeadlineDomain,
+                        .navigation = {.publish_rate_hz = 10.0, .attitude_rate_hz = 1.0}});
+  const std::string id = test::unique_sensor_id("attitude-rate");
+  gyrocompass_Attitude msg{};
+  msg.sensor_id = const_cast<char*>(id.c_str());
+  // WHEN Attitude is written at 1 Hz for 2.5 s
+  for (int i = 0; i < 3; ++i) {
+    msg.stamp = component::to_idl_time(component::wall_clock_ns());
+    ASSERT_TRUE(publisher.publish(msg));
+    std::this_thread::sleep_for(i < 2 ? 1s : 500ms);
+  }
+  // THEN no offered deadline was missed
+  EXPECT_EQ(publisher.status().attitude.deadlines_missed, 0U);
+}
+
 TEST_F(QosTest, ReadersWithIncompatibleRequestsAreCountedAndCompatibleOnesMatched) {
   // GIVEN the component's writers (10 Hz: Heading offers a 300 ms deadline, SHARED ownership)
   Publisher publisher(PublisherSettings{.domain_id = kIncompatibleDomain});

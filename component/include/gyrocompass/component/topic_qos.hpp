@@ -20,6 +20,7 @@ enum class Ownership : std::uint8_t {
 /// What the Heading/Attitude QoS is derived from.
 struct NavigationQosSettings {
   double publish_rate_hz = 10.0;  ///< publish.heading_rate_hz [Hz], > 0
+  double attitude_rate_hz = 0.0;  ///< publish.attitude_rate_hz [Hz]; 0 = with every Heading
   Ownership ownership = Ownership::kShared;
   std::int32_t ownership_strength = 0;  ///< EXCLUSIVE only: the higher wins, >= 0
 };
@@ -32,10 +33,19 @@ struct NavigationTiming {
 };
 [[nodiscard]] NavigationTiming navigation_timing(double publish_rate_hz);
 
+/// The two navigation topics; Attitude may be published slower than Heading.
+enum class NavigationTopic : std::uint8_t { kHeading, kAttitude };
+/// Timing of one navigation topic: deadline and lifespan follow that topic's own rate (Attitude
+/// at 1 Hz offers 3 s, not Heading's 300 ms); the lease follows Heading's rate for both, as
+/// automatic liveliness is the process's, not the topic's.
+[[nodiscard]] NavigationTiming navigation_timing(const NavigationQosSettings& settings,
+                                                 NavigationTopic topic);
+
 /// Heading, Attitude writers: RELIABLE (max_blocking_time 0), KEEP_LAST 3, VOLATILE, DEADLINE,
-/// LIFESPAN, LIVELINESS AUTOMATIC (navigation_timing()), OWNERSHIP per `settings`.
+/// LIFESPAN, LIVELINESS AUTOMATIC (navigation_timing() of `topic`), OWNERSHIP per `settings`.
 /// "Latest value" reliability: a superseded sample is not resent.
-[[nodiscard]] dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings = {});
+[[nodiscard]] dds::Qos latest_value_writer_qos(const NavigationQosSettings& settings = {},
+                                               NavigationTopic topic = NavigationTopic::kHeading);
 /// Heading, Attitude readers: RELIABLE, KEEP_LAST `depth`, VOLATILE, no deadline or liveliness
 /// request (they match any rate), OWNERSHIP `ownership` (must equal the writers'). The reader-side
 /// depth only decides how many unread samples it buffers.
