@@ -6,7 +6,10 @@
 # Health, as a topside display has) with the tether profile. For 0 % and 10 % loss it asserts
 # (issue 5 acceptance):
 #   - at least 95 % of the 10 Hz Heading samples delivered, every age below 500 ms, no stale one;
-#   - the bytes the vehicle sends on the link (ip statistics) at most a third of 100 kbit/s.
+#   - the bytes the vehicle sends on the link (ip statistics), in the budget of docs/tether.md:
+#     steady state (after 5 s) at most a third of 100 kbit/s, and at most 16 kB above that rate
+#     in the first 5 s (discovery: SPDP probes, SEDP of every endpoint, the first samples).
+#     The whole-run rate is printed too.
 # Prints the measured figures. Root only: exits 77 (ctest SKIP_RETURN_CODE) with a SKIPPED line
 # when namespaces cannot be made.
 #
@@ -18,7 +21,9 @@ receiver=${2:?usage: tether_netns_test.sh GYROCOMPASS RECEIVER [SECONDS] [LOSSES
 run_s=${3:-15}
 losses=${4:-"0 100"}   # per mille, as XmitLossiness takes it
 rate=100kbit
-budget_bit_s=33333     # a third of 100 kbit/s
+budget_bit_s=33333           # steady state: a third of 100 kbit/s
+startup_budget_bytes=16000   # discovery and first samples above the steady rate: 1.3 s of the link
+warm_up_s=5
 min_fraction=0.95
 stale_ms=500
 skip=77
@@ -85,12 +90,21 @@ for loss in $losses; do
   pids+=("$vehicle")
   tx0=$(tx_bytes)
   rx0=$(rx_bytes)
+  t0_ns=$(date +%s%N)
   ip netns exec "$ns_t" env GYROCOMPASS_PEERS="$addr_v" \
     CYCLONEDDS_URI="$(site_xml "$if_t" "$loss")" \
     "$receiver" --tether --domain "$domain" --duration "$run_s" --rate 10 \
-    --stale-ms "$stale_ms" >"$workdir/receiver-$loss.json" 2>"$workdir/receiver-$loss.err" || true
+    --stale-ms "$stale_ms" >"$workdir/receiver-$loss.json" 2>"$workdir/receiver-$loss.err" &
+  topside=$!
+  pids+=("$topside")
+  # Discovery is over well before warm_up_s: the counters from here on are the steady state.
+  sleep "$warm_up_s"
+  txw=$(tx_bytes)
+  tw_ns=$(date +%s%N)
+  wait "$topside" || true
   tx1=$(tx_bytes)
   rx1=$(rx_bytes)
+  t1_ns=$(date +%s%N)
   kill "$vehicle" 2>/dev/null || true
   wait "$vehicle" 2>/dev/null || true
 
@@ -101,20 +115,34 @@ for loss in $losses; do
     failures=$((failures + 1))
     continue
   fi
-  tx_bit_s=$(( (tx1 - tx0) * 8 / run_s ))
-  rx_bit_s=$(( (rx1 - rx0) * 8 / run_s ))
-  echo "loss ${loss}/1000 over ${run_s} s: vehicle->topside ${tx_bit_s} bit/s, topside->vehicle ${rx_bit_s} bit/s; receiver: $result"
-  verdict=$(python3 - "$result" "$tx_bit_s" "$budget_bit_s" "$min_fraction" "$stale_ms" <<'PY'
+  # Rates over the time the counters really spanned: the receiver's start-up and shutdown come on
+  # top of its --duration (about a second under a sanitizer build), and the bytes sent meanwhile
+  # were counted.
+  elapsed_ms=$(( (t1_ns - t0_ns) / 1000000 ))
+  tx_bit_s=$(( (tx1 - tx0) * 8 * 1000 / elapsed_ms ))
+  rx_bit_s=$(( (rx1 - rx0) * 8 * 1000 / elapsed_ms ))
+  steady_ms=$(( (t1_ns - tw_ns) / 1000000 ))
+  steady_bit_s=$(( (tx1 - txw) * 8 * 1000 / steady_ms ))
+  # Start-up: what the first warm_up_s sent beyond the steady rate (discovery, first samples).
+  startup_bytes=$(( (txw - tx0) - steady_bit_s * ((tw_ns - t0_ns) / 1000000) / 8000 ))
+  deadline_warnings=$(grep -c "deadline(s) missed" "$workdir/vehicle-$loss.log" || true)
+  echo "loss ${loss}/1000 over ${elapsed_ms} ms (receiver ${run_s} s): vehicle->topside ${tx_bit_s} bit/s" \
+    "(steady ${steady_bit_s} bit/s after ${warm_up_s} s, start-up ${startup_bytes} B above it)," \
+    "topside->vehicle ${rx_bit_s} bit/s; vehicle deadline warnings ${deadline_warnings}; receiver: $result"
+  verdict=$(python3 - "$result" "$steady_bit_s" "$budget_bit_s" "$min_fraction" "$stale_ms" \
+    "$startup_bytes" "$startup_budget_bytes" <<'PY'
 import json, sys
 r = json.loads(sys.argv[1]); tx = int(sys.argv[2]); budget = int(sys.argv[3])
 fraction_min = float(sys.argv[4]); stale_ms = float(sys.argv[5])
+startup = int(sys.argv[6]); startup_budget = int(sys.argv[7])
 bad = []
 if r["slots_due"] < 50: bad.append(f"only {r['slots_due']} Heading slots seen (discovery too slow?)")
 if r["delivered_fraction"] < fraction_min: bad.append(f"delivered {r['delivered_fraction']:.3f} < {fraction_min}")
 if r["age_ms_max"] >= stale_ms: bad.append(f"max age {r['age_ms_max']:.0f} ms >= {stale_ms:.0f} ms")
 if r["stale"] != 0: bad.append(f"{r['stale']} stale samples")
 if r["attitude_received"] == 0 or r["health_received"] == 0: bad.append("no Attitude or no Health")
-if tx > budget: bad.append(f"link use {tx} bit/s > budget {budget} bit/s")
+if tx > budget: bad.append(f"steady link use {tx} bit/s > budget {budget} bit/s")
+if startup > startup_budget: bad.append(f"start-up {startup} B > budget {startup_budget} B")
 print("; ".join(bad) if bad else "ok")
 PY
 )
