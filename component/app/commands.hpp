@@ -52,8 +52,9 @@ class EchoCommand {
   std::uint64_t count_ = 0;
   double timeout_s_ = 0.0;
   std::uint32_t domain_id_ = 0;
-  bool tether_ = false;     // --tether: the tether DDS profile
-  bool exclusive_ = false;  // --exclusive: EXCLUSIVE ownership reader for Heading/Attitude
+  double max_age_ms_ = 0.0;  // --max-age-ms: drop samples older than this by source time; 0 off
+  bool tether_ = false;      // --tether: the tether DDS profile
+  bool exclusive_ = false;   // --exclusive: EXCLUSIVE ownership reader for Heading/Attitude
 };
 
 /// `gyrocompass simulate`: writes a simulated recording.

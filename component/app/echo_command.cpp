@@ -13,6 +13,8 @@
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/message_json.hpp"
 #include "gyrocompass/component/signal_stopper.hpp"
+#include "gyrocompass/component/stale_filter.hpp"
+#include "gyrocompass/component/stamp_clock.hpp"
 #include "gyrocompass/component/stop_flag.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
@@ -24,6 +26,7 @@ namespace {
 struct EchoLimits {
   std::uint64_t count;  // 0: unlimited
   double timeout_s;     // 0: none
+  double max_age_ms;    // StaleFilter limit, 0: off
 };
 
 /// Prints every sample of topic `name` as one JSON line until `limits` or a stop.
@@ -41,6 +44,8 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
   const bool has_deadline = limits.timeout_s > 0.0;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(limits.timeout_s));
+  component::StaleFilter filter(std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double, std::milli>(limits.max_age_ms)));
   std::uint64_t received = 0;
   while (!stop.stop_requested() && (limits.count == 0 || received < limits.count)) {
     auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(kPoll);
@@ -50,14 +55,24 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
       wait = std::min(wait, std::chrono::duration_cast<std::chrono::nanoseconds>(left));
     }
     if (!reader.wait(wait)) continue;
-    reader.take([&](const T& sample, const dds_sample_info_t&) {
+    const std::int64_t now_ns = component::wall_clock_ns();
+    reader.take([&](const T& sample, const dds_sample_info_t& info) {
       if (limits.count != 0 && received >= limits.count) return;
+      if (!filter.accept(info.source_timestamp, now_ns)) return;
       const std::string line = component::to_json(sample).dump();
       std::fputs(line.c_str(), stdout);
       std::fputc('\n', stdout);
       std::fflush(stdout);
       ++received;
     });
+  }
+  if (filter.dropped() > 0 || filter.from_future() > 0) {
+    std::fprintf(stderr,
+                 "gyrocompass echo: dropped %llu sample(s) older than %.0f ms (oldest %.0f ms); "
+                 "%llu stamped more than that ahead of this clock (clocks apart?)\n",
+                 static_cast<unsigned long long>(filter.dropped()), limits.max_age_ms,
+                 static_cast<double>(filter.oldest_dropped_age_ns()) / 1e6,
+                 static_cast<unsigned long long>(filter.from_future()));
   }
   if (stop.stop_requested()) return 0;
   const bool enough = limits.count == 0 ? received > 0 : received >= limits.count;
@@ -90,6 +105,13 @@ EchoCommand::EchoCommand(CLI::App& parent) {
   command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  command_
+      ->add_option("--max-age-ms", max_age_ms_,
+                   "drop samples whose source timestamp is older than this on the local wall "
+                   "clock (needs synchronised clocks; DDS lifespan counts from reception, "
+                   "docs/qos.md); 0: keep all")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command_->add_flag("--tether", tether_,
                      "use the shipped tether DDS profile (peers from GYROCOMPASS_PEERS, "
                      "docs/tether.md)");
@@ -100,7 +122,7 @@ EchoCommand::EchoCommand(CLI::App& parent) {
 
 int EchoCommand::execute() {
   using namespace gyrocompass::component;
-  const EchoLimits limits{count_, timeout_s_};
+  const EchoLimits limits{count_, timeout_s_, max_age_ms_};
   if (tether_) select_dds_profile("tether");
   const Ownership ownership = exclusive_ ? Ownership::kExclusive : Ownership::kShared;
   if (topic_ == "Heading") {

@@ -21,6 +21,8 @@
 #include "gyrocompass/component/dds/reader.hpp"
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/publisher.hpp"
+#include "gyrocompass/component/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 #include "gyrocompass/estimator/triad.hpp"
@@ -42,6 +44,7 @@ constexpr std::uint32_t kRunDomain = 160;
 constexpr std::uint32_t kEchoDomain = 164;
 constexpr std::uint32_t kSignalDomain = 165;
 constexpr std::uint32_t kLateJoinerDomain = 166;
+constexpr std::uint32_t kMaxAgeDomain = 168;
 
 double angle_between_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
@@ -211,6 +214,43 @@ TEST_F(EndToEnd, EchoPrintsWhatRunPublishes) {
   const std::optional<int> run_code = run.wait_for(30s);
   ASSERT_TRUE(run_code.has_value());
   EXPECT_EQ(*run_code, 0) << run.stderr_text();
+}
+
+TEST_F(EndToEnd, EchoWithMaxAgeDropsASampleStampedTooLongAgo) {
+  // GIVEN echo with a 500 ms age limit, and a writer of the component's Heading QoS
+  test::ChildProcess echo({kExe, "echo", "--topic", "Heading", "--count", "1", "--timeout", "20",
+                           "--max-age-ms", "500", "--domain", std::to_string(kMaxAgeDomain)});
+  component::Publisher publisher(component::PublisherSettings{.domain_id = kMaxAgeDomain});
+  const auto matched = std::chrono::steady_clock::now() + 15s;
+  while (publisher.status().heading.matched_readers == 0 &&
+         std::chrono::steady_clock::now() < matched) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_EQ(publisher.status().heading.matched_readers, 1U) << echo.stderr_text();
+  // WHEN a Heading stamped 2 s ago (what a queueing tether delivers; DDS lifespan counts from
+  // reception, so DDS itself hands it over) and then a fresh one are written
+  const std::string id = test::unique_sensor_id("max-age");
+  gyrocompass_Heading msg{};
+  msg.sensor_id = const_cast<char*>(id.c_str());
+  msg.state = gyrocompass_ALIGNED;
+  msg.heading_deg = 11.0;
+  msg.stamp = component::to_idl_time(component::wall_clock_ns() - 2'000'000'000);
+  ASSERT_TRUE(publisher.publish(msg));
+  std::this_thread::sleep_for(200ms);
+  msg.heading_deg = 22.0;
+  msg.stamp = component::to_idl_time(component::wall_clock_ns());
+  ASSERT_TRUE(publisher.publish(msg));
+  // THEN echo prints only the fresh one and says on stderr that it dropped one
+  const std::optional<int> code = echo.wait_for(25s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << echo.stderr_text();
+  std::istringstream lines(echo.stdout_text());
+  std::string line;
+  ASSERT_TRUE(std::getline(lines, line)) << echo.stderr_text();
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(line).at("heading_deg").get<double>(), 22.0);
+  EXPECT_FALSE(std::getline(lines, line));
+  EXPECT_NE(echo.stderr_text().find("dropped 1 sample(s) older than 500 ms"), std::string::npos)
+      << echo.stderr_text();
 }
 
 class SignalStop : public EndToEnd, public ::testing::WithParamInterface<int> {};

@@ -1,9 +1,11 @@
 // Topside receiver of the tether test: subscribes to Heading for a while and prints one JSON
-// line: samples received, 10 Hz slots delivered of those due, age of the samples (receive wall
-// clock - stamp; both ends share the kernel clock in the test's namespaces) and stale samples.
+// line: samples that arrived, their age (receive wall clock - stamp; both ends share the kernel
+// clock in the test's namespaces) and those older than --stale-ms; with --max-age-ms, what the
+// product's StaleFilter (a topside display's guard, stale_filter.hpp) dropped and passed; the
+// 10 Hz slots delivered to the application of those due.
 //
 //   gyrocompass_tether_receiver --domain N --duration S --rate HZ --stale-ms MS [--tether]
-//                               [--topics Heading,Attitude,Health]
+//                               [--max-age-ms MS] [--topics Heading,Attitude,Health]
 // Readers of Attitude and Health (as a topside display has) are created when --topics names
 // them, so that the link carries the default topic set; their samples are only counted.
 //
@@ -27,6 +29,7 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/stale_filter.hpp"
 #include "gyrocompass/component/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
@@ -38,6 +41,7 @@ struct Options {
   double duration_s = 10.0;
   double rate_hz = 10.0;
   double stale_ms = 500.0;
+  double max_age_ms = 0.0;  // StaleFilter limit; 0 = no filter
   bool tether = false;
   std::string topics = "Heading,Attitude,Health";
 };
@@ -58,6 +62,8 @@ bool parse(int argc, char** argv, Options& o) {
       o.topics = argv[++i];
     } else if (a == "--stale-ms" && has_value) {
       o.stale_ms = std::strtod(argv[++i], nullptr);
+    } else if (a == "--max-age-ms" && has_value) {
+      o.max_age_ms = std::strtod(argv[++i], nullptr);
     } else {
       std::fprintf(stderr, "gyrocompass_tether_receiver: unknown or incomplete option %s\n",
                    a.c_str());
@@ -115,7 +121,13 @@ int main(int argc, char** argv) {
                          std::chrono::duration<double>(o.duration_s));
     std::vector<double> ages_ms;
     std::vector<std::int64_t> stamps_ns;
-    std::uint64_t stale = 0;
+    std::vector<double> stale_at_s;  // when stale samples arrived, s after the first arrival
+    std::int64_t first_arrival_stamp_ns = 0;
+    std::uint64_t arrived = 0;
+    std::uint64_t stale = 0;       // arrived older than --stale-ms
+    std::uint64_t stale_used = 0;  // of those, passed to the application
+    StaleFilter filter(std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double, std::milli>(o.max_age_ms)));
     std::uint64_t aligned = 0;
     while (std::chrono::steady_clock::now() < end) {
       take_others();
@@ -124,20 +136,29 @@ int main(int argc, char** argv) {
       reader.take([&](const gyrocompass_Heading& h, const dds_sample_info_t&) {
         const std::int64_t stamp_ns = from_idl_time(h.stamp);
         const double age_ms = static_cast<double>(now_ns - stamp_ns) / 1e6;
+        if (arrived++ == 0) first_arrival_stamp_ns = stamp_ns;
         ages_ms.push_back(age_ms);
+        const bool is_stale = age_ms > o.stale_ms;
+        if (is_stale) {
+          ++stale;
+          stale_at_s.push_back(static_cast<double>(stamp_ns - first_arrival_stamp_ns) / 1e9);
+        }
+        if (!filter.accept(stamp_ns, now_ns)) return;
+        if (is_stale) ++stale_used;
         stamps_ns.push_back(stamp_ns);
-        if (age_ms > o.stale_ms) ++stale;
         if (h.state == gyrocompass_ALIGNED) ++aligned;
       });
     }
-    // Delivery: the publish slots (multiples of the period after the first stamp) that got a
-    // sample, over the slots from the first to the last sample received.
+    // Delivery: the publish slots (multiples of the period after the first arrival's stamp) that
+    // reached the application, over the slots from the first arrival to the last sample used
+    // (so a sample the filter dropped counts as not delivered).
     const double period_ns = 1e9 / o.rate_hz;
     std::set<std::int64_t> slots;
     std::int64_t first = 0;
     std::int64_t last = 0;
     if (!stamps_ns.empty()) {
-      first = *std::min_element(stamps_ns.begin(), stamps_ns.end());
+      first =
+          std::min(first_arrival_stamp_ns, *std::min_element(stamps_ns.begin(), stamps_ns.end()));
       last = *std::max_element(stamps_ns.begin(), stamps_ns.end());
       for (const std::int64_t s : stamps_ns) {
         slots.insert(std::llround(static_cast<double>(s - first) / period_ns));
@@ -146,6 +167,7 @@ int main(int argc, char** argv) {
     const std::int64_t due =
         stamps_ns.empty() ? 0 : std::llround(static_cast<double>(last - first) / period_ns) + 1;
     const nlohmann::json out = {
+        {"arrived", arrived},
         {"received", stamps_ns.size()},
         {"attitude_received", attitude_received},
         {"health_received", health_received},
@@ -158,6 +180,11 @@ int main(int argc, char** argv) {
         {"age_ms_p95", percentile(ages_ms, 0.95)},
         {"age_ms_max", ages_ms.empty() ? 0.0 : *std::max_element(ages_ms.begin(), ages_ms.end())},
         {"stale", stale},
+        {"stale_at_s", stale_at_s},
+        {"stale_used", stale_used},
+        {"max_age_ms", o.max_age_ms},
+        {"filter_dropped", filter.dropped()},
+        {"filter_from_future", filter.from_future()},
         {"stale_ms", o.stale_ms}};
     std::puts(out.dump().c_str());
     return 0;
