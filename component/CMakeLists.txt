@@ -37,8 +37,8 @@ add_library(gyrocompass_component STATIC
   src/offline_alignment.cpp
   src/publisher.cpp
   src/rate_meter.cpp
-  src/stale_filter.cpp
   src/signal_stopper.cpp
+  src/stale_filter.cpp
   src/stamp_clock.cpp
   src/topic_qos.cpp
   src/dds_security.cpp

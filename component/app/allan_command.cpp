@@ -21,9 +21,11 @@ AllanCommand::AllanCommand(CLI::App& parent) {
   command_->add_option("--plot", plot_,
                        "write a PNG plot (gnuplot; without it, the data and the script are kept)");
   command_->add_flag("--json", json_, "print exactly one JSON object on stdout");
-  command_->add_option("--max-duration", max_duration_s_,
-                       "analyse at most this much of the source [s] (0 = all; for live sources)")
-      ->check(CLI::NonNegativeNumber);
+  command_
+      ->add_option("--max-duration", max_duration_s_,
+                   "analyse at most this much of the source [s] (0 = all; for live sources), "
+                   "[0, 2592000]")
+      ->check(CLI::Range(0.0, 2592000.0));
   config_opt_ = command_->add_option("--config", config_file_,
                                      "base configuration for --config-out (default: the defaults)");
   command_->add_option("--config-out", config_out_,

@@ -99,8 +99,8 @@ EchoCommand::EchoCommand(CLI::App& parent) {
   command_
       ->add_option("--timeout", timeout_s_,
                    "give up after S seconds, exit 1 if fewer than --count (or no) samples "
-                   "arrived (0: wait forever)")
-      ->check(CLI::NonNegativeNumber)
+                   "arrived (0: wait forever), [0, 604800]")
+      ->check(CLI::Range(0.0, 604800.0))
       ->capture_default_str();
   command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
       ->check(CLI::Range(0, 232))
@@ -109,8 +109,8 @@ EchoCommand::EchoCommand(CLI::App& parent) {
       ->add_option("--max-age-ms", max_age_ms_,
                    "drop samples whose source timestamp is older than this on the local wall "
                    "clock (needs synchronised clocks; DDS lifespan counts from reception, "
-                   "docs/qos.md); 0: keep all")
-      ->check(CLI::NonNegativeNumber)
+                   "docs/qos.md); 0: keep all; [0, 3600000]")
+      ->check(CLI::Range(0.0, 3600000.0))
       ->capture_default_str();
   command_->add_flag("--tether", tether_,
                      "use the shipped tether DDS profile (peers from GYROCOMPASS_PEERS, "

@@ -99,6 +99,10 @@ TEST(CliUsage, UnknownEchoTopic) {
   expect_one_line_error(gyrocompass({"echo", "--topic", "Position"}), 2, "Position");
 }
 
+TEST(CliUsage, NegativeEchoMaxAge) {
+  expect_one_line_error(gyrocompass({"echo", "--max-age-ms", "-5"}), 2, "--max-age-ms");
+}
+
 TEST(CliUsage, SimulateNeedsAnOutputFile) {
   expect_one_line_error(gyrocompass({"simulate"}), 2, "--out");
 }
