@@ -1,6 +1,7 @@
-# gyrocompass::hal_sim: a static (or multi-pose) KVH 1750 on the WGS84 earth, emitting Format A
+# gyrocompass::hal_sim: a static, multi-pose or moving-base (Trajectory) KVH 1750 on the WGS84 earth, emitting Format A
 # bytes (SimChannel) or, without the byte path, samples (SimSampleSource).
 add_library(gyrocompass_hal_sim
+  src/increment_generator.cpp
   src/sim_channel.cpp
   src/sim_config.cpp
   src/sim_frame_generator.cpp
@@ -10,6 +11,9 @@ add_library(gyrocompass_hal_sim
   src/sim_sample_source.cpp
   src/sim_source.cpp
   src/sim_truth.cpp
+  src/trajectory.cpp
+  src/trajectory_model.cpp
+  src/truth_csv.cpp
   src/write_simulation.cpp)
 add_library(gyrocompass::hal_sim ALIAS gyrocompass_hal_sim)
 target_include_directories(gyrocompass_hal_sim PUBLIC

@@ -55,11 +55,14 @@ gyrocompass_add_gtest(gyrocompass_hal_io_acceptance_tests
 # Independent truth in the simulator tests comes straight from GeographicLib.
 gyrocompass_add_gtest(gyrocompass_hal_sim_tests
   SOURCES
+    increment_generator_test.cpp
     sim_channel_test.cpp
     sim_noise_test.cpp
     sim_options_test.cpp
     sim_source_test.cpp
     sim_truth_test.cpp
+    trajectory_model_test.cpp
+    truth_csv_test.cpp
     write_simulation_test.cpp
   LIBS gyrocompass::hal_sim GeographicLib::GeographicLib
   LABELS hal)

@@ -1,0 +1,97 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "gyrocompass/hal/option_values.hpp"
+#include "gyrocompass/hal/sim/trajectory_model.hpp"
+
+namespace gyrocompass::hal::sim {
+
+inline constexpr NumberRange kGyroQuantumRange{0.0, 0.01, false, false, "rad"};
+inline constexpr NumberRange kAccelQuantumRange{0.0, 1.0, false, false, "m/s"};
+inline constexpr NumberRange kIncrementRateRange{0.0, 10000.0, true, false, "Hz"};
+
+/// Sensor errors added to the exact increments.
+struct ImuErrorModel {
+  double arw_deg_sqrt_h = 0.012;         ///< gyro angle random walk [deg/sqrt(h)], [0, 10]
+  double accel_noise_mg_sqrt_hz = 0.12;  ///< accel white-noise density [mg/sqrt(Hz)], [0, 100]
+  std::array<double, 3> gyro_bias_deg_h{};  ///< constant, body X/Y/Z [deg/h]
+  std::array<double, 3> accel_bias_mg{};    ///< constant, body X/Y/Z [mg] (1 mg = 1e-3 g0)
+  double gyro_quantum_rad = 0.0;   ///< delta-angle count [rad], [0, 0.01]; 0 = not quantised
+  double accel_quantum_m_s = 0.0;  ///< delta-velocity count [m/s], [0, 1]; 0 = not quantised
+  std::uint64_t seed = 1;          ///< std::mt19937_64 seed
+};
+
+/// One IMU output interval [t_s - 1/rate, t_s].
+struct ImuIncrement {
+  double t_s = 0.0;                                    ///< end of the interval [s]
+  Eigen::Vector3d dtheta_rad = Eigen::Vector3d::Zero();  ///< integral of omega_ib_b [rad]
+  Eigen::Vector3d dv_m_s = Eigen::Vector3d::Zero();      ///< integral of f_b [m/s]
+};
+
+/// Inverse strapdown of a Trajectory at a fixed latitude and height on the WGS84 earth:
+///   omega_ib_b = omega_nb_b + R_nb^T omega_ie_n,
+///   f_b        = R_nb^T (a_n - g_n + 2 omega_ie_n x v_n),
+/// g_n = normal gravity (GeographicLib, includes the centrifugal term), a_n and v_n of the IMU
+/// point w.r.t. the local-level frame. The transport rate (v / R, below 1e-7 rad/s for the
+/// small oscillatory translations here) and the frame's motion with the translation are
+/// neglected. Each increment is the integral over its interval by 3-point Gauss-Legendre on
+/// sub-steps of at most 1 ms, so coning and sculling are in the data (a maneuver's start and
+/// end, where its angular acceleration jumps, are integrated to O(jump * substep^2)). On a
+/// static trajectory the increments are the constant rates times the interval.
+/// Errors: constant biases, white noise per increment (gyro sigma ARW * sqrt(dt), accel sigma
+/// density * sqrt(dt), the convention of SimFrameGenerator), then quantisation of each channel's
+/// running sum to its quantum (outputs are the differences of consecutive quantised sums:
+/// integer counts, no drift). Draw order per increment: gyro X, Y, Z, accel X, Y, Z.
+class IncrementGenerator {
+ public:
+  /// Throws SourceError naming the field and its allowed range.
+  IncrementGenerator(const Trajectory& trajectory, double lat_deg, double height_m,
+                     double rate_hz, const ImuErrorModel& errors);
+
+  /// The next increment with errors. Never throws.
+  [[nodiscard]] ImuIncrement next() noexcept;
+  /// The next increment without errors (advances the same counter as next(); draws nothing).
+  [[nodiscard]] ImuIncrement next_error_free() noexcept;
+  /// The exact increment of interval `index` ([index, index + 1] / rate). Never throws.
+  [[nodiscard]] ImuIncrement exact(std::uint64_t index) const noexcept;
+
+  [[nodiscard]] const TrajectoryModel& model() const noexcept { return model_; }
+  [[nodiscard]] double rate_hz() const noexcept { return rate_hz_; }
+  /// Increments produced so far.
+  [[nodiscard]] std::uint64_t count() const noexcept { return count_; }
+  /// Earth rate in NED [rad/s] and normal gravity in NED (down positive) [m/s^2].
+  [[nodiscard]] const Eigen::Vector3d& omega_ie_n_rad_s() const noexcept { return omega_ie_n_; }
+  [[nodiscard]] const Eigen::Vector3d& g_n_m_s2() const noexcept { return g_n_; }
+
+  /// Angular rate and specific force in the body at time t_s (error free).
+  void body_rates(double t_s, Eigen::Vector3d& omega_ib_b_rad_s,
+                  Eigen::Vector3d& f_b_m_s2) const noexcept;
+
+ private:
+  TrajectoryModel model_;
+  double rate_hz_ = 0.0;
+  double dt_s_ = 0.0;
+  int substeps_ = 1;
+  bool static_ = false;
+  Eigen::Vector3d static_dtheta_rad_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d static_dv_m_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega_ie_n_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d g_n_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_bias_rad_ = Eigen::Vector3d::Zero();  // per increment
+  Eigen::Vector3d accel_bias_m_s_ = Eigen::Vector3d::Zero();
+  double gyro_sigma_rad_ = 0.0;  // per increment
+  double accel_sigma_m_s_ = 0.0;
+  double gyro_quantum_rad_ = 0.0;
+  double accel_quantum_m_s_ = 0.0;
+  std::array<double, 6> sum_{};              // running unquantised sums
+  std::array<std::int64_t, 6> counts_{};     // quantised sums in counts
+  std::uint64_t count_ = 0;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace gyrocompass::hal::sim

@@ -1,0 +1,147 @@
+#include "gyrocompass/hal/sim/increment_generator.hpp"
+
+#include <Eigen/Geometry>
+#include <GeographicLib/Constants.hpp>
+#include <GeographicLib/NormalGravity.hpp>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "gyrocompass/hal/sim/sim_config.hpp"
+#include "gyrocompass/hal/source_error.hpp"
+#include "gyrocompass/hal/standard_gravity.hpp"
+
+namespace gyrocompass::hal::sim {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kSecondsPerHour = 3600.0;
+constexpr double kSqrtSecondsPerHour = 60.0;
+constexpr double kG0PerMilliG = 1e-3 * kStandardGravity_m_s2;
+constexpr double kMaxSubstep_s = 1e-3;
+
+void check(const char* field, double value, const NumberRange& range) {
+  if (!range.contains(value)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    throw SourceError("invalid simulator setting " + std::string(field) + " = " + text +
+                      ": expected " + to_string(range));
+  }
+}
+
+}  // namespace
+
+IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_deg,
+                                       double height_m, double rate_hz,
+                                       const ImuErrorModel& errors)
+    : model_(trajectory), rate_hz_(rate_hz) {
+  check("lat_deg", lat_deg, kLatitudeRange);
+  check("height_m", height_m, kHeightRange);
+  check("rate_hz", rate_hz, kIncrementRateRange);
+  check("arw_deg_sqrt_h", errors.arw_deg_sqrt_h, kArwRange);
+  check("accel_noise_mg_sqrt_hz", errors.accel_noise_mg_sqrt_hz, kAccelNoiseRange);
+  for (const double b : errors.gyro_bias_deg_h) check("gyro_bias_deg_h", b, kGyroBiasRange);
+  for (const double b : errors.accel_bias_mg) check("accel_bias_mg", b, kAccelBiasRange);
+  check("gyro_quantum_rad", errors.gyro_quantum_rad, kGyroQuantumRange);
+  check("accel_quantum_m_s", errors.accel_quantum_m_s, kAccelQuantumRange);
+
+  dt_s_ = 1.0 / rate_hz_;
+  substeps_ = static_cast<int>(std::ceil(dt_s_ / kMaxSubstep_s - 1e-9));
+  if (substeps_ < 1) substeps_ = 1;
+
+  const double lat_rad = lat_deg * kRadPerDeg;
+  omega_ie_n_ = GeographicLib::Constants::WGS84_omega<double>() *
+                Eigen::Vector3d(std::cos(lat_rad), 0.0, -std::sin(lat_rad));
+  double gamma_north = 0.0;
+  double gamma_up = 0.0;
+  (void)GeographicLib::NormalGravity::WGS84().Gravity(lat_deg, height_m, gamma_north, gamma_up);
+  g_n_ = Eigen::Vector3d(gamma_north, 0.0, -gamma_up);
+
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto i = static_cast<std::size_t>(axis);
+    gyro_bias_rad_[axis] = errors.gyro_bias_deg_h[i] * kRadPerDeg / kSecondsPerHour * dt_s_;
+    accel_bias_m_s_[axis] = errors.accel_bias_mg[i] * kG0PerMilliG * dt_s_;
+  }
+  const double sqrt_dt = std::sqrt(dt_s_);
+  gyro_sigma_rad_ = errors.arw_deg_sqrt_h * kRadPerDeg / kSqrtSecondsPerHour * sqrt_dt;
+  accel_sigma_m_s_ = errors.accel_noise_mg_sqrt_hz * kG0PerMilliG * sqrt_dt;
+  gyro_quantum_rad_ = errors.gyro_quantum_rad;
+  accel_quantum_m_s_ = errors.accel_quantum_m_s;
+
+  static_ = model_.trajectory().is_static();
+  if (static_) {
+    Eigen::Vector3d w;
+    Eigen::Vector3d f;
+    body_rates(0.0, w, f);
+    static_dtheta_rad_ = w * dt_s_;
+    static_dv_m_s_ = f * dt_s_;
+  }
+  rng_.seed(errors.seed);
+}
+
+void IncrementGenerator::body_rates(double t_s, Eigen::Vector3d& omega_ib_b_rad_s,
+                                    Eigen::Vector3d& f_b_m_s2) const noexcept {
+  const TrajectoryModel::State s = model_.at(t_s);
+  omega_ib_b_rad_s = s.omega_nb_b_rad_s + s.R_nb.transpose() * omega_ie_n_;
+  f_b_m_s2 = s.R_nb.transpose() *
+             (s.accel_n_m_s2 - g_n_ + 2.0 * omega_ie_n_.cross(s.velocity_n_m_s));
+}
+
+ImuIncrement IncrementGenerator::exact(std::uint64_t index) const noexcept {
+  ImuIncrement inc;
+  inc.t_s = static_cast<double>(index + 1) * dt_s_;
+  if (static_) {
+    inc.dtheta_rad = static_dtheta_rad_;
+    inc.dv_m_s = static_dv_m_s_;
+    return inc;
+  }
+  // 3-point Gauss-Legendre on [-1, 1]: nodes 0, +-sqrt(3/5), weights 8/9, 5/9.
+  static const double kNode = std::sqrt(0.6);
+  constexpr double kWeights[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  const double nodes[3] = {-kNode, 0.0, kNode};
+  const double t0 = static_cast<double>(index) * dt_s_;
+  const double h = dt_s_ / substeps_;
+  Eigen::Vector3d w;
+  Eigen::Vector3d f;
+  for (int k = 0; k < substeps_; ++k) {
+    const double mid = t0 + (k + 0.5) * h;
+    for (int n = 0; n < 3; ++n) {
+      body_rates(mid + 0.5 * h * nodes[n], w, f);
+      const double weight = 0.5 * h * kWeights[n];
+      inc.dtheta_rad += weight * w;
+      inc.dv_m_s += weight * f;
+    }
+  }
+  return inc;
+}
+
+ImuIncrement IncrementGenerator::next_error_free() noexcept { return exact(count_++); }
+
+ImuIncrement IncrementGenerator::next() noexcept {
+  ImuIncrement inc = exact(count_++);
+  inc.dtheta_rad += gyro_bias_rad_;
+  inc.dv_m_s += accel_bias_m_s_;
+  if (gyro_sigma_rad_ > 0.0) {
+    for (int axis = 0; axis < 3; ++axis) inc.dtheta_rad[axis] += gyro_sigma_rad_ * normal_(rng_);
+  }
+  if (accel_sigma_m_s_ > 0.0) {
+    for (int axis = 0; axis < 3; ++axis) inc.dv_m_s[axis] += accel_sigma_m_s_ * normal_(rng_);
+  }
+  // Quantise the running sums; an output is the difference of consecutive quantised sums.
+  const auto quantise = [this](std::size_t channel, double& value, double quantum) {
+    if (!(quantum > 0.0)) return;
+    sum_[channel] += value;
+    const auto counts = static_cast<std::int64_t>(std::llround(sum_[channel] / quantum));
+    value = static_cast<double>(counts - counts_[channel]) * quantum;
+    counts_[channel] = counts;
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto i = static_cast<std::size_t>(axis);
+    quantise(i, inc.dtheta_rad[axis], gyro_quantum_rad_);
+    quantise(i + 3, inc.dv_m_s[axis], accel_quantum_m_s_);
+  }
+  return inc;
+}
+
+}  // namespace gyrocompass::hal::sim
