@@ -13,6 +13,8 @@ add_library(gyrocompass_hal_sim
   src/sim_truth.cpp
   src/trajectory.cpp
   src/trajectory_model.cpp
+  src/trajectory_options.cpp
+  src/trajectory_yaml.cpp
   src/truth_csv.cpp
   src/write_simulation.cpp)
 add_library(gyrocompass::hal_sim ALIAS gyrocompass_hal_sim)
@@ -22,9 +24,11 @@ target_include_directories(gyrocompass_hal_sim PUBLIC
 # Eigen is public (SimTruth holds Eigen types); GeographicLib stays an implementation detail.
 target_link_libraries(gyrocompass_hal_sim
   PUBLIC gyrocompass::hal Eigen3::Eigen
-  PRIVATE GeographicLib::GeographicLib)
+  PRIVATE GeographicLib::GeographicLib
+  # yaml-cpp: sim://?trajectory=FILE and simulate --trajectory read a YAML trajectory here.
+          yaml-cpp)
 set_target_properties(gyrocompass_hal_sim PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME hal_sim)
 gyrocompass_warnings(gyrocompass_hal_sim)
 gyrocompass_hal_check_links(gyrocompass_hal_sim
   gyrocompass::hal Eigen3::Eigen GeographicLib::GeographicLib
-  "$<LINK_ONLY:GeographicLib::GeographicLib>")
+  yaml-cpp "$<LINK_ONLY:GeographicLib::GeographicLib>" "$<LINK_ONLY:yaml-cpp>")

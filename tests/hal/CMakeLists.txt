@@ -62,6 +62,7 @@ gyrocompass_add_gtest(gyrocompass_hal_sim_tests
     sim_source_test.cpp
     sim_truth_test.cpp
     trajectory_model_test.cpp
+    trajectory_options_test.cpp
     truth_csv_test.cpp
     write_simulation_test.cpp
   LIBS gyrocompass::hal_sim GeographicLib::GeographicLib

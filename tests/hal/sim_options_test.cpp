@@ -112,7 +112,8 @@ TEST(SimOptions, UnknownKeyListsAllowedKeys) {
   EXPECT_EQ(error_of({{"heading", "1"}, {"latitude", "49"}}),
             "unknown option 'latitude' for sim:// sources; allowed options: heading, pitch, roll, "
             "lat, height, arw, accel_noise, gyro_bias, accel_bias, seed, duration, rate, rotfmt, "
-            "speed");
+            "speed, gyro_quantum, accel_quantum, sway_roll, sway_pitch, sway_yaw, heave, surge, "
+            "lever_arm, turn, tilt, trajectory");
 }
 
 TEST(SimOptions, FromUriChecksSchemeAndPath) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "gyrocompass/hal/sim/increment_generator.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
 namespace gyrocompass::hal::sim {
@@ -46,6 +47,14 @@ void validate(const SimConfig& config) {
     check((at + "hold_s").c_str(), pose.hold_s, kHoldRange);
     check((at + "transition_s").c_str(), pose.transition_s, kTransitionRange);
   }
+  check("gyro_quantum_rad", config.gyro_quantum_rad, kGyroQuantumRange);
+  check("accel_quantum_m_s", config.accel_quantum_m_s, kAccelQuantumRange);
+  validate(effective_trajectory(config));
+  if (!config.poses.empty() && uses_increments(config)) {
+    throw SourceError(
+        "invalid simulator settings: a moving trajectory (sway, maneuvers, translation) or a "
+        "quantum cannot be combined with poses");
+  }
   if (config.speed.paced && !(config.speed.factor > 0.0 && std::isfinite(config.speed.factor))) {
     throw SourceError("invalid simulator setting speed factor = " + number(config.speed.factor) +
                       ": expected a factor > 0");
@@ -55,6 +64,19 @@ void validate(const SimConfig& config) {
                       ": shorter than one frame at " + number(config.rate_hz) +
                       " Hz (use 0 for unlimited)");
   }
+}
+
+Trajectory effective_trajectory(const SimConfig& config) {
+  Trajectory trajectory = config.trajectory;
+  trajectory.heading_deg = config.heading_deg;
+  trajectory.pitch_deg = config.pitch_deg;
+  trajectory.roll_deg = config.roll_deg;
+  return trajectory;
+}
+
+bool uses_increments(const SimConfig& config) noexcept {
+  return !config.trajectory.is_static() || config.gyro_quantum_rad > 0.0 ||
+         config.accel_quantum_m_s > 0.0;
 }
 
 double schedule_duration_s(const SimConfig& config) noexcept {

@@ -58,6 +58,18 @@ SimFrameGenerator::SimFrameGenerator(const SimConfig& config)
   temperature_ = static_cast<std::int16_t>(std::lround(config_.temperature_c));
   frame_limit_ = sim::frame_limit(config_);
   rng_.seed(config_.seed);
+  if (uses_increments(config_)) {
+    ImuErrorModel errors;
+    errors.arw_deg_sqrt_h = config_.arw_deg_sqrt_h;
+    errors.accel_noise_mg_sqrt_hz = config_.accel_noise_mg_sqrt_hz;
+    errors.gyro_bias_deg_h = config_.gyro_bias_deg_h;
+    errors.accel_bias_mg = config_.accel_bias_mg;
+    errors.gyro_quantum_rad = config_.gyro_quantum_rad;
+    errors.accel_quantum_m_s = config_.accel_quantum_m_s;
+    errors.seed = config_.seed;
+    increments_.emplace(effective_trajectory(config_), config_.lat_deg, config_.height_m,
+                        rate_hz, errors);
+  }
 }
 
 void SimFrameGenerator::schedule_means(std::uint64_t index, std::array<double, 3>& gyro,
@@ -81,6 +93,21 @@ void SimFrameGenerator::schedule_means(std::uint64_t index, std::array<double, 3
 
 KvhFrame SimFrameGenerator::next() noexcept {
   KvhFrame frame;
+  if (increments_) {
+    const ImuIncrement inc = increments_->next();
+    const double gyro_scale = config_.rotation == RotationFormat::kDelta ? 1.0 : config_.rate_hz;
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto i = static_cast<std::size_t>(axis);
+      frame.gyro[i] = static_cast<float>(inc.dtheta_rad[axis] * gyro_scale);
+      frame.accel_g[i] =
+          static_cast<float>(inc.dv_m_s[axis] * config_.rate_hz / kStandardGravity_m_s2);
+    }
+    frame.status = kStatusAllValid;
+    frame.sequence = static_cast<std::uint8_t>(frames_ % kSequenceModulus);
+    frame.temperature = temperature_;
+    ++frames_;
+    return frame;
+  }
   if (multi_pose_) schedule_means(frames_, gyro_mean_, accel_mean_g_);
   for (std::size_t axis = 0; axis < 3; ++axis) {
     double gyro = gyro_mean_[axis];

@@ -1,24 +1,45 @@
 #include "gyrocompass/hal/sim/sim_options.hpp"
 
 #include <array>
+#include <vector>
 
 #include "gyrocompass/hal/option_values.hpp"
+#include "gyrocompass/hal/sim/increment_generator.hpp"
+#include "gyrocompass/hal/sim/trajectory_options.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr std::array<std::string_view, 14> kKeys{
+constexpr std::array<std::string_view, 16> kStaticKeys{
     "heading",   "pitch",      "roll", "lat",      "height", "arw",    "accel_noise",
-    "gyro_bias", "accel_bias", "seed", "duration", "rate",   "rotfmt", "speed"};
+    "gyro_bias", "accel_bias", "seed", "duration", "rate",   "rotfmt", "speed",
+    "gyro_quantum", "accel_quantum"};
+
+const std::vector<std::string_view>& all_keys() {
+  static const std::vector<std::string_view> keys = [] {
+    std::vector<std::string_view> k(kStaticKeys.begin(), kStaticKeys.end());
+    for (const std::string_view key : trajectory_option_keys()) k.push_back(key);
+    return k;
+  }();
+  return keys;
+}
 
 }  // namespace
 
-std::span<const std::string_view> sim_option_keys() noexcept { return kKeys; }
+std::span<const std::string_view> sim_option_keys() noexcept { return all_keys(); }
 
 SimConfig sim_config_from_options(const std::map<std::string, std::string>& options) {
-  check_option_keys("sim", options, kKeys);
+  check_option_keys("sim", options, all_keys());
   SimConfig config;
+  // A trajectory file first: its base attitude is the default of heading/pitch/roll below,
+  // and the sway/turn/... options modify it.
+  if (const auto it = options.find("trajectory"); it != options.end()) {
+    config.trajectory = load_trajectory_yaml(it->second);
+    config.heading_deg = config.trajectory.heading_deg;
+    config.pitch_deg = config.trajectory.pitch_deg;
+    config.roll_deg = config.trajectory.roll_deg;
+  }
   const auto number = [&](std::string_view key, double& field, const NumberRange& range) {
     if (const auto it = options.find(std::string(key)); it != options.end()) {
       field = parse_number_option(key, it->second, range);
@@ -33,6 +54,9 @@ SimConfig sim_config_from_options(const std::map<std::string, std::string>& opti
   number("accel_noise", config.accel_noise_mg_sqrt_hz, kAccelNoiseRange);
   number("duration", config.duration_s, kDurationRange);
   number("rate", config.rate_hz, kRateRange);
+  number("gyro_quantum", config.gyro_quantum_rad, kGyroQuantumRange);
+  number("accel_quantum", config.accel_quantum_m_s, kAccelQuantumRange);
+  apply_trajectory_options(options, config.heading_deg, config.trajectory);
   if (const auto it = options.find("gyro_bias"); it != options.end()) {
     config.gyro_bias_deg_h = parse_vector3_option("gyro_bias", it->second, kGyroBiasRange);
   }

@@ -8,6 +8,7 @@
 #include "gyrocompass/hal/playback_speed.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
+#include "gyrocompass/hal/sim/trajectory.hpp"
 
 namespace gyrocompass::hal::sim {
 
@@ -57,7 +58,20 @@ struct SimConfig {
   double temperature_c = 40.0;  ///< reported temperature [degC], [-40, 85], rounded to 1 degC
   /// Pose schedule of a multi-pose recording; empty = the single static pose above.
   std::vector<SimPose> poses;
+  /// Moving base (sway, maneuvers, translation, lever arm). Its base attitude is
+  /// heading_deg/pitch_deg/roll_deg above (the trajectory's own base fields are ignored); not
+  /// allowed together with poses. When it moves, or a quantum is set, the frames come from an
+  /// IncrementGenerator (exact increments) instead of the static means.
+  Trajectory trajectory;
+  double gyro_quantum_rad = 0.0;   ///< delta-angle count [rad], [0, 0.01]; 0 = not quantised
+  double accel_quantum_m_s = 0.0;  ///< delta-velocity count [m/s], [0, 1]; 0 = not quantised
 };
+
+/// config.trajectory with its base attitude taken from config.heading_deg/pitch_deg/roll_deg.
+[[nodiscard]] Trajectory effective_trajectory(const SimConfig& config);
+
+/// True when the frames come from an IncrementGenerator: a moving trajectory or a quantum > 0.
+[[nodiscard]] bool uses_increments(const SimConfig& config) noexcept;
 
 /// Length of the recording [s]: duration_s for a single pose (0 = unlimited), else the sum of
 /// the holds and of the transitions after the first pose.

@@ -3,10 +3,12 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "gyrocompass/hal/kvh_format_a.hpp"
+#include "gyrocompass/hal/sim/increment_generator.hpp"
 #include "gyrocompass/hal/sim/pose_schedule.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 
@@ -19,6 +21,8 @@ namespace gyrocompass::hal::sim {
 /// Multi-pose configs (SimConfig::poses) follow a PoseSchedule: holds use precomputed means per
 /// pose; during a transition each frame evaluates the attitude and body rate at the middle of
 /// its sample period (gyro = R_nb^T omega_ie_n + omega_nb_b, accel = -R_nb^T g_n).
+/// Moving-base configs (uses_increments()) take each frame from an IncrementGenerator: gyro =
+/// dtheta (delta) or dtheta * rate_hz (rate), accel = dv * rate_hz in g.
 class SimFrameGenerator {
  public:
   /// Throws SourceError if `config` is invalid (see validate()).
@@ -44,6 +48,7 @@ class SimFrameGenerator {
                       std::array<double, 3>& accel_g) noexcept;
 
   SimConfig config_;
+  std::optional<IncrementGenerator> increments_;  // moving base only
   std::array<double, 3> gyro_mean_{};  // output units (rad per frame or rad/s)
   std::array<double, 3> accel_mean_g_{};
   // Multi-pose: the schedule, the error-free earth rate and gravity in NED, the constant

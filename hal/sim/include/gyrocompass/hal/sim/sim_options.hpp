@@ -14,7 +14,11 @@ namespace gyrocompass::hal::sim {
 /// heading, pitch, roll [deg]; lat [deg]; height [m]; arw [deg/sqrt(h)];
 /// accel_noise [mg/sqrt(Hz)]; gyro_bias [deg/h] and accel_bias [mg] (one number for all axes
 /// or x,y,z); seed (integer); duration [s] (0 = unlimited); rate [Hz];
-/// rotfmt (delta|rate); speed (max|realtime|factor).
+/// rotfmt (delta|rate); speed (max|realtime|factor); gyro_quantum [rad] and accel_quantum
+/// [m/s] (increment counts, 0 = off); the moving-base keys of trajectory_option_keys()
+/// (sway_roll, sway_pitch, sway_yaw, heave, surge, lever_arm, turn, tilt) and trajectory=FILE
+/// (a YAML trajectory, see load_trajectory_yaml(); its base attitude is the default of
+/// heading/pitch/roll, and the other keys modify it).
 [[nodiscard]] std::span<const std::string_view> sim_option_keys() noexcept;
 
 /// Builds and validates a SimConfig from sim:// options. Throws SourceError naming the key, the
