@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,13 @@ class SimulateCommand {
   std::string poses_;  // --poses: preset or list (hal::sim::parse_pose_list)
   double hold_s_ = 60.0;
   double transition_s_ = 5.0;
+  // Moving base (issue 11): a YAML trajectory and the common cases as option strings.
+  std::string trajectory_;
+  std::map<std::string, std::string> motion_;  // key of trajectory_option_keys() -> value
+  std::string truth_;
+  bool increments_ = false;
+  double gyro_quantum_rad_ = 0.0;
+  double accel_quantum_m_s_ = 0.0;
 };
 
 }  // namespace gyrocompass::app

@@ -9,7 +9,11 @@
 #include "commands.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
+#include "gyrocompass/hal/sim/increments_csv.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
+#include "gyrocompass/hal/sim/trajectory_model.hpp"
+#include "gyrocompass/hal/sim/trajectory_options.hpp"
+#include "gyrocompass/hal/sim/truth_csv.hpp"
 #include "gyrocompass/hal/sim/write_simulation.hpp"
 
 namespace gyrocompass::app {
@@ -29,7 +33,9 @@ std::array<double, 3> axes(const std::vector<double>& values, const char* flag) 
 
 SimulateCommand::SimulateCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
-      "simulate", "Write a recording of a simulated static KVH 1750 (Format A bytes or CSV)");
+      "simulate",
+      "Write a recording of a simulated KVH 1750, static, multi-pose or on a moving base "
+      "(Format A bytes or CSV)");
   command_->add_option("--out", out_, "recording to write (written as FILE.tmp, then renamed)")
       ->required();
   command_->add_option("--format", format_, "kvh (raw Format A) or csv; default by extension")
@@ -77,6 +83,36 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
       ->add_option("--transition", transition_s_,
                    "with --poses: default rotation time into each pose after the first [s]")
       ->capture_default_str();
+  command_->add_option("--trajectory", trajectory_,
+                       "moving-base trajectory, a YAML file (docs/simulator.md); its base attitude "
+                       "replaces --heading/--pitch/--roll unless they are given");
+  const std::pair<const char*, const char*> motion[] = {
+      {"sway_roll", "roll sway amplitude,period[,phase] [deg, s, deg]"},
+      {"sway_pitch", "pitch sway amplitude,period[,phase] [deg, s, deg]"},
+      {"sway_yaw", "heading sway amplitude,period[,phase] [deg, s, deg]"},
+      {"heave", "down translation amplitude,period[,phase] [m, s, deg]"},
+      {"surge", "translation along the base heading amplitude,period[,phase] [m, s, deg]"},
+      {"lever_arm", "centre of rotation -> IMU x,y,z, body axes [m]"},
+      {"turn", "heading changes start,duration,angle[;...] [s, s, deg]"},
+      {"tilt", "tilt changes start,duration,dpitch,droll[;...] [s, s, deg, deg]"}};
+  for (const auto& [key, help] : motion) {
+    std::string flag = std::string("--") + key;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    command_->add_option_function<std::string>(
+        flag, [this, k = std::string(key)](const std::string& v) { motion_[k] = v; }, help);
+  }
+  command_->add_option("--truth", truth_,
+                       "also write the truth CSV (t_s,heading_deg,pitch_deg,roll_deg,north_m,"
+                       "east_m,down_m at 10 Hz)");
+  command_->add_flag("--increments", increments_,
+                     "with --format csv: write increments t_s,dthx,dthy,dthz,dvx,dvy,dvz "
+                     "[s, rad, m/s] (play back with ?rotfmt=delta) instead of rates");
+  command_->add_option("--gyro-quantum-rad", gyro_quantum_rad_,
+                       "delta-angle quantum [rad], [0, 0.01]; 0 = not quantised")
+      ->capture_default_str();
+  command_->add_option("--accel-quantum-m-s", accel_quantum_m_s_,
+                       "delta-velocity quantum [m/s], [0, 1]; 0 = not quantised")
+      ->capture_default_str();
 }
 
 int SimulateCommand::execute() {
@@ -94,10 +130,28 @@ int SimulateCommand::execute() {
   sim.duration_s = duration_s_;
   sim.rate_hz = rate_hz_;
   if (!poses_.empty()) sim.poses = hal::sim::parse_pose_list(poses_, hold_s_, transition_s_);
+  sim.gyro_quantum_rad = gyro_quantum_rad_;
+  sim.accel_quantum_m_s = accel_quantum_m_s_;
+  if (!trajectory_.empty()) {
+    sim.trajectory = hal::sim::load_trajectory_yaml(trajectory_);
+    if (command_->count("--heading") == 0) sim.heading_deg = sim.trajectory.heading_deg;
+    if (command_->count("--pitch") == 0) sim.pitch_deg = sim.trajectory.pitch_deg;
+    if (command_->count("--roll") == 0) sim.roll_deg = sim.trajectory.roll_deg;
+  }
+  hal::sim::apply_trajectory_options(motion_, sim.heading_deg, sim.trajectory);
   hal::sim::validate(sim);
   const hal::RecordingFormat format =
       format_.empty() ? hal::recording_format_for_path(out_) : hal::parse_recording_format(format_);
-  const std::uint64_t frames = hal::sim::write_simulation(sim, out_, format);
+  if (increments_ && format != hal::RecordingFormat::kCsv) {
+    throw std::invalid_argument("--increments needs --format csv (or a .csv --out)");
+  }
+  const std::uint64_t frames = increments_ ? hal::sim::write_increments_csv(sim, out_)
+                                           : hal::sim::write_simulation(sim, out_, format);
+  if (!truth_.empty()) {
+    const hal::sim::TrajectoryModel model(hal::sim::effective_trajectory(sim));
+    hal::sim::write_truth_csv(truth_, model, hal::sim::schedule_duration_s(sim));
+    spdlog::info("wrote truth {}", truth_);
+  }
   spdlog::info("wrote {} ({} frames, {} s at {} Hz, {}{})", out_, frames,
                hal::sim::schedule_duration_s(sim), rate_hz_, hal::to_string(format),
                sim.poses.empty() ? "" : ", " + std::to_string(sim.poses.size()) + " poses");

@@ -2,6 +2,7 @@
 # bytes (SimChannel) or, without the byte path, samples (SimSampleSource).
 add_library(gyrocompass_hal_sim
   src/increment_generator.cpp
+  src/increments_csv.cpp
   src/sim_channel.cpp
   src/sim_config.cpp
   src/sim_frame_generator.cpp

@@ -113,6 +113,11 @@ bool CsvFileSource::fill_pending(ReadStatus& status) noexcept {
         health_.last_error = "line " + std::to_string(line_number_) + ": " + error;
         continue;
       }
+      // Increments become rates over the interval since the previous line.
+      const double scale = options_.rotation == RotationFormat::kDelta
+                               ? 1.0 / (have_first_time_ ? values[0] - last_t_s_
+                                                         : 1.0 / options_.nominal_rate_hz)
+                               : 1.0;
       if (!have_first_time_) {
         have_first_time_ = true;
         first_t_s_ = values[0];
@@ -120,8 +125,8 @@ bool CsvFileSource::fill_pending(ReadStatus& status) noexcept {
       last_t_s_ = values[0];
       pending_.t_ns = std::llround((values[0] - first_t_s_) * kNanosecondsPerSecond);
       for (std::size_t axis = 0; axis < 3; ++axis) {
-        pending_.gyro_rad_s[axis] = values[1 + axis];
-        pending_.accel_m_s2[axis] = values[4 + axis];
+        pending_.gyro_rad_s[axis] = values[1 + axis] * scale;
+        pending_.accel_m_s2[axis] = values[4 + axis] * scale;
       }
       pending_.temperature_c = std::numeric_limits<double>::quiet_NaN();
       pending_.status = kStatusAllValid;

@@ -123,3 +123,25 @@ TEST(CsvFileSource, PacedPlaybackTakesDeviceTime) {
 
 }  // namespace
 }  // namespace gyrocompass::hal
+
+namespace gyrocompass::hal {
+namespace {
+
+TEST(CsvFileSource, DeltaColumnsAreDividedByTheInterval) {
+  test::TempDir dir;
+  test::write_text(dir / "inc.csv",
+                   "t_s,dthx,dthy,dthz,dvx,dvy,dvz\n"
+                   "0.01,1e-5,0,0,0,0,-0.098\n"
+                   "0.03,4e-5,0,0,0,0,-0.196\n");
+  CsvFileSource source(dir / "inc.csv", CsvSourceOptions{100.0, PlaybackSpeed::max(),
+                                                         RotationFormat::kDelta});
+  const auto samples = read_all(source);
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(samples[0].gyro_rad_s[0], 1e-3);  // first line: 1 / rate
+  EXPECT_DOUBLE_EQ(samples[0].accel_m_s2[2], -9.8);
+  EXPECT_NEAR(samples[1].gyro_rad_s[0], 2e-3, 1e-15);  // 20 ms since the previous line
+  EXPECT_NEAR(samples[1].accel_m_s2[2], -9.8, 1e-12);
+}
+
+}  // namespace
+}  // namespace gyrocompass::hal

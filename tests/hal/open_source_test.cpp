@@ -132,7 +132,7 @@ TEST_F(OpenSourceFiles, BadFileOptionsAreRejected) {
   EXPECT_EQ(error_of(uri("run.kvh", "?speed=-2")),
             "invalid value '-2' for option 'speed': expected max, realtime, or a speed-up factor "
             "in (0, 1e6] (e.g. 0.5, 10)");
-  EXPECT_NE(error_of(uri("run.csv", "?rotfmt=delta")).find("'rotfmt' applies to format=kvh only"),
+  EXPECT_NE(error_of(uri("run.csv", "?rotfmt=deg")).find("invalid value 'deg' for option 'rotfmt'"),
             std::string::npos);
 }
 

@@ -43,13 +43,11 @@ std::unique_ptr<ImuSource> open_file_source(const SourceUri& uri) {
   const auto* rotfmt_text = find_option(uri, "rotfmt");
 
   if (format == RecordingFormat::kCsv) {
-    if (rotfmt_text) {
-      throw SourceError(
-          "option 'rotfmt' applies to format=kvh only (CSV gyro columns are rates "
-          "in rad/s); remove it from '" +
-          uri.path + "'");
-    }
-    return std::make_unique<CsvFileSource>(uri.path, CsvSourceOptions{rate_hz, speed});
+    // rotfmt=delta: increment columns t_s,dthx..dvz [s, rad, m/s] (simulate --increments).
+    const RotationFormat csv_rotation =
+        rotfmt_text ? parse_rotation_format(*rotfmt_text, "rotfmt") : RotationFormat::kRate;
+    return std::make_unique<CsvFileSource>(uri.path,
+                                           CsvSourceOptions{rate_hz, speed, csv_rotation});
   }
   const RotationFormat rotation =
       rotfmt_text ? parse_rotation_format(*rotfmt_text, "rotfmt") : RotationFormat::kDelta;

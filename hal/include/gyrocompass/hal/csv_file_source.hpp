@@ -13,6 +13,7 @@
 #include "gyrocompass/hal/imu_source.hpp"
 #include "gyrocompass/hal/pacer.hpp"
 #include "gyrocompass/hal/playback_speed.hpp"
+#include "gyrocompass/hal/rotation_format.hpp"
 
 namespace gyrocompass::hal {
 
@@ -20,6 +21,10 @@ namespace gyrocompass::hal {
 struct CsvSourceOptions {
   double nominal_rate_hz = 1000.0;             ///< reported by nominal_rate_hz() [Hz], (0, 10000]
   PlaybackSpeed speed = PlaybackSpeed::max();  ///< pacing by the t_s column; default max
+  /// kRate: columns are rates [rad/s, m/s^2]. kDelta: increments [rad, m/s] over the interval
+  /// ending at t_s, divided by the time since the previous line (the first line by
+  /// 1 / nominal_rate_hz).
+  RotationFormat rotation = RotationFormat::kRate;
 };
 
 /// Plays back a text recording with columns `t_s,gx,gy,gz,ax,ay,az`
