@@ -13,7 +13,8 @@ function(gyrocompass_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir hal estimator component acceptance calibration accuracy bench install nmea interop tether
+foreach(dir hal estimator moving_base component acceptance calibration accuracy bench install nmea interop
+    tether
     security)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

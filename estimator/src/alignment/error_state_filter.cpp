@@ -1,0 +1,37 @@
+#include "gyrocompass/estimator/alignment/error_state_filter.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace gyrocompass::estimator {
+
+void ErrorStateFilter::reset(const StateMatrix& P0) noexcept {
+  P_ = P0;
+  x_.setZero();
+  last_nis_ = 0.0;
+}
+
+void ErrorStateFilter::propagate(const StateMatrix& Phi, const StateMatrix& Qd) noexcept {
+  x_ = Phi * x_;
+  P_ = Phi * P_ * Phi.transpose() + Qd;
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+}
+
+bool ErrorStateFilter::update(const Eigen::Vector3d& z, const Matrix3x15& H,
+                              const Eigen::Matrix3d& R, double gate) noexcept {
+  const Eigen::Vector3d innovation = z - H * x_;
+  const Eigen::Matrix<double, ErrorState::kSize, 3> PHt = P_ * H.transpose();
+  const Eigen::Matrix3d S = H * PHt + R;
+  const Eigen::LLT<Eigen::Matrix3d> llt(S);
+  if (llt.info() != Eigen::Success) return false;
+  last_nis_ = innovation.dot(llt.solve(innovation));
+  if (!std::isfinite(last_nis_) || (gate > 0.0 && last_nis_ > gate)) return false;
+  const Eigen::Matrix<double, ErrorState::kSize, 3> K = llt.solve(PHt.transpose()).transpose();
+  x_ += K * innovation;
+  const StateMatrix I_KH = StateMatrix::Identity() - K * H;
+  P_ = I_KH * P_ * I_KH.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  return true;
+}
+
+}  // namespace gyrocompass::estimator

@@ -1,0 +1,747 @@
+#include "gyrocompass/estimator/alignment/filter_aligner.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "gyrocompass/estimator/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/triad.hpp"
+
+namespace gyrocompass::estimator {
+namespace {
+
+using S = ErrorState;
+using Matrix3x15 = ErrorStateFilter::Matrix3x15;
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kNsPerS = 1e9;
+// Chi-square, 3 degrees of freedom, 0.1 % false alarm.
+constexpr double kGate3Dof = 16.27;
+// A NIS above this (per update) counts as this much in the noise-scale average (outliers).
+constexpr double kNisCap = 60.0;
+// Time constants of the noise-scale average and of the position residual statistics [s].
+constexpr double kNoiseScaleTau_s = 20.0;
+constexpr double kPositionStatsTau_s = 30.0;
+// Prior of the sway amplitude for the position-hold sigma before residuals exist [m].
+constexpr double kPositionPrior_m = 0.1;
+// The first seconds of data are kept and the filter is run over them again from a better
+// starting attitude (its own estimate carried back), every so often, until this much data.
+constexpr double kRelinearizeEvery_s = 10.0;
+constexpr double kRelinearizeUntil_s = 60.0;
+// A new position anchor after a maneuver: its sigma [m].
+constexpr double kReanchorSigma_m = 10.0;
+// Velocity and position sigmas when the base starts to move from still [m/s], [m].
+constexpr double kFromStillVelocitySigma_m_s = 0.005;
+constexpr double kFromStillPositionSigma_m = 0.005;
+// ... and at the start of a moving-base alignment.
+constexpr double kMovingStartVelocitySigma_m_s = 0.5;
+constexpr double kMovingStartPositionSigma_m = 0.5;
+// Floor of the gravity update noise [m/s^2] (unmodelled: g anomaly, accel scale).
+constexpr double kGravityUpdateFloor_m_s2 = 1e-5;
+// Initial tilt sigma of the fine filter [rad] and the smallest initial heading sigma.
+constexpr double kInitialTiltSigma_rad = 1.0 * kRadPerDeg;
+constexpr double kMinInitialHeadingSigma_rad = 2.0 * kRadPerDeg;
+constexpr double kMovingCoarseHeadingSigma_rad = 10.0 * kRadPerDeg;
+constexpr double kMaxHeadingStdRad = std::numbers::pi;
+constexpr double kMaxTiltStdRad = std::numbers::pi / 2.0;
+
+void require(bool ok, const char* field, double value, const char* range) {
+  if (!ok) {
+    char text[200];
+    std::snprintf(text, sizeof text, "FilterConfig: %s = %.10g is outside %s", field, value,
+                  range);
+    throw std::invalid_argument(text);
+  }
+}
+
+void validate(const FilterConfig& c) {
+  require(c.window_s >= 1.0 && c.window_s <= 3600.0, "window_s", c.window_s, "[1, 3600] s");
+  require(c.step_s >= 0.0005 && c.step_s <= 0.05, "step_s", c.step_s, "[0.0005, 0.05] s");
+  require(c.block_s >= 0.02 && c.block_s <= 1.0 && c.block_s >= c.step_s, "block_s", c.block_s,
+          "[max(0.02, step_s), 1] s");
+  require(c.coarse_still_s >= 1.0 && c.coarse_still_s <= 600.0, "coarse_still_s",
+          c.coarse_still_s, "[1, 600] s");
+  require(c.coarse_moving_s >= 5.0 && c.coarse_moving_s <= 600.0 &&
+              c.coarse_moving_s >= c.coarse_still_s,
+          "coarse_moving_s", c.coarse_moving_s, "[max(5, coarse_still_s), 600] s");
+  require(c.still_k_sigma >= 3.0 && c.still_k_sigma <= 100.0, "still_k_sigma", c.still_k_sigma,
+          "[3, 100]");
+  require(c.still_gyro_floor_rad_s >= 0.0, "still_gyro_floor_rad_s", c.still_gyro_floor_rad_s,
+          "[0, inf) rad/s");
+  require(c.still_accel_floor_m_s2 >= 0.0, "still_accel_floor_m_s2", c.still_accel_floor_m_s2,
+          "[0, inf) m/s^2");
+  require(c.maneuver_rate_rad_s > 0.0 && c.maneuver_rate_rad_s <= 1.0, "maneuver_rate_rad_s",
+          c.maneuver_rate_rad_s, "(0, 1] rad/s");
+  require(c.maneuver_settle_s >= 0.0 && c.maneuver_settle_s <= 60.0, "maneuver_settle_s",
+          c.maneuver_settle_s, "[0, 60] s");
+  require(c.position_interval_s >= 0.1 && c.position_interval_s <= 10.0, "position_interval_s",
+          c.position_interval_s, "[0.1, 10] s");
+  require(c.position_floor_m > 0.0 && c.position_floor_m <= 100.0, "position_floor_m",
+          c.position_floor_m, "(0, 100] m");
+  require(c.max_gap_s > 0.0 && c.max_gap_s <= 10.0, "max_gap_s", c.max_gap_s, "(0, 10] s");
+  require(c.gravity_tolerance > 0.0 && c.gravity_tolerance <= 1.0, "gravity_tolerance",
+          c.gravity_tolerance, "(0, 1]");
+  require(c.noise.gyro_arw_rad_sqrt_s > 0.0 && std::isfinite(c.noise.gyro_arw_rad_sqrt_s),
+          "noise.gyro_arw_rad_sqrt_s", c.noise.gyro_arw_rad_sqrt_s, "(0, inf)");
+  require(c.noise.accel_vrw_m_s_sqrt_s > 0.0 && std::isfinite(c.noise.accel_vrw_m_s_sqrt_s),
+          "noise.accel_vrw_m_s_sqrt_s", c.noise.accel_vrw_m_s_sqrt_s, "(0, inf)");
+  require(c.gyro_bias_prior_rad_s >= 0.0 && std::isfinite(c.gyro_bias_prior_rad_s),
+          "gyro_bias_prior_rad_s", c.gyro_bias_prior_rad_s, "[0, inf) rad/s");
+  require(c.accel_bias_prior_m_s2 >= 0.0 && std::isfinite(c.accel_bias_prior_m_s2),
+          "accel_bias_prior_m_s2", c.accel_bias_prior_m_s2, "[0, inf) m/s^2");
+  require(c.gyro_bias_walk_rad_s_sqrt_s >= 0.0, "gyro_bias_walk_rad_s_sqrt_s",
+          c.gyro_bias_walk_rad_s_sqrt_s, "[0, inf)");
+  require(c.accel_bias_walk_m_s2_sqrt_s >= 0.0, "accel_bias_walk_m_s2_sqrt_s",
+          c.accel_bias_walk_m_s2_sqrt_s, "[0, inf)");
+  require(c.lever_arm_b_m.allFinite() && c.lever_arm_b_m.cwiseAbs().maxCoeff() <= 100.0,
+          "lever_arm_b_m", c.lever_arm_b_m.cwiseAbs().maxCoeff(), "[-100, 100] m per axis");
+  require(c.lever_arm_prior_m >= 0.0 && c.lever_arm_prior_m <= 100.0, "lever_arm_prior_m",
+          c.lever_arm_prior_m, "[0, 100] m");
+  require(c.gyro_bias_rad_s.allFinite(), "gyro_bias_rad_s", c.gyro_bias_rad_s.norm(), "finite");
+  require(c.accel_bias_m_s2.allFinite(), "accel_bias_m_s2", c.accel_bias_m_s2.norm(), "finite");
+}
+
+// Zeroes the rows and columns of a 3-state group and sets its variance.
+void reset_group(StateMatrix& P, int index, double sigma) {
+  P.block<3, S::kSize>(index, 0).setZero();
+  P.block<S::kSize, 3>(0, index).setZero();
+  P.block<3, 3>(index, index) = Eigen::Matrix3d::Identity() * sigma * sigma;
+}
+
+double cap(double value, double max_value) noexcept {
+  return std::isfinite(value) && value >= 0.0 ? std::min(value, max_value) : max_value;
+}
+
+}  // namespace
+
+const char* to_string(BaseMotion motion) noexcept {
+  switch (motion) {
+    case BaseMotion::kUnknown:
+      return "unknown";
+    case BaseMotion::kStill:
+      return "still";
+    case BaseMotion::kSwaying:
+      return "swaying";
+    case BaseMotion::kManeuvering:
+      return "maneuvering";
+  }
+  return "unknown";
+}
+
+FilterAligner::FilterAligner(const FilterConfig& config, const EarthModel& earth)
+    : config_(config), earth_(earth), coarse_(earth) {
+  validate(config_);
+  // Steps of the coarse stage (replayed), with room for a slower sample rate than step_s.
+  replay_capacity_ =
+      static_cast<std::size_t>(std::ceil(kRelinearizeUntil_s / config_.step_s)) + 16;
+  replay_.reserve(replay_capacity_);
+  block_.reserve(static_cast<std::size_t>(std::ceil(config_.block_s / config_.step_s)) + 16);
+  gyro_bias_rad_s_ = config_.gyro_bias_rad_s;
+  accel_bias_m_s2_ = config_.accel_bias_m_s2;
+  restart();
+}
+
+void FilterAligner::restart() noexcept {
+  accumulator_.reset();
+  coarse_.reset();
+  nav_ = StrapdownState{};
+  kf_.reset(StateMatrix::Identity());
+  gyro_bias_rad_s_ = config_.gyro_bias_rad_s;
+  accel_bias_m_s2_ = config_.accel_bias_m_s2;
+  lever_arm_b_m_ = config_.lever_arm_b_m;
+  replay_.clear();
+  coarse_done_ = false;
+  next_relinearize_s_ = 0.0;
+  replaying_ = false;
+  coarse_all_still_ = true;
+  coarse_gyro_sum_rad_.setZero();
+  coarse_accel_sum_m_s_.setZero();
+  coarse_block_t_s_ = 0.0;
+  coarse_block_gyro_.setZero();
+  coarse_block_accel_.setZero();
+  coarse_have_prev_ = false;
+  block_.clear();
+  block_t_s_ = 0.0;
+  prev_block_still_ = false;
+  in_static_mode_ = false;
+  have_prev_accel_ = false;
+  since_maneuver_s_ = 1e9;
+  anchored_ = false;
+  since_position_update_s_ = 0.0;
+  pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
+  pos_hph_.setZero();
+  pos_zz1_.setZero();
+  pos_prev_z_.setZero();
+  pos_have_prev_ = false;
+  gyro_nis_ewma_ = 3.0;
+  accel_nis_ewma_ = 3.0;
+  gravity_check_s_ = 0.0;
+  gravity_check_sum_.setZero();
+  have_last_sample_ = false;
+  have_pending_first_ = false;
+  elapsed_s_ = 0.0;
+  const std::uint64_t total = solution_.samples_total;
+  const std::uint64_t invalid = solution_.invalid_samples;
+  const std::uint32_t restarts = solution_.motion_restarts;
+  solution_ = AlignmentSolution{};
+  solution_.samples_total = total;
+  solution_.invalid_samples = invalid;
+  solution_.motion_restarts = restarts;
+  const std::uint32_t status_restarts = status_.restarts;
+  const std::uint64_t rejected = status_.rejected_updates;
+  status_ = FilterStatus{};
+  status_.restarts = status_restarts;
+  status_.rejected_updates = rejected;
+}
+
+void FilterAligner::restart_after(const char* reason, std::int64_t t_ns) noexcept {
+  restart();
+  ++status_.restarts;
+  ++solution_.motion_restarts;
+  solution_.state = AlignmentState::kFault;
+  solution_.t_ns = t_ns;
+  solution_.fault_reason = reason;
+}
+
+void FilterAligner::set_earth(const EarthModel& earth) noexcept {
+  earth_ = earth;
+  coarse_ = InertialCoarseAligner(earth);
+  if (!coarse_done_) {
+    // The coarse fit depends on the place; start its integrals again from the kept steps.
+    for (const StepIncrement& step : replay_) coarse_.add(step, gyro_bias_rad_s_, accel_bias_m_s2_);
+  }
+}
+
+AlignmentState FilterAligner::add(const ImuMeasurement& m) noexcept {
+  ++solution_.samples_total;
+  if (!m.valid || !m.gyro_rad_s.allFinite() || !m.accel_m_s2.allFinite()) {
+    ++solution_.invalid_samples;
+    return solution_.state;
+  }
+  if (!have_last_sample_) {
+    // The first sample's period is not known yet: it is integrated with the next interval.
+    have_last_sample_ = true;
+    have_pending_first_ = true;
+    first_ = m;
+    last_t_ns_ = m.t_ns;
+    if (solution_.state == AlignmentState::kWaiting) solution_.state = AlignmentState::kCollecting;
+    return solution_.state;
+  }
+  const double dt = static_cast<double>(m.t_ns - last_t_ns_) / kNsPerS;
+  if (!(dt > 0.0) || dt > config_.max_gap_s) {
+    char reason[160];
+    std::snprintf(reason, sizeof reason,
+                  "data gap of %.3f s (limit %.3f s): alignment restarted", dt, config_.max_gap_s);
+    restart_after(reason, m.t_ns);
+    have_last_sample_ = true;
+    last_t_ns_ = m.t_ns;
+    return solution_.state;
+  }
+  last_t_ns_ = m.t_ns;
+  if (have_pending_first_) {
+    have_pending_first_ = false;
+    integrate(first_, dt);
+  }
+  integrate(m, dt);
+  return solution_.state;
+}
+
+void FilterAligner::integrate(const ImuMeasurement& m, double dt) noexcept {
+  if (accumulator_.samples() == 0) {
+    samples_per_step_ = static_cast<std::uint32_t>(std::max(1L, std::lround(config_.step_s / dt)));
+  }
+  accumulator_.add(m.gyro_rad_s * dt, m.accel_m_s2 * dt, dt, m.t_ns);
+  ++solution_.samples;
+  if (accumulator_.samples() >= samples_per_step_) take_step();
+}
+
+void FilterAligner::take_step() noexcept {
+  const StepIncrement step = accumulator_.take();
+  elapsed_s_ += step.dt_s;
+  if (!coarse_done_) {
+    coarse_step(step);
+  } else {
+    fine_step(step);
+  }
+}
+
+void FilterAligner::coarse_step(const StepIncrement& step) noexcept {
+  if (replay_.size() < replay_capacity_) replay_.push_back(step);
+  coarse_.add(step, gyro_bias_rad_s_, accel_bias_m_s2_);
+  coarse_gyro_sum_rad_ += step.gyro_sum_rad;
+  coarse_accel_sum_m_s_ += step.accel_sum_m_s;
+  coarse_block_gyro_ += step.gyro_sum_rad;
+  coarse_block_accel_ += step.accel_sum_m_s;
+  coarse_block_t_s_ += step.dt_s;
+  if (coarse_block_t_s_ >= config_.block_s * (1.0 - 1e-9)) {
+    const double T = coarse_block_t_s_;
+    const Eigen::Vector3d gyro = coarse_block_gyro_ / T - gyro_bias_rad_s_;
+    const Eigen::Vector3d accel = coarse_block_accel_ / T - accel_bias_m_s2_;
+    // Attitude unknown: a still block turns at the earth rate, and its accel does not step.
+    const double gyro_limit =
+        std::max(config_.still_k_sigma * config_.noise.gyro_arw_rad_sqrt_s / std::sqrt(T),
+                 config_.still_gyro_floor_rad_s);
+    bool still = std::abs(gyro.norm() - earth_.earth_rate_rad_s()) <= gyro_limit;
+    if (coarse_have_prev_) {
+      const double accel_limit = std::max(
+          config_.still_k_sigma * config_.noise.accel_vrw_m_s_sqrt_s * std::sqrt(2.0 / T),
+          config_.still_accel_floor_m_s2);
+      still = still && (accel - coarse_prev_accel_mean_).cwiseAbs().maxCoeff() <= accel_limit;
+    }
+    coarse_all_still_ = coarse_all_still_ && still;
+    coarse_prev_accel_mean_ = accel;
+    coarse_have_prev_ = true;
+    coarse_block_t_s_ = 0.0;
+    coarse_block_gyro_.setZero();
+    coarse_block_accel_.setZero();
+    solution_.t_ns = step.t_end_ns;
+    solution_.averaging_s = elapsed_s_;
+    solution_.progress = std::min(1.0, elapsed_s_ / config_.window_s);
+    solution_.gyro_mean_rad_s = gyro;
+    solution_.accel_mean_m_s2 = accel;
+    if (solution_.state == AlignmentState::kFault) {
+      solution_.state = AlignmentState::kCollecting;
+      solution_.fault_reason.clear();
+    }
+    status_.motion = still ? BaseMotion::kStill : BaseMotion::kSwaying;
+  }
+  if (!coarse_done_ && elapsed_s_ >= config_.coarse_still_s * (1.0 - 1e-3)) {
+    if (!try_coarse() && replay_.size() >= replay_capacity_) {
+      // Should not happen (the capacity covers coarse_moving_s); start over rather than lose
+      // the start of the replay.
+      restart_after("coarse alignment found no solution: alignment restarted", step.t_end_ns);
+    }
+  }
+}
+
+bool FilterAligner::try_coarse() noexcept {
+  Eigen::Matrix3d C0;
+  double heading_sigma = 0.0;
+  const double horizontal_rate =
+      earth_.earth_rate_rad_s() * std::cos(earth_.latitude_deg() * kRadPerDeg);
+  const double bias_heading = config_.gyro_bias_prior_rad_s / std::max(horizontal_rate, 1e-9);
+  if (coarse_all_still_ && elapsed_s_ >= config_.coarse_still_s * (1.0 - 1e-3)) {
+    const double T = elapsed_s_;
+    const auto triad =
+        triad_attitude(coarse_accel_sum_m_s_ / T - accel_bias_m_s2_,
+                       coarse_gyro_sum_rad_ / T - gyro_bias_rad_s_, earth_.gravity_n_m_s2(),
+                       earth_.omega_ie_n_rad_s());
+    if (!triad) return false;
+    C0 = triad->R_nb;
+    const AttitudeUncertainty u =
+        predict_uncertainty(config_.noise, T, earth_.latitude_deg() * kRadPerDeg,
+                            earth_.gravity_m_s2(), earth_.earth_rate_rad_s());
+    heading_sigma = std::hypot(3.0 * u.heading_std_rad, 3.0 * bias_heading);
+    status_.coarse_from_still = true;
+  } else if (elapsed_s_ >= config_.coarse_moving_s * (1.0 - 1e-3)) {
+    const auto C = coarse_.initial_attitude();
+    if (!C) return false;
+    C0 = *C;
+    heading_sigma = std::hypot(kMovingCoarseHeadingSigma_rad, 3.0 * bias_heading);
+    status_.coarse_from_still = false;
+  } else {
+    return false;
+  }
+  heading_sigma = std::clamp(heading_sigma, kMinInitialHeadingSigma_rad, 30.0 * kRadPerDeg);
+  coarse_heading_sigma_rad_ = heading_sigma;
+  coarse_done_ = true;
+  status_.coarse_done = true;
+  next_relinearize_s_ = elapsed_s_ + kRelinearizeEvery_s;
+  start_fine(C0);
+  return true;
+}
+
+void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
+  const bool still = status_.coarse_from_still;
+  nav_ = StrapdownState{};
+  nav_.q_nb = Eigen::Quaterniond(C0);
+  nav_.q_nb.normalize();
+  gyro_bias_rad_s_ = config_.gyro_bias_rad_s;
+  accel_bias_m_s2_ = config_.accel_bias_m_s2;
+  lever_arm_b_m_ = config_.lever_arm_b_m;
+  block_.clear();
+  block_t_s_ = 0.0;
+  prev_block_still_ = false;
+  in_static_mode_ = false;
+  have_prev_accel_ = false;
+  since_maneuver_s_ = 1e9;
+  since_position_update_s_ = 0.0;
+  pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
+  pos_hph_.setZero();
+  pos_zz1_.setZero();
+  pos_prev_z_.setZero();
+  pos_have_prev_ = false;
+  gyro_nis_ewma_ = 3.0;
+  accel_nis_ewma_ = 3.0;
+  gravity_check_s_ = 0.0;
+  gravity_check_sum_.setZero();
+  status_.still_s = 0.0;
+  status_.moving_s = 0.0;
+
+  const double h = coarse_heading_sigma_rad_;
+  StateMatrix P0 = StateMatrix::Zero();
+  P0.block<3, 3>(S::kPhi, S::kPhi).diagonal() << kInitialTiltSigma_rad * kInitialTiltSigma_rad,
+      kInitialTiltSigma_rad * kInitialTiltSigma_rad, h * h;
+  const double v0 = still ? kFromStillVelocitySigma_m_s : kMovingStartVelocitySigma_m_s;
+  const double p0 = still ? kFromStillPositionSigma_m : kMovingStartPositionSigma_m;
+  P0.block<3, 3>(S::kVel, S::kVel).diagonal().setConstant(v0 * v0);
+  P0.block<3, 3>(S::kLever, S::kLever).diagonal().setConstant(config_.lever_arm_prior_m *
+                                                                config_.lever_arm_prior_m);
+  P0.block<3, 3>(S::kGyroBias, S::kGyroBias).diagonal().setConstant(
+      config_.gyro_bias_prior_rad_s * config_.gyro_bias_prior_rad_s);
+  P0.block<3, 3>(S::kAccelBias, S::kAccelBias).diagonal().setConstant(
+      config_.accel_bias_prior_m_s2 * config_.accel_bias_prior_m_s2);
+  kf_.reset(P0);
+  anchor_position(p0);
+  anchored_ = true;
+  // Replay the kept steps through the fine filter from the first one.
+  replaying_ = true;
+  for (const StepIncrement& step : replay_) fine_step(step);
+  replaying_ = false;
+}
+
+void FilterAligner::relinearize() noexcept {
+  // The attitude at the first kept step implied by the current estimate: the gyros (with the
+  // current bias) carry it back, the earth's rotation is taken out:
+  // C_nb(0) = C_n0n(T) C_nb(T) C_b0b(T)^T, over the steps the filter has processed.
+  const std::size_t processed = replay_.size() - block_.size();
+  Eigen::Quaterniond q_b0b = Eigen::Quaterniond::Identity();
+  double T = 0.0;
+  for (std::size_t i = 0; i < processed; ++i) {
+    const StepIncrement& step = replay_[i];
+    q_b0b = q_b0b * step.dq * quaternion_from_rotation_vector(-gyro_bias_rad_s_ * step.dt_s);
+    T += step.dt_s;
+  }
+  const Eigen::Matrix3d C_n0n =
+      quaternion_from_rotation_vector(earth_.omega_ie_n_rad_s() * T).toRotationMatrix();
+  Eigen::Matrix3d C0 = C_n0n * nav_.q_nb.toRotationMatrix() * q_b0b.toRotationMatrix().transpose();
+  const Eigen::Quaterniond q0(C0);
+  start_fine(q0.normalized().toRotationMatrix());
+  ++status_.relinearizations;
+}
+
+void FilterAligner::fine_step(const StepIncrement& step) noexcept {
+  if (!replaying_) {
+    // Keep the start of the data for re-linearisation, then let it go.
+    if (next_relinearize_s_ > 0.0 && replay_.size() < replay_capacity_) {
+      replay_.push_back(step);
+    } else {
+      replay_.clear();
+      next_relinearize_s_ = 0.0;
+    }
+  }
+  if (block_.size() < block_.capacity()) block_.push_back(step);
+  block_t_s_ += step.dt_s;
+  if (block_t_s_ >= config_.block_s * (1.0 - 1e-9) || block_.size() >= block_.capacity()) {
+    process_block();
+    block_.clear();
+    block_t_s_ = 0.0;
+    if (!replaying_ && next_relinearize_s_ > 0.0 && elapsed_s_ >= next_relinearize_s_) {
+      next_relinearize_s_ += kRelinearizeEvery_s;
+      relinearize();
+    }
+  }
+}
+
+bool FilterAligner::block_is_still(const Eigen::Vector3d& gyro_mean,
+                                   const Eigen::Vector3d& accel_mean, double T) const noexcept {
+  const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
+  const Eigen::Vector3d predicted = C_nb.transpose() * earth_.omega_ie_n_rad_s() + gyro_bias_rad_s_;
+  const double gyro_sigma =
+      config_.noise.gyro_arw_rad_sqrt_s * std::sqrt(std::max(1.0, gyro_nis_ewma_ / 3.0) / T);
+  const double gyro_limit =
+      std::max(config_.still_k_sigma * gyro_sigma, config_.still_gyro_floor_rad_s);
+  if ((gyro_mean - predicted).cwiseAbs().maxCoeff() > gyro_limit) return false;
+  if (!have_prev_accel_) return true;
+  const double accel_sigma = config_.noise.accel_vrw_m_s_sqrt_s *
+                             std::sqrt(2.0 * std::max(1.0, accel_nis_ewma_ / 3.0) / T);
+  const double accel_limit =
+      std::max(config_.still_k_sigma * accel_sigma, config_.still_accel_floor_m_s2);
+  return (accel_mean - prev_accel_mean_).cwiseAbs().maxCoeff() <= accel_limit;
+}
+
+void FilterAligner::process_block() noexcept {
+  double T = 0.0;
+  Eigen::Vector3d gyro_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_sum = Eigen::Vector3d::Zero();
+  for (const StepIncrement& step : block_) {
+    T += step.dt_s;
+    gyro_sum += step.gyro_sum_rad;
+    accel_sum += step.accel_sum_m_s;
+  }
+  if (!(T > 0.0)) return;
+  const std::int64_t t_end_ns = block_.back().t_end_ns;
+  const Eigen::Vector3d gyro_mean = gyro_sum / T;
+  const Eigen::Vector3d accel_mean = accel_sum / T;
+
+  gravity_check_sum_ += accel_sum;
+  gravity_check_s_ += T;
+  if (gravity_check_s_ >= 1.0) {
+    const double measured = (gravity_check_sum_ / gravity_check_s_ - accel_bias_m_s2_).norm();
+    const double g = earth_.gravity_m_s2();
+    gravity_check_s_ = 0.0;
+    gravity_check_sum_.setZero();
+    if (std::abs(measured - g) > config_.gravity_tolerance * g) {
+      char reason[200];
+      std::snprintf(reason, sizeof reason,
+                    "mean specific force %.4g m/s^2 over 1 s differs from normal gravity %.6g "
+                    "m/s^2 by more than %.0f %% (check units and sensor): alignment restarted",
+                    measured, g, 100.0 * config_.gravity_tolerance);
+      restart_after(reason, t_end_ns);
+      return;
+    }
+  }
+
+  const bool still = block_is_still(gyro_mean, accel_mean, T);
+  if (still && prev_block_still_) {
+    static_block(gyro_mean, accel_mean, T);
+    status_.motion = BaseMotion::kStill;
+    status_.still_s += T;
+  } else {
+    // The block is mechanized; decide afterwards whether it was a maneuver.
+    moving_block(T, false);
+    status_.moving_s += T;
+  }
+  prev_block_still_ = still;
+  prev_accel_mean_ = accel_mean;
+  have_prev_accel_ = true;
+  solution_.t_ns = t_end_ns;
+  solution_.gyro_mean_rad_s = gyro_mean - gyro_bias_rad_s_;
+  solution_.accel_mean_m_s2 = accel_mean - accel_bias_m_s2_;
+  update_solution();
+}
+
+void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
+                                 const Eigen::Vector3d& accel_mean, double T) noexcept {
+  in_static_mode_ = true;
+  nav_.v_n_m_s.setZero();
+  // The attitude is held: only the biases wander.
+  StateMatrix Qd = StateMatrix::Zero();
+  Qd.block<3, 3>(S::kGyroBias, S::kGyroBias).diagonal().setConstant(
+      config_.gyro_bias_walk_rad_s_sqrt_s * config_.gyro_bias_walk_rad_s_sqrt_s * T);
+  Qd.block<3, 3>(S::kAccelBias, S::kAccelBias).diagonal().setConstant(
+      config_.accel_bias_walk_m_s2_sqrt_s * config_.accel_bias_walk_m_s2_sqrt_s * T);
+  kf_.propagate(StateMatrix::Identity(), Qd);
+
+  const Eigen::Matrix3d C_bn = nav_.q_nb.toRotationMatrix().transpose();
+  const Eigen::Vector3d& w_ie = earth_.omega_ie_n_rad_s();
+  const Eigen::Vector3d f_n = -earth_.gravity_n_m_s2();
+
+  // Earth rate: z = mean gyro - b - C_bn w_ie = dbg + C_bn [w_ie x] phi.
+  {
+    Matrix3x15 H = Matrix3x15::Zero();
+    H.block<3, 3>(0, S::kPhi) = C_bn * skew(w_ie);
+    H.block<3, 3>(0, S::kGyroBias).setIdentity();
+    const double arw = config_.noise.gyro_arw_rad_sqrt_s;
+    const double scale = std::max(1.0, gyro_nis_ewma_ / 3.0);
+    const Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * (arw * arw * scale / T);
+    const Eigen::Vector3d z = gyro_mean - gyro_bias_rad_s_ - C_bn * w_ie;
+    const bool ok = kf_.update(z, H, R, kGate3Dof * scale);
+    const double a = std::min(1.0, T / kNoiseScaleTau_s);
+    gyro_nis_ewma_ += a * (std::min(kf_.last_nis() * scale, kNisCap) - gyro_nis_ewma_);
+    if (!ok) ++status_.rejected_updates;
+  }
+  // Gravity: z = mean accel - b_a - C_bn f_n = dba + C_bn [f_n x] phi.
+  {
+    Matrix3x15 H = Matrix3x15::Zero();
+    H.block<3, 3>(0, S::kPhi) = C_bn * skew(f_n);
+    H.block<3, 3>(0, S::kAccelBias).setIdentity();
+    const double vrw = config_.noise.accel_vrw_m_s_sqrt_s;
+    const double scale = std::max(1.0, accel_nis_ewma_ / 3.0);
+    const Eigen::Matrix3d R =
+        Eigen::Matrix3d::Identity() *
+        (vrw * vrw * scale / T + kGravityUpdateFloor_m_s2 * kGravityUpdateFloor_m_s2);
+    const Eigen::Vector3d z = accel_mean - accel_bias_m_s2_ - C_bn * f_n;
+    const bool ok = kf_.update(z, H, R, kGate3Dof * scale);
+    const double a = std::min(1.0, T / kNoiseScaleTau_s);
+    accel_nis_ewma_ += a * (std::min(kf_.last_nis() * scale, kNisCap) - accel_nis_ewma_);
+    if (!ok) ++status_.rejected_updates;
+  }
+  feed_back();
+  nav_.v_n_m_s.setZero();
+}
+
+void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
+  StateMatrix& P = kf_.covariance();
+  if (in_static_mode_) {
+    // The base starts to move from still: velocity zero and position the anchor, both known.
+    in_static_mode_ = false;
+    nav_.v_n_m_s.setZero();
+    reset_group(P, S::kVel, kFromStillVelocitySigma_m_s);
+    anchor_position(kFromStillPositionSigma_m);
+    pos_have_prev_ = false;
+    since_position_update_s_ = 0.0;
+  }
+  const Eigen::Matrix3d C_start = nav_.q_nb.toRotationMatrix();
+  Eigen::Vector3d f_n_integral = Eigen::Vector3d::Zero();
+  for (const StepIncrement& step : block_) {
+    f_n_integral += nav_.propagate(step, gyro_bias_rad_s_, accel_bias_m_s2_,
+                                   earth_.omega_ie_n_rad_s(), earth_.gravity_n_m_s2()) *
+                    step.dt_s;
+  }
+  const Eigen::Matrix3d C_end = nav_.q_nb.toRotationMatrix();
+  const Eigen::Vector3d f_n = f_n_integral / T;
+  const Eigen::Matrix3d C_mid = 0.5 * (C_start + C_end);
+
+  // Rotation relative to NED over the block: a turn or a tilt change pauses position aiding.
+  const double turned_rad = Eigen::AngleAxisd(C_start.transpose() * C_end).angle();
+  if (turned_rad / T > config_.maneuver_rate_rad_s) {
+    since_maneuver_s_ = 0.0;
+  } else {
+    since_maneuver_s_ += T;
+  }
+  const bool maneuvering = since_maneuver_s_ < config_.maneuver_settle_s;
+  status_.motion = maneuvering ? BaseMotion::kManeuvering : BaseMotion::kSwaying;
+
+  const Eigen::Vector3d& w_ie = earth_.omega_ie_n_rad_s();
+  StateMatrix F = StateMatrix::Zero();
+  F.block<3, 3>(S::kPhi, S::kPhi) = -skew(w_ie);
+  F.block<3, 3>(S::kPhi, S::kGyroBias) = -C_mid;
+  F.block<3, 3>(S::kVel, S::kPhi) = skew(f_n);
+  F.block<3, 3>(S::kVel, S::kVel) = -2.0 * skew(w_ie);
+  F.block<3, 3>(S::kVel, S::kAccelBias) = C_mid;
+  F.block<3, 3>(S::kPos, S::kVel).setIdentity();
+  const StateMatrix FT = F * T;
+  const StateMatrix Phi = StateMatrix::Identity() + FT + 0.5 * FT * FT;
+
+  const double arw2 = config_.noise.gyro_arw_rad_sqrt_s * config_.noise.gyro_arw_rad_sqrt_s *
+                      std::max(1.0, gyro_nis_ewma_ / 3.0);
+  const double vrw2 = config_.noise.accel_vrw_m_s_sqrt_s * config_.noise.accel_vrw_m_s_sqrt_s;
+  StateMatrix Qd = StateMatrix::Zero();
+  const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
+  Qd.block<3, 3>(S::kPhi, S::kPhi) = I3 * arw2 * T;
+  Qd.block<3, 3>(S::kVel, S::kVel) = I3 * vrw2 * T;
+  Qd.block<3, 3>(S::kPos, S::kPos) = I3 * vrw2 * T * T * T / 3.0;
+  Qd.block<3, 3>(S::kPos, S::kVel) = I3 * vrw2 * T * T / 2.0;
+  Qd.block<3, 3>(S::kVel, S::kPos) = I3 * vrw2 * T * T / 2.0;
+  Qd.block<3, 3>(S::kGyroBias, S::kGyroBias) =
+      I3 * config_.gyro_bias_walk_rad_s_sqrt_s * config_.gyro_bias_walk_rad_s_sqrt_s * T;
+  Qd.block<3, 3>(S::kAccelBias, S::kAccelBias) =
+      I3 * config_.accel_bias_walk_m_s2_sqrt_s * config_.accel_bias_walk_m_s2_sqrt_s * T;
+  kf_.propagate(Phi, Qd);
+
+  if (maneuvering) {
+    anchored_ = false;
+    return;
+  }
+  if (!anchored_) {
+    // After a maneuver the base may hold a new place: a new anchor, loosely known.
+    P.block<3, 3>(S::kPos, S::kPos) += I3 * kReanchorSigma_m * kReanchorSigma_m;
+    anchored_ = true;
+    pos_have_prev_ = false;
+    since_position_update_s_ = 0.0;
+  }
+  since_position_update_s_ += T;
+  if (since_position_update_s_ >= config_.position_interval_s * (1.0 - 1e-9)) {
+    position_update();
+    since_position_update_s_ = 0.0;
+  }
+  feed_back();
+}
+
+void FilterAligner::position_update() noexcept {
+  // The centre of rotation holds its place (the anchor, 0):
+  // z = p_est - C_est l_est = dp - C dl - [(C l) x] phi + the centre's own motion (heave, drift).
+  const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
+  const Eigen::Vector3d lever_n = C_nb * lever_arm_b_m_;
+  const Eigen::Vector3d z = nav_.p_n_m - lever_n;
+  const double a = std::min(1.0, config_.position_interval_s / kPositionStatsTau_s);
+  pos_z2_ += a * (z.cwiseAbs2() - pos_z2_);
+  if (pos_have_prev_) pos_zz1_ += a * (z.cwiseProduct(pos_prev_z_) - pos_zz1_);
+  pos_prev_z_ = z;
+  pos_have_prev_ = true;
+  Matrix3x15 H = Matrix3x15::Zero();
+  H.block<3, 3>(0, S::kPos).setIdentity();
+  H.block<3, 3>(0, S::kLever) = -C_nb;
+  H.block<3, 3>(0, S::kPhi) = -skew(lever_n);
+  // The centre's own motion, from the residuals: their mean square less what the filter's
+  // uncertainty explains (H P H^T), never below the floor.
+  const Eigen::Matrix3d HPHt = H * kf_.covariance() * H.transpose();
+  pos_hph_ += a * (HPHt.diagonal() - pos_hph_);
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const double var = std::max(config_.position_floor_m * config_.position_floor_m,
+                                pos_z2_[i] - pos_hph_[i]);
+    R(i, i) = var;
+    status_.position_sigma_m[i] = std::sqrt(R(i, i));
+  }
+  if (!kf_.update(z, H, R, kGate3Dof * 4.0)) ++status_.rejected_updates;
+}
+
+void FilterAligner::feed_back() noexcept {
+  const StateVector& x = kf_.estimate();
+  const Eigen::Vector3d phi = x.segment<3>(S::kPhi);
+  nav_.q_nb = quaternion_from_rotation_vector(phi) * nav_.q_nb;
+  nav_.q_nb.normalize();
+  nav_.v_n_m_s -= x.segment<3>(S::kVel);
+  nav_.p_n_m -= x.segment<3>(S::kPos);
+  gyro_bias_rad_s_ += x.segment<3>(S::kGyroBias);
+  accel_bias_m_s2_ += x.segment<3>(S::kAccelBias);
+  lever_arm_b_m_ -= x.segment<3>(S::kLever);
+  kf_.clear_estimate();
+}
+
+void FilterAligner::anchor_position(double extra_sigma_m) noexcept {
+  // The anchor is the centre of rotation now: p = C l, so dp = C dl + [(C l) x] phi.
+  const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
+  nav_.p_n_m = C_nb * lever_arm_b_m_;
+  StateMatrix T = StateMatrix::Identity();
+  T.block<3, S::kSize>(S::kPos, 0).setZero();
+  T.block<3, 3>(S::kPos, S::kPhi) = skew(nav_.p_n_m);
+  T.block<3, 3>(S::kPos, S::kLever) = C_nb;
+  StateMatrix& P = kf_.covariance();
+  P = (T * P * T.transpose()).eval();
+  P.block<3, 3>(S::kPos, S::kPos) += Eigen::Matrix3d::Identity() * extra_sigma_m * extra_sigma_m;
+}
+
+void FilterAligner::update_solution() noexcept {
+  if (solution_.state == AlignmentState::kFault) solution_.fault_reason.clear();
+  solution_.state = elapsed_s_ >= config_.window_s * (1.0 - 1e-3) ? AlignmentState::kAligned
+                                                   : AlignmentState::kCollecting;
+  solution_.attitude_valid = true;
+  const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
+  solution_.attitude = attitude_from_rotation(C_nb);
+  solution_.averaging_s = elapsed_s_;
+  solution_.progress = std::min(1.0, elapsed_s_ / config_.window_s);
+
+  // Euler-angle errors from phi: the estimate is turned by -phi in NED, and a small NED
+  // rotation d maps to Euler changes by A^-1 d, A = [roll axis, pitch axis, yaw axis] in NED.
+  const double psi = solution_.attitude.heading_rad;
+  const double theta = solution_.attitude.pitch_rad;
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d Ry =
+      Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  Eigen::Matrix3d A;
+  A.col(0) = Rz * Ry * Eigen::Vector3d::UnitX();
+  A.col(1) = Rz * Eigen::Vector3d::UnitY();
+  A.col(2) = Eigen::Vector3d::UnitZ();
+  const StateMatrix& P = kf_.covariance();
+  AttitudeUncertainty& u = solution_.uncertainty;
+  if (std::abs(A.determinant()) > 1e-6) {
+    const Eigen::Matrix3d Ainv = A.inverse();
+    u.covariance_rpy_rad2 = Ainv * P.block<3, 3>(S::kPhi, S::kPhi) * Ainv.transpose();
+    u.roll_std_rad = cap(std::sqrt(u.covariance_rpy_rad2(0, 0)), kMaxTiltStdRad);
+    u.pitch_std_rad = cap(std::sqrt(u.covariance_rpy_rad2(1, 1)), kMaxTiltStdRad);
+    u.heading_std_rad = cap(std::sqrt(u.covariance_rpy_rad2(2, 2)), kMaxHeadingStdRad);
+  } else {
+    u.roll_std_rad = kMaxTiltStdRad;
+    u.pitch_std_rad = kMaxTiltStdRad;
+    u.heading_std_rad = kMaxHeadingStdRad;
+  }
+
+  status_.gyro_bias_rad_s = gyro_bias_rad_s_;
+  status_.lever_arm_b_m = lever_arm_b_m_;
+  status_.accel_bias_m_s2 = accel_bias_m_s2_;
+  for (int i = 0; i < 3; ++i) {
+    status_.gyro_bias_std_rad_s[i] = std::sqrt(P(S::kGyroBias + i, S::kGyroBias + i));
+    status_.accel_bias_std_m_s2[i] = std::sqrt(P(S::kAccelBias + i, S::kAccelBias + i));
+    status_.lever_arm_std_m[i] = std::sqrt(P(S::kLever + i, S::kLever + i));
+  }
+  status_.gyro_noise_scale = std::max(1.0, gyro_nis_ewma_ / 3.0);
+  status_.accel_noise_scale = std::max(1.0, accel_nis_ewma_ / 3.0);
+}
+
+}  // namespace gyrocompass::estimator

@@ -1,0 +1,98 @@
+#pragma once
+// Moving-base scenarios for the alignment filter: a trajectory from hal::sim, its exact
+// increments with sensor errors, fed to an aligner as the HAL would (rates = increment / dt,
+// rounded to float32 as Format A carries them), and the heading error against the
+// trajectory's own truth at chosen times.
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "gyrocompass/estimator/alignment/filter_aligner.hpp"
+#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/hal/sim/increment_generator.hpp"
+
+namespace gyrocompass::moving_base {
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// One Monte Carlo case: everything a run needs, drawn from a seed.
+struct Scenario {
+  std::string name;
+  hal::sim::Trajectory trajectory;
+  hal::sim::ImuErrorModel errors;
+  double lat_deg = 49.0;
+  double height_m = 0.0;
+  double rate_hz = 1000.0;
+  double duration_s = 60.0;
+  bool float32 = true;  ///< round rates to float32 (the Format A wire type)
+  estimator::FilterConfig filter;
+};
+
+/// What a run saw at one check time.
+struct Check {
+  double t_s = 0.0;
+  double heading_error_deg = 0.0;  ///< estimate - truth, wrapped to (-180, 180]
+  double heading_std_deg = 0.0;
+  estimator::AlignmentState state = estimator::AlignmentState::kWaiting;
+  bool valid = false;
+};
+
+/// Wrapped difference a - b in degrees, in (-180, 180].
+inline double wrap_deg(double d) {
+  d = std::fmod(d, 360.0);
+  if (d > 180.0) d -= 360.0;
+  if (d <= -180.0) d += 360.0;
+  return d;
+}
+
+/// Runs `aligner` (FilterAligner or StaticAligner) over the scenario; calls `every` after
+/// each sample with the time and the aligner (for continuous checks), and records the
+/// solution at each of `check_times_s`.
+template <typename Aligner>
+std::vector<Check> run(const Scenario& s, Aligner& aligner, const std::vector<double>& check_times_s,
+                       const std::function<void(double, const Aligner&,
+                                                const hal::sim::TrajectoryModel&)>& every = {}) {
+  hal::sim::IncrementGenerator gen(s.trajectory, s.lat_deg, s.height_m, s.rate_hz, s.errors);
+  const auto n = static_cast<std::uint64_t>(std::llround(s.duration_s * s.rate_hz));
+  const double dt = 1.0 / s.rate_hz;
+  std::vector<Check> checks;
+  std::size_t next = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const hal::sim::ImuIncrement inc = gen.next();
+    estimator::ImuMeasurement m;
+    m.t_ns = static_cast<std::int64_t>(std::llround(inc.t_s * 1e9));
+    for (int a = 0; a < 3; ++a) {
+      double g = inc.dtheta_rad[a] / dt;
+      double f = inc.dv_m_s[a] / dt;
+      if (s.float32) {
+        g = static_cast<double>(static_cast<float>(g));
+        f = static_cast<double>(static_cast<float>(f));
+      }
+      m.gyro_rad_s[a] = g;
+      m.accel_m_s2[a] = f;
+    }
+    aligner.add(m);
+    if (every) every(inc.t_s, aligner, gen.model());
+    while (next < check_times_s.size() && inc.t_s + 1e-9 >= check_times_s[next]) {
+      const auto& sol = aligner.solution();
+      // The solution is that of the last closed block; compare with the truth at its time.
+      const double t_sol = static_cast<double>(sol.t_ns) * 1e-9;
+      const double truth = gen.model().at(t_sol).heading_deg;
+      Check c;
+      c.t_s = check_times_s[next];
+      c.valid = sol.attitude_valid;
+      c.state = sol.state;
+      c.heading_error_deg = wrap_deg(sol.attitude.heading_rad / kDeg - truth);
+      c.heading_std_deg = sol.uncertainty.heading_std_rad / kDeg;
+      checks.push_back(c);
+      ++next;
+    }
+  }
+  return checks;
+}
+
+}  // namespace gyrocompass::moving_base

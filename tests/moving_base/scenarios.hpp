@@ -1,0 +1,121 @@
+#pragma once
+// The acceptance scenarios of the moving-base alignment (issue "North seeking on a moving
+// base"), each drawn from a seed: attitude, phases and noise differ per seed.
+
+#include <random>
+
+#include "scenario.hpp"
+
+namespace gyrocompass::moving_base {
+
+inline constexpr double kRadPerDegH = kDeg / 3600.0;  // deg/h -> rad/s
+
+/// Random heading in [0, 360), pitch and roll in [-15, 15] deg.
+inline void random_attitude(std::mt19937_64& rng, hal::sim::Trajectory& t) {
+  std::uniform_real_distribution<double> heading(0.0, 360.0);
+  std::uniform_real_distribution<double> tilt(-15.0, 15.0);
+  t.heading_deg = heading(rng);
+  t.pitch_deg = tilt(rng);
+  t.roll_deg = tilt(rng);
+}
+
+/// The filter configured as for a calibrated KVH 1750: bias prior `prior_deg_h`.
+inline estimator::FilterConfig filter_config(double prior_deg_h, double window_s) {
+  estimator::FilterConfig c;
+  c.window_s = window_s;
+  c.gyro_bias_prior_rad_s = prior_deg_h * kRadPerDegH;
+  return c;
+}
+
+/// Still base, random attitude; the gyro bias left after calibration is drawn from the prior.
+inline Scenario still(std::uint64_t seed, double duration_s, double prior_deg_h = 0.01) {
+  std::mt19937_64 rng(seed * 7919 + 11);
+  Scenario s;
+  s.name = "still";
+  random_attitude(rng, s.trajectory);
+  std::normal_distribution<double> bias(0.0, prior_deg_h);
+  for (double& b : s.errors.gyro_bias_deg_h) b = bias(rng);
+  s.errors.seed = seed;
+  s.duration_s = duration_s;
+  s.filter = filter_config(prior_deg_h, 30.0);
+  return s;
+}
+
+/// The sway of the issue: roll 2 deg / 7 s, pitch 1 deg / 9 s, yaw 0.5 deg / 15 s, heave
+/// 0.3 m / 6 s, IMU 1.1 m from the centre of rotation; random attitude and phases.
+inline Scenario sway(std::uint64_t seed, double duration_s, double prior_deg_h = 0.01) {
+  Scenario s = still(seed, duration_s, prior_deg_h);
+  s.name = "sway";
+  std::mt19937_64 rng(seed * 104729 + 3);
+  std::uniform_real_distribution<double> phase(-180.0, 180.0);
+  auto& t = s.trajectory;
+  t.roll = {2.0, 7.0, phase(rng)};
+  t.pitch = {1.0, 9.0, phase(rng)};
+  t.yaw = {0.5, 15.0, phase(rng)};
+  t.down = {0.3, 6.0, phase(rng)};
+  t.lever_arm_b_m = Eigen::Vector3d(0.4, 0.3, -0.98);  // 1.1 m, mostly above the centre
+  return s;
+}
+
+/// The same sway at 100 Hz with 0.1 arcsec/count gyro and 125 ug.s/count accel quantisation.
+inline Scenario sway_100hz_quantised(std::uint64_t seed, double duration_s,
+                                     double prior_deg_h = 0.01) {
+  Scenario s = sway(seed, duration_s, prior_deg_h);
+  s.name = "sway-100Hz-quantised";
+  s.rate_hz = 100.0;
+  s.float32 = false;
+  s.errors.gyro_quantum_rad = 0.1 / 3600.0 * kDeg;
+  s.errors.accel_quantum_m_s = 125e-6 * 9.80665;  // 125 ug.s (g0: the unit's definition)
+  return s;
+}
+
+/// Still periods of `hold_s` separated by turns of `turns_deg` taking `turn_s` each; gyro
+/// bias `bias_deg_h` on every axis, not calibrated (the filter's prior says so).
+inline Scenario positions(std::uint64_t seed, const std::string& name, double hold_s,
+                          double turn_s, const std::vector<double>& turns_deg,
+                          double bias_deg_h = 1.0) {
+  std::mt19937_64 rng(seed * 15485863 + 5);
+  Scenario s;
+  s.name = name;
+  std::uniform_real_distribution<double> heading(0.0, 360.0);
+  std::uniform_real_distribution<double> tilt(-5.0, 5.0);
+  s.trajectory.heading_deg = heading(rng);
+  s.trajectory.pitch_deg = tilt(rng);
+  s.trajectory.roll_deg = tilt(rng);
+  double t = hold_s;
+  for (double angle : turns_deg) {
+    s.trajectory.maneuvers.push_back({t, turn_s, angle, 0.0, 0.0});
+    t += turn_s + hold_s;
+  }
+  s.errors.gyro_bias_deg_h = {bias_deg_h, bias_deg_h, bias_deg_h};
+  s.errors.seed = seed;
+  s.duration_s = t;
+  s.filter = filter_config(bias_deg_h, 30.0);
+  return s;
+}
+
+inline Scenario two_position(std::uint64_t seed) {
+  return positions(seed, "two-position", 150.0, 20.0, {180.0});
+}
+inline Scenario four_position(std::uint64_t seed) {
+  return positions(seed, "four-position", 150.0, 20.0, {90.0, 90.0, 90.0});
+}
+/// Three times back and forth (six 180-degree turns) within 10 minutes.
+inline Scenario maytag(std::uint64_t seed) {
+  return positions(seed, "maytag", 60.0, 20.0, {180.0, -180.0, 180.0, -180.0, 180.0, -180.0});
+}
+/// One position with the uncalibrated 1 deg/h bias (the case north finding fixes).
+inline Scenario one_position_uncalibrated(std::uint64_t seed) {
+  return positions(seed, "one-position-1deg/h", 320.0, 20.0, {});
+}
+
+/// Still, then a 30-degree pitch change over 5 s at 15 s, still to the end.
+inline Scenario tilt_change(std::uint64_t seed, double duration_s = 60.0) {
+  Scenario s = still(seed, duration_s);
+  s.name = "tilt-30deg";
+  s.trajectory.pitch_deg = std::clamp(s.trajectory.pitch_deg, -15.0, 15.0) - 15.0 ;
+  s.trajectory.maneuvers.push_back({15.0, 5.0, 0.0, 30.0, 0.0});
+  return s;
+}
+
+}  // namespace gyrocompass::moving_base
