@@ -31,10 +31,10 @@ void print_rows(const char* method, const std::string& name, const std::vector<d
     if (r.n == 0) continue;
     const double rms = std::sqrt(r.sum_e2 / r.n);
     const double sigma = std::sqrt(r.sum_s2 / r.n);
-    std::printf("%-22s %-6s t=%6.0f s  n=%3d  RMS %7.3f deg  sigma %7.3f deg  sigma/RMS %5.2f"
-                "  max|e|/sigma %5.2f  aligned %3d\n",
-                name.c_str(), method, times[i], r.n, rms, sigma, sigma / rms, r.worst_ratio,
-                r.aligned);
+    std::printf(
+        "%-22s %-6s t=%6.0f s  n=%3d  RMS %7.3f deg  sigma %7.3f deg  sigma/RMS %5.2f"
+        "  max|e|/sigma %5.2f  aligned %3d\n",
+        name.c_str(), method, times[i], r.n, rms, sigma, sigma / rms, r.worst_ratio, r.aligned);
   }
 }
 
@@ -45,8 +45,12 @@ void campaign(const std::string& name, int seeds, const std::vector<double>& tim
   std::vector<Row> triad_rows(times.size());
   for (int seed = 1; seed <= seeds; ++seed) {
     mb::Scenario s = make(static_cast<std::uint64_t>(seed));
-    if (std::getenv("KNOWN")) { s.filter.lever_arm_b_m = s.trajectory.lever_arm_b_m; s.filter.lever_arm_prior_m = 1e-4; }
+    if (std::getenv("KNOWN")) {
+      s.filter.lever_arm_b_m = s.trajectory.lever_arm_b_m;
+      s.filter.lever_arm_prior_m = 1e-4;
+    }
     if (std::getenv("LPRIOR")) s.filter.lever_arm_prior_m = std::atof(std::getenv("LPRIOR"));
+    if (std::getenv("POSINT")) s.filter.position_interval_s = std::atof(std::getenv("POSINT"));
     const est::EarthModel earth(s.lat_deg, s.height_m);
     est::FilterAligner filter(s.filter, earth);
     const auto checks = mb::run(s, filter, times);
@@ -70,8 +74,7 @@ void campaign(const std::string& name, int seeds, const std::vector<double>& tim
         if (!c.valid) continue;
         r.sum_e2 += c.heading_error_deg * c.heading_error_deg;
         r.sum_s2 += c.heading_std_deg * c.heading_std_deg;
-        r.worst_ratio =
-            std::max(r.worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
+        r.worst_ratio = std::max(r.worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
         ++r.n;
         r.aligned += c.state == est::AlignmentState::kAligned ? 1 : 0;
       }
@@ -93,25 +96,31 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (int i = 2; i < argc; ++i) names.emplace_back(argv[i]);
   if (wanted(names, "still"))
-    campaign("still", seeds, {30.0, 120.0, 300.0},
-             [](std::uint64_t seed) { return mb::still(seed, 300.0); }, true);
+    campaign(
+        "still", seeds, {30.0, 120.0, 300.0},
+        [](std::uint64_t seed) { return mb::still(seed, 300.0); }, true);
   if (wanted(names, "sway"))
-    campaign("sway", seeds, {30.0, 120.0, 300.0},
-             [](std::uint64_t seed) { return mb::sway(seed, 300.0); }, true);
+    campaign(
+        "sway", seeds, {30.0, 120.0, 300.0},
+        [](std::uint64_t seed) { return mb::sway(seed, 300.0); }, true);
   if (wanted(names, "sway-100Hz-quantised"))
-    campaign("sway-100Hz-quantised", seeds, {30.0, 120.0, 300.0},
-             [](std::uint64_t seed) { return mb::sway_100hz_quantised(seed, 300.0); }, false);
+    campaign(
+        "sway-100Hz-quantised", seeds, {30.0, 120.0, 300.0},
+        [](std::uint64_t seed) { return mb::sway_100hz_quantised(seed, 300.0); }, false);
   if (wanted(names, "one-position"))
-    campaign("one-position-1deg/h", seeds, {300.0},
-             [](std::uint64_t seed) { return mb::one_position_uncalibrated(seed); }, true);
+    campaign(
+        "one-position-1deg/h", seeds, {300.0},
+        [](std::uint64_t seed) { return mb::one_position_uncalibrated(seed); }, true);
   if (wanted(names, "two-position"))
-    campaign("two-position", seeds, {150.0, 320.0},
-             [](std::uint64_t seed) { return mb::two_position(seed); }, false);
+    campaign(
+        "two-position", seeds, {150.0, 320.0},
+        [](std::uint64_t seed) { return mb::two_position(seed); }, false);
   if (wanted(names, "four-position"))
-    campaign("four-position", seeds, {150.0, 660.0},
-             [](std::uint64_t seed) { return mb::four_position(seed); }, false);
+    campaign(
+        "four-position", seeds, {150.0, 660.0},
+        [](std::uint64_t seed) { return mb::four_position(seed); }, false);
   if (wanted(names, "maytag"))
-    campaign("maytag", seeds, {60.0, 540.0},
-             [](std::uint64_t seed) { return mb::maytag(seed); }, false);
+    campaign(
+        "maytag", seeds, {60.0, 540.0}, [](std::uint64_t seed) { return mb::maytag(seed); }, false);
   return 0;
 }

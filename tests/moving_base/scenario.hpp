@@ -53,7 +53,8 @@ inline double wrap_deg(double d) {
 /// each sample with the time and the aligner (for continuous checks), and records the
 /// solution at each of `check_times_s`.
 template <typename Aligner>
-std::vector<Check> run(const Scenario& s, Aligner& aligner, const std::vector<double>& check_times_s,
+std::vector<Check> run(const Scenario& s, Aligner& aligner,
+                       const std::vector<double>& check_times_s,
                        const std::function<void(double, const Aligner&,
                                                 const hal::sim::TrajectoryModel&)>& every = {}) {
   hal::sim::IncrementGenerator gen(s.trajectory, s.lat_deg, s.height_m, s.rate_hz, s.errors);

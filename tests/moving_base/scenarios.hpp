@@ -71,9 +71,8 @@ inline Scenario sway_100hz_quantised(std::uint64_t seed, double duration_s,
 
 /// Still periods of `hold_s` separated by turns of `turns_deg` taking `turn_s` each; gyro
 /// bias `bias_deg_h` on every axis, not calibrated (the filter's prior says so).
-inline Scenario positions(std::uint64_t seed, const std::string& name, double hold_s,
-                          double turn_s, const std::vector<double>& turns_deg,
-                          double bias_deg_h = 1.0) {
+inline Scenario positions(std::uint64_t seed, const std::string& name, double hold_s, double turn_s,
+                          const std::vector<double>& turns_deg, double bias_deg_h = 1.0) {
   std::mt19937_64 rng(seed * 15485863 + 5);
   Scenario s;
   s.name = name;
@@ -113,7 +112,7 @@ inline Scenario one_position_uncalibrated(std::uint64_t seed) {
 inline Scenario tilt_change(std::uint64_t seed, double duration_s = 60.0) {
   Scenario s = still(seed, duration_s);
   s.name = "tilt-30deg";
-  s.trajectory.pitch_deg = std::clamp(s.trajectory.pitch_deg, -15.0, 15.0) - 15.0 ;
+  s.trajectory.pitch_deg = std::clamp(s.trajectory.pitch_deg, -15.0, 15.0) - 15.0;
   s.trajectory.maneuvers.push_back({15.0, 5.0, 0.0, 30.0, 0.0});
   return s;
 }

@@ -31,6 +31,8 @@ constexpr double kPositionPrior_m = 0.1;
 // starting attitude (its own estimate carried back), every so often, until this much data.
 constexpr double kRelinearizeEvery_s = 10.0;
 constexpr double kRelinearizeUntil_s = 60.0;
+// The lever arm is estimated once the heading sigma is below this [rad].
+constexpr double kLeverReleaseHeadingSigma_rad = 1.0 * kRadPerDeg;
 // A new position anchor after a maneuver: its sigma [m].
 constexpr double kReanchorSigma_m = 10.0;
 // Velocity and position sigmas when the base starts to move from still [m/s], [m].
@@ -51,8 +53,7 @@ constexpr double kMaxTiltStdRad = std::numbers::pi / 2.0;
 void require(bool ok, const char* field, double value, const char* range) {
   if (!ok) {
     char text[200];
-    std::snprintf(text, sizeof text, "FilterConfig: %s = %.10g is outside %s", field, value,
-                  range);
+    std::snprintf(text, sizeof text, "FilterConfig: %s = %.10g is outside %s", field, value, range);
     throw std::invalid_argument(text);
   }
 }
@@ -62,8 +63,8 @@ void validate(const FilterConfig& c) {
   require(c.step_s >= 0.0005 && c.step_s <= 0.05, "step_s", c.step_s, "[0.0005, 0.05] s");
   require(c.block_s >= 0.02 && c.block_s <= 1.0 && c.block_s >= c.step_s, "block_s", c.block_s,
           "[max(0.02, step_s), 1] s");
-  require(c.coarse_still_s >= 1.0 && c.coarse_still_s <= 600.0, "coarse_still_s",
-          c.coarse_still_s, "[1, 600] s");
+  require(c.coarse_still_s >= 1.0 && c.coarse_still_s <= 600.0, "coarse_still_s", c.coarse_still_s,
+          "[1, 600] s");
   require(c.coarse_moving_s >= 5.0 && c.coarse_moving_s <= 600.0 &&
               c.coarse_moving_s >= c.coarse_still_s,
           "coarse_moving_s", c.coarse_moving_s, "[max(5, coarse_still_s), 600] s");
@@ -135,8 +136,7 @@ FilterAligner::FilterAligner(const FilterConfig& config, const EarthModel& earth
     : config_(config), earth_(earth), coarse_(earth) {
   validate(config_);
   // Steps of the coarse stage (replayed), with room for a slower sample rate than step_s.
-  replay_capacity_ =
-      static_cast<std::size_t>(std::ceil(kRelinearizeUntil_s / config_.step_s)) + 16;
+  replay_capacity_ = static_cast<std::size_t>(std::ceil(kRelinearizeUntil_s / config_.step_s)) + 16;
   replay_.reserve(replay_capacity_);
   block_.reserve(static_cast<std::size_t>(std::ceil(config_.block_s / config_.step_s)) + 16);
   gyro_bias_rad_s_ = config_.gyro_bias_rad_s;
@@ -172,14 +172,11 @@ void FilterAligner::restart() noexcept {
   anchored_ = false;
   since_position_update_s_ = 0.0;
   pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
-  pos_hph_.setZero();
-  pos_zz1_.setZero();
-  pos_prev_z_.setZero();
-  pos_have_prev_ = false;
   gyro_nis_ewma_ = 3.0;
   accel_nis_ewma_ = 3.0;
   gravity_check_s_ = 0.0;
   gravity_check_sum_.setZero();
+  gravity_fault_ = false;
   have_last_sample_ = false;
   have_pending_first_ = false;
   elapsed_s_ = 0.0;
@@ -233,8 +230,8 @@ AlignmentState FilterAligner::add(const ImuMeasurement& m) noexcept {
   const double dt = static_cast<double>(m.t_ns - last_t_ns_) / kNsPerS;
   if (!(dt > 0.0) || dt > config_.max_gap_s) {
     char reason[160];
-    std::snprintf(reason, sizeof reason,
-                  "data gap of %.3f s (limit %.3f s): alignment restarted", dt, config_.max_gap_s);
+    std::snprintf(reason, sizeof reason, "data gap of %.3f s (limit %.3f s): alignment restarted",
+                  dt, config_.max_gap_s);
     restart_after(reason, m.t_ns);
     have_last_sample_ = true;
     last_t_ns_ = m.t_ns;
@@ -278,6 +275,7 @@ void FilterAligner::coarse_step(const StepIncrement& step) noexcept {
   coarse_block_t_s_ += step.dt_s;
   if (coarse_block_t_s_ >= config_.block_s * (1.0 - 1e-9)) {
     const double T = coarse_block_t_s_;
+    if (!gravity_ok(coarse_block_accel_, T, step.t_end_ns)) return;
     const Eigen::Vector3d gyro = coarse_block_gyro_ / T - gyro_bias_rad_s_;
     const Eigen::Vector3d accel = coarse_block_accel_ / T - accel_bias_m_s2_;
     // Attitude unknown: a still block turns at the earth rate, and its accel does not step.
@@ -286,9 +284,9 @@ void FilterAligner::coarse_step(const StepIncrement& step) noexcept {
                  config_.still_gyro_floor_rad_s);
     bool still = std::abs(gyro.norm() - earth_.earth_rate_rad_s()) <= gyro_limit;
     if (coarse_have_prev_) {
-      const double accel_limit = std::max(
-          config_.still_k_sigma * config_.noise.accel_vrw_m_s_sqrt_s * std::sqrt(2.0 / T),
-          config_.still_accel_floor_m_s2);
+      const double accel_limit =
+          std::max(config_.still_k_sigma * config_.noise.accel_vrw_m_s_sqrt_s * std::sqrt(2.0 / T),
+                   config_.still_accel_floor_m_s2);
       still = still && (accel - coarse_prev_accel_mean_).cwiseAbs().maxCoeff() <= accel_limit;
     }
     coarse_all_still_ = coarse_all_still_ && still;
@@ -302,7 +300,7 @@ void FilterAligner::coarse_step(const StepIncrement& step) noexcept {
     solution_.progress = std::min(1.0, elapsed_s_ / config_.window_s);
     solution_.gyro_mean_rad_s = gyro;
     solution_.accel_mean_m_s2 = accel;
-    if (solution_.state == AlignmentState::kFault) {
+    if (solution_.state == AlignmentState::kFault && !gravity_fault_) {
       solution_.state = AlignmentState::kCollecting;
       solution_.fault_reason.clear();
     }
@@ -325,10 +323,9 @@ bool FilterAligner::try_coarse() noexcept {
   const double bias_heading = config_.gyro_bias_prior_rad_s / std::max(horizontal_rate, 1e-9);
   if (coarse_all_still_ && elapsed_s_ >= config_.coarse_still_s * (1.0 - 1e-3)) {
     const double T = elapsed_s_;
-    const auto triad =
-        triad_attitude(coarse_accel_sum_m_s_ / T - accel_bias_m_s2_,
-                       coarse_gyro_sum_rad_ / T - gyro_bias_rad_s_, earth_.gravity_n_m_s2(),
-                       earth_.omega_ie_n_rad_s());
+    const auto triad = triad_attitude(coarse_accel_sum_m_s_ / T - accel_bias_m_s2_,
+                                      coarse_gyro_sum_rad_ / T - gyro_bias_rad_s_,
+                                      earth_.gravity_n_m_s2(), earth_.omega_ie_n_rad_s());
     if (!triad) return false;
     C0 = triad->R_nb;
     const AttitudeUncertainty u =
@@ -370,10 +367,6 @@ void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
   since_maneuver_s_ = 1e9;
   since_position_update_s_ = 0.0;
   pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
-  pos_hph_.setZero();
-  pos_zz1_.setZero();
-  pos_prev_z_.setZero();
-  pos_have_prev_ = false;
   gyro_nis_ewma_ = 3.0;
   accel_nis_ewma_ = 3.0;
   gravity_check_s_ = 0.0;
@@ -388,12 +381,16 @@ void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
   const double v0 = still ? kFromStillVelocitySigma_m_s : kMovingStartVelocitySigma_m_s;
   const double p0 = still ? kFromStillPositionSigma_m : kMovingStartPositionSigma_m;
   P0.block<3, 3>(S::kVel, S::kVel).diagonal().setConstant(v0 * v0);
-  P0.block<3, 3>(S::kLever, S::kLever).diagonal().setConstant(config_.lever_arm_prior_m *
-                                                                config_.lever_arm_prior_m);
-  P0.block<3, 3>(S::kGyroBias, S::kGyroBias).diagonal().setConstant(
-      config_.gyro_bias_prior_rad_s * config_.gyro_bias_prior_rad_s);
-  P0.block<3, 3>(S::kAccelBias, S::kAccelBias).diagonal().setConstant(
-      config_.accel_bias_prior_m_s2 * config_.accel_bias_prior_m_s2);
+  // The lever arm is held at its configured value until the heading is good (see
+  // release_lever_arm): estimated together with a heading error of degrees, the product of
+  // the two errors is not small and the filter would believe a wrong heading.
+  lever_released_ = false;
+  P0.block<3, 3>(S::kGyroBias, S::kGyroBias)
+      .diagonal()
+      .setConstant(config_.gyro_bias_prior_rad_s * config_.gyro_bias_prior_rad_s);
+  P0.block<3, 3>(S::kAccelBias, S::kAccelBias)
+      .diagonal()
+      .setConstant(config_.accel_bias_prior_m_s2 * config_.accel_bias_prior_m_s2);
   kf_.reset(P0);
   anchor_position(p0);
   anchored_ = true;
@@ -446,6 +443,29 @@ void FilterAligner::fine_step(const StepIncrement& step) noexcept {
   }
 }
 
+bool FilterAligner::gravity_ok(const Eigen::Vector3d& accel_sum_m_s, double T,
+                               std::int64_t t_ns) noexcept {
+  gravity_check_sum_ += accel_sum_m_s;
+  gravity_check_s_ += T;
+  if (gravity_check_s_ < 1.0) return true;
+  const double measured = (gravity_check_sum_ / gravity_check_s_ - accel_bias_m_s2_).norm();
+  const double g = earth_.gravity_m_s2();
+  gravity_check_s_ = 0.0;
+  gravity_check_sum_.setZero();
+  if (std::abs(measured - g) <= config_.gravity_tolerance * g) {
+    gravity_fault_ = false;
+    return true;
+  }
+  char reason[200];
+  std::snprintf(reason, sizeof reason,
+                "mean specific force %.4g m/s^2 over 1 s differs from normal gravity %.6g m/s^2 "
+                "by more than %.0f %% (check units and sensor): alignment restarted",
+                measured, g, 100.0 * config_.gravity_tolerance);
+  restart_after(reason, t_ns);
+  gravity_fault_ = true;  // kept until a second of data passes the check
+  return false;
+}
+
 bool FilterAligner::block_is_still(const Eigen::Vector3d& gyro_mean,
                                    const Eigen::Vector3d& accel_mean, double T) const noexcept {
   const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
@@ -477,23 +497,7 @@ void FilterAligner::process_block() noexcept {
   const Eigen::Vector3d gyro_mean = gyro_sum / T;
   const Eigen::Vector3d accel_mean = accel_sum / T;
 
-  gravity_check_sum_ += accel_sum;
-  gravity_check_s_ += T;
-  if (gravity_check_s_ >= 1.0) {
-    const double measured = (gravity_check_sum_ / gravity_check_s_ - accel_bias_m_s2_).norm();
-    const double g = earth_.gravity_m_s2();
-    gravity_check_s_ = 0.0;
-    gravity_check_sum_.setZero();
-    if (std::abs(measured - g) > config_.gravity_tolerance * g) {
-      char reason[200];
-      std::snprintf(reason, sizeof reason,
-                    "mean specific force %.4g m/s^2 over 1 s differs from normal gravity %.6g "
-                    "m/s^2 by more than %.0f %% (check units and sensor): alignment restarted",
-                    measured, g, 100.0 * config_.gravity_tolerance);
-      restart_after(reason, t_end_ns);
-      return;
-    }
-  }
+  if (!gravity_ok(accel_sum, T, t_end_ns)) return;
 
   const bool still = block_is_still(gyro_mean, accel_mean, T);
   if (still && prev_block_still_) {
@@ -520,10 +524,12 @@ void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
   nav_.v_n_m_s.setZero();
   // The attitude is held: only the biases wander.
   StateMatrix Qd = StateMatrix::Zero();
-  Qd.block<3, 3>(S::kGyroBias, S::kGyroBias).diagonal().setConstant(
-      config_.gyro_bias_walk_rad_s_sqrt_s * config_.gyro_bias_walk_rad_s_sqrt_s * T);
-  Qd.block<3, 3>(S::kAccelBias, S::kAccelBias).diagonal().setConstant(
-      config_.accel_bias_walk_m_s2_sqrt_s * config_.accel_bias_walk_m_s2_sqrt_s * T);
+  Qd.block<3, 3>(S::kGyroBias, S::kGyroBias)
+      .diagonal()
+      .setConstant(config_.gyro_bias_walk_rad_s_sqrt_s * config_.gyro_bias_walk_rad_s_sqrt_s * T);
+  Qd.block<3, 3>(S::kAccelBias, S::kAccelBias)
+      .diagonal()
+      .setConstant(config_.accel_bias_walk_m_s2_sqrt_s * config_.accel_bias_walk_m_s2_sqrt_s * T);
   kf_.propagate(StateMatrix::Identity(), Qd);
 
   const Eigen::Matrix3d C_bn = nav_.q_nb.toRotationMatrix().transpose();
@@ -572,7 +578,6 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
     nav_.v_n_m_s.setZero();
     reset_group(P, S::kVel, kFromStillVelocitySigma_m_s);
     anchor_position(kFromStillPositionSigma_m);
-    pos_have_prev_ = false;
     since_position_update_s_ = 0.0;
   }
   const Eigen::Matrix3d C_start = nav_.q_nb.toRotationMatrix();
@@ -628,13 +633,17 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
     return;
   }
   if (!anchored_) {
-    // After a maneuver the base may hold a new place: a new anchor, loosely known.
-    P.block<3, 3>(S::kPos, S::kPos) += I3 * kReanchorSigma_m * kReanchorSigma_m;
+    // After a maneuver the base may hold a new place: a new anchor.
+    anchor_position(kReanchorSigma_m);
     anchored_ = true;
-    pos_have_prev_ = false;
     since_position_update_s_ = 0.0;
   }
   since_position_update_s_ += T;
+  if (!lever_released_ && next_relinearize_s_ == 0.0 && config_.lever_arm_prior_m > 0.0 &&
+      solution_.uncertainty.heading_std_rad < kLeverReleaseHeadingSigma_rad) {
+    lever_released_ = true;
+    reset_group(P, S::kLever, config_.lever_arm_prior_m);
+  }
   if (since_position_update_s_ >= config_.position_interval_s * (1.0 - 1e-9)) {
     position_update();
     since_position_update_s_ = 0.0;
@@ -643,28 +652,24 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
 }
 
 void FilterAligner::position_update() noexcept {
-  // The centre of rotation holds its place (the anchor, 0):
-  // z = p_est - C_est l_est = dp - C dl - [(C l) x] phi + the centre's own motion (heave, drift).
-  const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
-  const Eigen::Vector3d lever_n = C_nb * lever_arm_b_m_;
+  // The centre of rotation holds its place: the IMU is displaced by (C - C_anchor) l, so
+  // z = p_est - (C_est - C_anchor) l_est = dp - (C - C_a) dl - [((C - C_a) l) x] phi + the
+  // centre's own motion (heave, drift). Only the change of C_nb since the anchor enters, which
+  // keeps the product of a heading error and a lever-arm error small.
+  const Eigen::Matrix3d dC = nav_.q_nb.toRotationMatrix() - C_anchor_;
+  const Eigen::Vector3d lever_n = dC * lever_arm_b_m_;
   const Eigen::Vector3d z = nav_.p_n_m - lever_n;
   const double a = std::min(1.0, config_.position_interval_s / kPositionStatsTau_s);
   pos_z2_ += a * (z.cwiseAbs2() - pos_z2_);
-  if (pos_have_prev_) pos_zz1_ += a * (z.cwiseProduct(pos_prev_z_) - pos_zz1_);
-  pos_prev_z_ = z;
-  pos_have_prev_ = true;
   Matrix3x15 H = Matrix3x15::Zero();
   H.block<3, 3>(0, S::kPos).setIdentity();
-  H.block<3, 3>(0, S::kLever) = -C_nb;
+  H.block<3, 3>(0, S::kLever) = -dC;
   H.block<3, 3>(0, S::kPhi) = -skew(lever_n);
-  // The centre's own motion, from the residuals: their mean square less what the filter's
-  // uncertainty explains (H P H^T), never below the floor.
-  const Eigen::Matrix3d HPHt = H * kf_.covariance() * H.transpose();
-  pos_hph_ += a * (HPHt.diagonal() - pos_hph_);
+  // The centre's own motion (and what the filter does not explain), from the residuals' mean
+  // square, never below the floor.
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
   for (int i = 0; i < 3; ++i) {
-    const double var = std::max(config_.position_floor_m * config_.position_floor_m,
-                                pos_z2_[i] - pos_hph_[i]);
+    const double var = std::max(config_.position_floor_m * config_.position_floor_m, pos_z2_[i]);
     R(i, i) = var;
     status_.position_sigma_m[i] = std::sqrt(R(i, i));
   }
@@ -674,8 +679,11 @@ void FilterAligner::position_update() noexcept {
 void FilterAligner::feed_back() noexcept {
   const StateVector& x = kf_.estimate();
   const Eigen::Vector3d phi = x.segment<3>(S::kPhi);
-  nav_.q_nb = quaternion_from_rotation_vector(phi) * nav_.q_nb;
+  const Eigen::Quaterniond correction = quaternion_from_rotation_vector(phi);
+  nav_.q_nb = correction * nav_.q_nb;
   nav_.q_nb.normalize();
+  // The anchor attitude carries the same (slowly varying) attitude error: correct it alike.
+  C_anchor_ = correction.toRotationMatrix() * C_anchor_;
   nav_.v_n_m_s -= x.segment<3>(S::kVel);
   nav_.p_n_m -= x.segment<3>(S::kPos);
   gyro_bias_rad_s_ += x.segment<3>(S::kGyroBias);
@@ -684,23 +692,18 @@ void FilterAligner::feed_back() noexcept {
   kf_.clear_estimate();
 }
 
-void FilterAligner::anchor_position(double extra_sigma_m) noexcept {
-  // The anchor is the centre of rotation now: p = C l, so dp = C dl + [(C l) x] phi.
-  const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
-  nav_.p_n_m = C_nb * lever_arm_b_m_;
-  StateMatrix T = StateMatrix::Identity();
-  T.block<3, S::kSize>(S::kPos, 0).setZero();
-  T.block<3, 3>(S::kPos, S::kPhi) = skew(nav_.p_n_m);
-  T.block<3, 3>(S::kPos, S::kLever) = C_nb;
-  StateMatrix& P = kf_.covariance();
-  P = (T * P * T.transpose()).eval();
-  P.block<3, 3>(S::kPos, S::kPos) += Eigen::Matrix3d::Identity() * extra_sigma_m * extra_sigma_m;
+void FilterAligner::anchor_position(double sigma_m) noexcept {
+  // The anchor is where the IMU is now; the centre of rotation is held from here on, so the IMU
+  // moves by (C_nb - C_anchor) l as the base turns about it.
+  nav_.p_n_m.setZero();
+  C_anchor_ = nav_.q_nb.toRotationMatrix();
+  reset_group(kf_.covariance(), S::kPos, sigma_m);
 }
 
 void FilterAligner::update_solution() noexcept {
   if (solution_.state == AlignmentState::kFault) solution_.fault_reason.clear();
   solution_.state = elapsed_s_ >= config_.window_s * (1.0 - 1e-3) ? AlignmentState::kAligned
-                                                   : AlignmentState::kCollecting;
+                                                                  : AlignmentState::kCollecting;
   solution_.attitude_valid = true;
   const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
   solution_.attitude = attitude_from_rotation(C_nb);
@@ -712,8 +715,7 @@ void FilterAligner::update_solution() noexcept {
   const double psi = solution_.attitude.heading_rad;
   const double theta = solution_.attitude.pitch_rad;
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d Ry =
-      Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d Ry = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
   Eigen::Matrix3d A;
   A.col(0) = Rz * Ry * Eigen::Vector3d::UnitX();
   A.col(1) = Rz * Eigen::Vector3d::UnitY();

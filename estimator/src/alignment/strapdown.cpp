@@ -67,7 +67,10 @@ Eigen::Vector3d StrapdownState::propagate(const StepIncrement& step,
   const double dt = step.dt_s;
   const Eigen::Matrix3d C_nb = q_nb.toRotationMatrix();
   const Eigen::Vector3d dv_b = step.dv_m_s - accel_bias_m_s2 * dt;
-  const Eigen::Vector3d dv_f_n = C_nb * dv_b;
+  // NED turns by zeta = omega_ie dt during the step: the increment is resolved at mid-step.
+  const Eigen::Vector3d zeta = omega_ie_n_rad_s * dt;
+  const Eigen::Vector3d dv_start_n = C_nb * dv_b;
+  const Eigen::Vector3d dv_f_n = dv_start_n - 0.5 * zeta.cross(dv_start_n);
   const Eigen::Vector3d v_old = v_n_m_s;
   v_n_m_s += dv_f_n + (gravity_n_m_s2 - 2.0 * omega_ie_n_rad_s.cross(v_n_m_s)) * dt;
   p_n_m += 0.5 * (v_old + v_n_m_s) * dt;

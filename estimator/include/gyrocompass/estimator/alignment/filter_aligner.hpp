@@ -58,7 +58,7 @@ struct FilterConfig {
   /// docs/accuracy.md, made the heading overconfident, so the default takes the configured
   /// value as known and lets the position-hold sigma absorb what it does not explain.
   Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();
-  double lever_arm_prior_m = 0.0;
+  double lever_arm_prior_m = 2.0;
   Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();  ///< calibration, subtracted
   Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();  ///< calibration, subtracted
 };
@@ -82,12 +82,12 @@ struct FilterStatus {
   Eigen::Vector3d gyro_bias_std_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_std_m_s2 = Eigen::Vector3d::Zero();
-  double still_s = 0.0;        ///< time spent still since the (re)start [s]
-  double moving_s = 0.0;       ///< time spent swaying or maneuvering [s]
+  double still_s = 0.0;            ///< time spent still since the (re)start [s]
+  double moving_s = 0.0;           ///< time spent swaying or maneuvering [s]
   double gyro_noise_scale = 1.0;   ///< residual / prior noise of the still gyro updates (>= 1)
   double accel_noise_scale = 1.0;  ///< the same for the accelerometers
   Eigen::Vector3d position_sigma_m = Eigen::Vector3d::Zero();  ///< position-hold sigma in use
-  Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();      ///< lever arm estimate [m]
+  Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();     ///< lever arm estimate [m]
   Eigen::Vector3d lever_arm_std_m = Eigen::Vector3d::Zero();
   std::uint64_t rejected_updates = 0;  ///< updates refused by the chi-square gate
   std::uint32_t restarts = 0;          ///< data gaps or faults that restarted the alignment
@@ -145,9 +145,11 @@ class FilterAligner {
   void moving_block(double T, bool maneuvering) noexcept;
   void position_update() noexcept;
   void feed_back() noexcept;
-  /// Sets the IMU position to anchor + C_nb l and its error to what phi and dl imply.
-  void anchor_position(double extra_sigma_m) noexcept;
+  /// The IMU's position now becomes the anchor (position 0, error sigma_m).
+  void anchor_position(double sigma_m) noexcept;
   void update_solution() noexcept;
+  /// Checks |mean accel| against normal gravity over 1 s; false (after a restart) if off.
+  bool gravity_ok(const Eigen::Vector3d& accel_sum_m_s, double T, std::int64_t t_ns) noexcept;
   [[nodiscard]] bool block_is_still(const Eigen::Vector3d& gyro_mean,
                                     const Eigen::Vector3d& accel_mean, double T) const noexcept;
 
@@ -157,9 +159,11 @@ class FilterAligner {
   InertialCoarseAligner coarse_;
   ErrorStateFilter kf_;
   StrapdownState nav_;
-  Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();   // total estimate
-  Eigen::Vector3d accel_bias_m_s2_ = Eigen::Vector3d::Zero();   // total estimate
-  Eigen::Vector3d lever_arm_b_m_ = Eigen::Vector3d::Zero();     // estimate
+  Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();  // total estimate
+  Eigen::Vector3d accel_bias_m_s2_ = Eigen::Vector3d::Zero();  // total estimate
+  Eigen::Vector3d lever_arm_b_m_ = Eigen::Vector3d::Zero();    // estimate
+  Eigen::Matrix3d C_anchor_ = Eigen::Matrix3d::Identity();     // attitude at the anchor
+  bool lever_released_ = false;                                // the lever arm states are estimated
 
   // Coarse stage: the steps so far (replayed into the filter) and whether all were still.
   std::vector<StepIncrement> replay_;
@@ -187,14 +191,11 @@ class FilterAligner {
   double since_maneuver_s_ = 1e9;
   bool anchored_ = false;
   double since_position_update_s_ = 0.0;
-  Eigen::Vector3d pos_z2_ = Eigen::Vector3d::Zero();    // EWMA of position residual^2
-  Eigen::Vector3d pos_hph_ = Eigen::Vector3d::Zero();   // EWMA of diag(H P H^T)
-  Eigen::Vector3d pos_zz1_ = Eigen::Vector3d::Zero();   // EWMA of residual * previous residual
-  Eigen::Vector3d pos_prev_z_ = Eigen::Vector3d::Zero();
-  bool pos_have_prev_ = false;
+  Eigen::Vector3d pos_z2_ = Eigen::Vector3d::Zero();  // EWMA of position residual^2
   double gyro_nis_ewma_ = 3.0;
   double accel_nis_ewma_ = 3.0;
   double gravity_check_s_ = 0.0;
+  bool gravity_fault_ = false;
   Eigen::Vector3d gravity_check_sum_ = Eigen::Vector3d::Zero();
 
   // Time line.

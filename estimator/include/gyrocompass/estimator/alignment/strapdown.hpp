@@ -23,9 +23,9 @@ struct StepIncrement {
   Eigen::Vector3d dv_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_sum_rad = Eigen::Vector3d::Zero();   ///< plain sum of angle increments
   Eigen::Vector3d accel_sum_m_s = Eigen::Vector3d::Zero();  ///< plain sum of velocity increments
-  std::uint32_t samples = 0;      ///< samples in the step
-  double dt_s = 0.0;              ///< duration [s]
-  std::int64_t t_end_ns = 0;      ///< device time of the last sample [ns]
+  std::uint32_t samples = 0;                                ///< samples in the step
+  double dt_s = 0.0;                                        ///< duration [s]
+  std::int64_t t_end_ns = 0;                                ///< device time of the last sample [ns]
 };
 
 /// Builds StepIncrements from IMU samples: per sample, the two-sample coning correction of the
@@ -60,7 +60,8 @@ struct StrapdownState {
   Eigen::Vector3d v_n_m_s = Eigen::Vector3d::Zero();         ///< velocity, NED [m/s]
   Eigen::Vector3d p_n_m = Eigen::Vector3d::Zero();           ///< position from the anchor [m]
 
-  /// One step: q_nb <- exp(-omega_ie dt) q_nb dq; v += C_nb dv + (g - 2 omega_ie x v) dt;
+  /// One step: q_nb <- exp(-omega_ie dt) q_nb dq; v += (I - [zeta x] / 2) C_nb dv +
+  /// (g - 2 omega_ie x v) dt with zeta = omega_ie dt;
   /// p += mean v dt. The biases are removed first (dq * exp(-b_g dt), dv - b_a dt).
   /// Returns the specific force in NED over the step [m/s^2] (for the error model).
   Eigen::Vector3d propagate(const StepIncrement& step, const Eigen::Vector3d& gyro_bias_rad_s,

@@ -1,0 +1,261 @@
+// FilterAligner on simulated still, swaying, turned and faulty data: heading against the
+// trajectory's truth with the filter's own sigma, bias estimates against the simulated biases,
+// states and reasons, configuration errors, no allocation in add().
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "scenarios.hpp"
+
+namespace gyrocompass::moving_base {
+namespace {
+
+using estimator::AlignmentState;
+using estimator::BaseMotion;
+using estimator::EarthModel;
+using estimator::FilterAligner;
+using estimator::FilterConfig;
+
+// The white-noise floor of one static position: ARW / (sqrt(T) Omega_e cos(lat)) [deg].
+double floor_deg(double T_s, double lat_deg = 49.0) {
+  const EarthModel earth(lat_deg, 0.0);
+  const double arw = estimator::NoiseModel::kvh1750().gyro_arw_rad_sqrt_s;
+  return arw / (std::sqrt(T_s) * earth.earth_rate_rad_s() * std::cos(lat_deg * kDeg)) / kDeg;
+}
+
+struct Stats {
+  double rms_deg = 0.0;
+  double worst_ratio = 0.0;  // max |error| / sigma
+  int n = 0;
+};
+
+Stats campaign(Scenario (*make)(std::uint64_t, double, double), int seeds, double t_s) {
+  Stats st;
+  double sum = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Scenario s = make(static_cast<std::uint64_t>(seed), t_s, 0.01);
+    FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));
+    const auto checks = run(s, filter, {t_s});
+    EXPECT_EQ(checks.size(), 1U);
+    if (checks.empty()) continue;
+    const Check& c = checks.front();
+    EXPECT_TRUE(c.valid) << s.name << " seed " << seed;
+    sum += c.heading_error_deg * c.heading_error_deg;
+    st.worst_ratio = std::max(st.worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
+    ++st.n;
+  }
+  st.rms_deg = st.n > 0 ? std::sqrt(sum / st.n) : 0.0;
+  return st;
+}
+
+TEST(FilterAligner, StillBaseIsAlignedAfterTheWindowNearTheNoiseFloorWithAnHonestSigma) {
+  // 12 seeds: the RMS of 12 errors scatters by about 20 %, hence the margins.
+  const Stats st = campaign(&still, 12, 30.0);
+  EXPECT_LT(st.rms_deg, 1.4 * floor_deg(30.0));
+  EXPECT_LT(st.worst_ratio, 3.5);
+  const Scenario s = still(1, 30.0);
+  FilterAligner filter(s.filter, EarthModel(49.0, 0.0));
+  static_cast<void>(run(s, filter, {}));
+  EXPECT_EQ(filter.solution().state, AlignmentState::kAligned);
+  EXPECT_EQ(filter.status().motion, BaseMotion::kStill);
+  EXPECT_TRUE(filter.status().coarse_from_still);
+  EXPECT_NEAR(filter.solution().uncertainty.heading_std_rad / kDeg, floor_deg(30.0),
+              0.15 * floor_deg(30.0));
+}
+
+TEST(FilterAligner, SwayingBaseAlignsWithinItsSigmaWhereTheStaticAlignerNeverAligns) {
+  const Stats st = campaign(&sway, 8, 120.0);
+  EXPECT_LT(st.rms_deg, 1.2);
+  EXPECT_LT(st.worst_ratio, 3.5);
+  const Scenario s = sway(3, 60.0);
+  FilterAligner filter(s.filter, EarthModel(49.0, 0.0));
+  estimator::StaticAligner triad(estimator::AlignerConfig{}, EarthModel(49.0, 0.0));
+  static_cast<void>(run(s, filter, {}));
+  static_cast<void>(run(s, triad, {}));
+  EXPECT_EQ(filter.solution().state, AlignmentState::kAligned);
+  EXPECT_EQ(filter.status().motion, BaseMotion::kSwaying);
+  EXPECT_FALSE(filter.status().coarse_from_still);
+  EXPECT_EQ(filter.status().restarts, 0U);
+  EXPECT_NE(triad.solution().state, AlignmentState::kAligned);
+}
+
+TEST(FilterAligner, SwayAt100HzWithQuantisedIncrementsAlignsWithinItsSigma) {
+  const Stats st = campaign(&sway_100hz_quantised, 6, 120.0);
+  EXPECT_LT(st.rms_deg, 1.5);
+  EXPECT_LT(st.worst_ratio, 3.5);
+}
+
+TEST(FilterAligner, TwoPositionNorthFindingCancelsAnUncalibratedGyroBias) {
+  double sum = 0.0;
+  const int seeds = 6;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Scenario s = two_position(static_cast<std::uint64_t>(seed));
+    FilterAligner filter(s.filter, EarthModel(s.lat_deg, 0.0));
+    const auto checks = run(s, filter, {150.0, s.duration_s});
+    ASSERT_EQ(checks.size(), 2U);
+    // One position: the 1 deg/h bias is 5.8 deg of heading, and the sigma says so.
+    EXPECT_GT(checks[0].heading_std_deg, 3.0);
+    EXPECT_LT(std::abs(checks[1].heading_error_deg), 3.5 * checks[1].heading_std_deg);
+    sum += checks[1].heading_error_deg * checks[1].heading_error_deg;
+    // The horizontal biases are found: within 3 sigma of the truth, sigma <= 0.1 deg/h.
+    const auto& status = filter.status();
+    for (int axis = 0; axis < 2; ++axis) {
+      const double b_deg_h = status.gyro_bias_rad_s[axis] / kRadPerDegH;
+      const double sd_deg_h = status.gyro_bias_std_rad_s[axis] / kRadPerDegH;
+      EXPECT_LE(sd_deg_h, 0.1) << "axis " << axis << " seed " << seed;
+      EXPECT_LT(std::abs(b_deg_h - s.errors.gyro_bias_deg_h[static_cast<std::size_t>(axis)]),
+                3.0 * sd_deg_h)
+          << "axis " << axis << " seed " << seed;
+    }
+  }
+  EXPECT_LT(std::sqrt(sum / seeds), 1.6 * floor_deg(300.0));
+}
+
+TEST(FilterAligner, ATiltChangeOfThirtyDegreesIsTrackedWithoutAHeadingOutsideThreeSigma) {
+  for (std::uint64_t seed : {1U, 2U, 3U, 4U}) {
+    const Scenario s = tilt_change(seed);
+    FilterAligner filter(s.filter, EarthModel(49.0, 0.0));
+    double worst = 0.0;
+    run<FilterAligner>(
+        s, filter, {}, [&](double, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
+          const auto& sol = f.solution();
+          if (!sol.attitude_valid) return;
+          const double truth = m.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
+          const double e = wrap_deg(sol.attitude.heading_rad / kDeg - truth);
+          worst = std::max(worst, std::abs(e) / (sol.uncertainty.heading_std_rad / kDeg));
+        });
+    EXPECT_LT(worst, 3.0) << "seed " << seed;
+    EXPECT_EQ(filter.status().restarts, 0U);
+  }
+}
+
+estimator::ImuMeasurement still_sample(std::int64_t t_ns, double accel_scale = 1.0) {
+  // A level IMU facing north at 49 deg: earth rate and gravity only.
+  const EarthModel earth(49.0, 0.0);
+  estimator::ImuMeasurement m;
+  m.t_ns = t_ns;
+  m.gyro_rad_s = earth.omega_ie_n_rad_s();
+  m.accel_m_s2 = -earth.gravity_n_m_s2() * accel_scale;
+  return m;
+}
+
+TEST(FilterAligner, ADataGapRestartsWithAReasonAndAlignsAgain) {
+  FilterAligner filter(FilterConfig{}, EarthModel(49.0, 0.0));
+  std::int64_t t = 0;
+  for (int i = 0; i < 10000; ++i, t += 1000000) filter.add(still_sample(t));
+  EXPECT_EQ(filter.solution().state, AlignmentState::kCollecting);
+  EXPECT_TRUE(filter.solution().attitude_valid);
+  t += 2'000'000'000;  // 2 s without data
+  EXPECT_EQ(filter.add(still_sample(t)), AlignmentState::kFault);
+  EXPECT_NE(filter.solution().fault_reason.find("data gap of 2.001 s"), std::string::npos)
+      << filter.solution().fault_reason;
+  EXPECT_EQ(filter.status().restarts, 1U);
+  for (int i = 0; i < 31000; ++i) filter.add(still_sample(t += 1000000));
+  EXPECT_EQ(filter.solution().state, AlignmentState::kAligned);
+  EXPECT_TRUE(filter.solution().fault_reason.empty());
+  EXPECT_NEAR(filter.solution().attitude.heading_rad, 0.0, 1e-4);
+}
+
+TEST(FilterAligner, AccelerationInTheWrongUnitIsAFaultThatNamesBothMagnitudes) {
+  FilterAligner filter(FilterConfig{}, EarthModel(49.0, 0.0));
+  std::int64_t t = 0;
+  // Specific force in g instead of m/s^2.
+  const double g = EarthModel(49.0, 0.0).gravity_m_s2();
+  for (int i = 0; i < 2000; ++i, t += 1000000) filter.add(still_sample(t, 1.0 / g));
+  EXPECT_EQ(filter.solution().state, AlignmentState::kFault);
+  EXPECT_NE(filter.solution().fault_reason.find(
+                "specific force 1 m/s^2 over 1 s differs from normal gravity 9.8"),
+            std::string::npos)
+      << filter.solution().fault_reason;
+}
+
+TEST(FilterAligner, InvalidAndNonFiniteSamplesAreCountedAndIgnored) {
+  FilterAligner filter(FilterConfig{}, EarthModel(49.0, 0.0));
+  std::int64_t t = 0;
+  for (int i = 0; i < 6000; ++i, t += 1000000) {
+    auto m = still_sample(t);
+    if (i % 100 == 7) m.valid = false;
+    if (i % 100 == 8) m.gyro_rad_s.x() = std::numeric_limits<double>::quiet_NaN();
+    filter.add(m);
+  }
+  EXPECT_EQ(filter.solution().invalid_samples, 120U);
+  EXPECT_EQ(filter.solution().samples_total, 6000U);
+  EXPECT_TRUE(filter.solution().attitude_valid);
+  EXPECT_NEAR(filter.solution().attitude.heading_rad, 0.0, 1e-4);
+}
+
+TEST(FilterAligner, RestartGoesBackToWaitingAndKeepsTheCounters) {
+  FilterAligner filter(FilterConfig{}, EarthModel(49.0, 0.0));
+  std::int64_t t = 0;
+  for (int i = 0; i < 6000; ++i, t += 1000000) filter.add(still_sample(t));
+  filter.restart();
+  EXPECT_EQ(filter.solution().state, AlignmentState::kWaiting);
+  EXPECT_FALSE(filter.solution().attitude_valid);
+  EXPECT_EQ(filter.solution().samples_total, 6000U);
+}
+
+TEST(FilterAligner, AddDoesNotAllocateAfterConstruction) {
+  const Scenario s = sway(2, 80.0);
+  FilterAligner filter(s.filter, EarthModel(49.0, 0.0));
+  hal::sim::IncrementGenerator gen(s.trajectory, 49.0, 0.0, 1000.0, s.errors);
+  std::vector<estimator::ImuMeasurement> samples(80000);
+  for (auto& m : samples) {
+    const auto inc = gen.next();
+    m.t_ns = std::llround(inc.t_s * 1e9);
+    m.gyro_rad_s = inc.dtheta_rad * 1000.0;
+    m.accel_m_s2 = inc.dv_m_s * 1000.0;
+  }
+  estimator::testing::AllocationCounter counter;
+  for (const auto& m : samples) filter.add(m);
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_EQ(filter.solution().state, AlignmentState::kAligned);
+}
+
+struct BadField {
+  const char* name;
+  void (*mutate)(FilterConfig&);
+};
+
+class FilterConfigRejects : public ::testing::TestWithParam<BadField> {};
+
+TEST_P(FilterConfigRejects, NamesTheFieldAndItsRange) {
+  FilterConfig c;
+  GetParam().mutate(c);
+  try {
+    const FilterAligner filter(c, EarthModel(49.0, 0.0));
+    FAIL() << "accepted " << GetParam().name;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().name), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, FilterConfigRejects,
+    ::testing::Values(
+        BadField{"window_s", [](FilterConfig& c) { c.window_s = 0.5; }},
+        BadField{"step_s", [](FilterConfig& c) { c.step_s = 0.2; }},
+        BadField{"block_s", [](FilterConfig& c) { c.block_s = 0.001; }},
+        BadField{"coarse_moving_s", [](FilterConfig& c) { c.coarse_moving_s = 2.0; }},
+        BadField{"still_k_sigma", [](FilterConfig& c) { c.still_k_sigma = 1.0; }},
+        BadField{"max_gap_s",
+                 [](FilterConfig& c) { c.max_gap_s = std::numeric_limits<double>::quiet_NaN(); }},
+        BadField{"gyro_bias_prior_rad_s", [](FilterConfig& c) { c.gyro_bias_prior_rad_s = -1.0; }},
+        BadField{"noise.gyro_arw_rad_sqrt_s",
+                 [](FilterConfig& c) { c.noise.gyro_arw_rad_sqrt_s = 0.0; }},
+        BadField{"lever_arm_prior_m", [](FilterConfig& c) { c.lever_arm_prior_m = 1000.0; }}),
+    [](const ::testing::TestParamInfo<BadField>& param) {
+      std::string name = param.param.name;
+      for (char& ch : name) {
+        if (ch == '.') ch = '_';
+      }
+      return name;
+    });
+
+}  // namespace
+}  // namespace gyrocompass::moving_base
