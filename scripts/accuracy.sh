@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces the paper's Fig. 3 and Table I on simulated KVH 1750 data from a fixed seed:
-# writes docs/accuracy.md (tables and text) and docs/accuracy_fig3.png (gnuplot).
+# writes docs/accuracy.md (tables and text) and docs/accuracy_fig3.png (gnuplot); then the
+# moving-base Monte Carlo (tests/moving_base/report.cpp: still, sway, 100 Hz quantised sway,
+# one-/two-/four-position, maytag, tilt change; MOVING_SEEDS=50) is appended to docs/accuracy.md.
+# MOVING_ONLY=1 skips the paper's part (and keeps the rest of docs/accuracy.md as it is).
 # Usage: scripts/accuracy.sh            (SEEDS=50 CAMPAIGNS=5 by default; about a minute)
 #        SEEDS=200 CAMPAIGNS=10 scripts/accuracy.sh
 set -euo pipefail
@@ -10,14 +13,44 @@ build_dir=${GYROCOMPASS_ACCURACY_DIR:-build-release}
 seeds=${SEEDS:-50}
 campaigns=${CAMPAIGNS:-5}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DGYROCOMPASS_BUILD_TESTS=ON >/dev/null
-cmake --build "$build_dir" -j"$(nproc 2>/dev/null || echo 2)" --target gyrocompass_accuracy_report
+cmake --build "$build_dir" -j"$(nproc 2>/dev/null || echo 2)" --target gyrocompass_accuracy_report \
+  gyrocompass_moving_base_report
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+
+# The moving-base section: everything after its heading is regenerated.
+moving_base() {
+  local heading='## Moving base: the alignment filter (Monte Carlo)'
+  local seeds=${MOVING_SEEDS:-50}
+  local start=$SECONDS
+  "$build_dir/bin/gyrocompass_moving_base_report" "$seeds" >"$work/moving.md"
+  local took=$((SECONDS - start))
+  if grep -qF "$heading" docs/accuracy.md; then
+    sed -i "/^$heading/,\$d" docs/accuracy.md
+  fi
+  {
+    echo "$heading"
+    echo
+    echo "Written by \`scripts/accuracy.sh\` ($seeds seeds per scenario, $took s on this machine):"
+    echo "\`FilterAligner\` (alignment.method: filter) on hal::sim trajectories, KVH 1750 noise, 49 deg N."
+    echo "Scenarios and limits: tests/moving_base/scenarios.hpp and report.cpp; the design and the bound"
+    echo "of the filter: docs/estimator.md. RMS and sigma are over the seeds at each time; the limit is"
+    echo "the issue's, with the floor ARW / (sqrt(T) Omega cos lat) = 0.763 deg at 30 s."
+    echo
+    cat "$work/moving.md"
+  } >>docs/accuracy.md
+  echo "accuracy: appended the moving-base Monte Carlo to docs/accuracy.md ($took s)"
+}
+if [ "${MOVING_ONLY:-0}" = "1" ]; then
+  moving_base
+  exit 0
+fi
 "$build_dir/bin/gyrocompass_accuracy_report" --out "$work" --seeds "$seeds" \
   --campaigns "$campaigns" --markdown docs/accuracy.md --figure accuracy_fig3.png >"$work/summary.json"
 
 if ! command -v gnuplot >/dev/null; then
   echo "accuracy: gnuplot not found (install gnuplot-nox); docs/accuracy.md written without a new figure" >&2
+  moving_base
   exit 0
 fi
 gnuplot <<GNUPLOT
@@ -39,3 +72,4 @@ plot '$work/fig3.tsv' u 1:3 w lp pt 5 ps 0.7 lw 2 t 'uncalibrated (biases ~1 deg
 GNUPLOT
 size=$(stat -c %s docs/accuracy_fig3.png)
 echo "accuracy: wrote docs/accuracy.md and docs/accuracy_fig3.png ($size bytes)"
+moving_base

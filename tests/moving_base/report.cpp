@@ -1,7 +1,8 @@
-// Monte Carlo of the moving-base alignment scenarios (scripts/accuracy.sh --moving-base):
-// per scenario and check time, heading RMS over the seeds, the mean reported sigma, their
-// ratio, the worst |error| / sigma, and the same for the static aligner (triad) where it
-// applies. Usage: gyrocompass_moving_base_report [seeds] [scenario ...]
+// Monte Carlo of the moving-base alignment scenarios (scripts/accuracy.sh): per scenario and
+// check time, heading RMS over the seeds, the mean reported sigma, their ratio, the worst
+// |error| / sigma, and the acceptance limit with its verdict; the static aligner (triad) on the
+// same data where it applies. Prints a markdown table.
+// Usage: gyrocompass_moving_base_report [seeds] [scenario ...]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,77 +17,145 @@ namespace est = gyrocompass::estimator;
 
 namespace {
 
+// ARW-only floor of one static position of T seconds at 49 deg (the issue's floors) [deg].
+double floor_deg(double T_s) {
+  const est::EarthModel earth(49.0, 0.0);
+  const double arw = est::NoiseModel::kvh1750().gyro_arw_rad_sqrt_s;
+  return arw / (std::sqrt(T_s) * earth.earth_rate_rad_s() * std::cos(49.0 * mb::kDeg)) / mb::kDeg;
+}
+
 struct Row {
   double sum_e2 = 0.0;
   double sum_s2 = 0.0;
   double worst_ratio = 0.0;
   int n = 0;
   int aligned = 0;
+  [[nodiscard]] double rms() const { return std::sqrt(sum_e2 / n); }
+  [[nodiscard]] double sigma() const { return std::sqrt(sum_s2 / n); }
+  void add(const mb::Check& c) {
+    sum_e2 += c.heading_error_deg * c.heading_error_deg;
+    sum_s2 += c.heading_std_deg * c.heading_std_deg;
+    worst_ratio = std::max(worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
+    ++n;
+    aligned += c.state == est::AlignmentState::kAligned ? 1 : 0;
+  }
 };
 
-void print_rows(const char* method, const std::string& name, const std::vector<double>& times,
-                const std::vector<Row>& rows) {
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const Row& r = rows[i];
-    if (r.n == 0) continue;
-    const double rms = std::sqrt(r.sum_e2 / r.n);
-    const double sigma = std::sqrt(r.sum_s2 / r.n);
-    std::printf(
-        "%-22s %-6s t=%6.0f s  n=%3d  RMS %7.3f deg  sigma %7.3f deg  sigma/RMS %5.2f"
-        "  max|e|/sigma %5.2f  aligned %3d\n",
-        name.c_str(), method, times[i], r.n, rms, sigma, sigma / rms, r.worst_ratio, r.aligned);
+// An acceptance limit on the RMS [deg] and a band for sigma / RMS (0 = none).
+struct Limit {
+  double rms_deg = 0.0;
+  const char* what = "";
+  double ratio_lo = 0.0;
+  double ratio_hi = 0.0;
+};
+
+void print_row(const std::string& name, const char* method, double t_s, const Row& r,
+               const Limit& limit) {
+  if (r.n == 0) return;
+  const double ratio = r.sigma() / r.rms();
+  std::string verdict = "-";
+  if (limit.rms_deg > 0.0) {
+    const bool rms_ok = r.rms() <= limit.rms_deg;
+    const bool ratio_ok =
+        limit.ratio_hi <= 0.0 || (ratio >= limit.ratio_lo && ratio <= limit.ratio_hi);
+    verdict = rms_ok && ratio_ok ? "pass" : (rms_ok ? "fail (sigma/RMS)" : "fail (RMS)");
   }
+  char ratio_band[32] = "-";
+  if (limit.ratio_hi > 0.0) {
+    std::snprintf(ratio_band, sizeof ratio_band, "[%.1f, %.1f]", limit.ratio_lo, limit.ratio_hi);
+  }
+  char limit_text[32] = "-";
+  if (limit.rms_deg > 0.0) std::snprintf(limit_text, sizeof limit_text, "<= %.3f", limit.rms_deg);
+  std::printf("| %s | %s | %.0f | %d | %.3f | %.3f | %.2f | %.2f | %d | %s | %s | %s |\n",
+              name.c_str(), method, t_s, r.n, r.rms(), r.sigma(), ratio, r.worst_ratio, r.aligned,
+              limit_text, ratio_band, verdict.c_str());
+  if (limit.what[0] != '\0') std::printf("|  |  |  |  |  |  |  |  |  | (%s) |  |  |\n", limit.what);
+  std::fflush(stdout);
 }
 
-template <typename Make>
+template <typename Make, typename LimitOf>
 void campaign(const std::string& name, int seeds, const std::vector<double>& times, Make make,
-              bool with_triad) {
+              LimitOf limit_of, bool with_triad) {
   std::vector<Row> filter_rows(times.size());
   std::vector<Row> triad_rows(times.size());
+  int bias_within_3sigma = 0;
+  int bias_checked = 0;
+  double bias_sigma_max = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    mb::Scenario s = make(static_cast<std::uint64_t>(seed));
-    if (std::getenv("KNOWN")) {
-      s.filter.lever_arm_b_m = s.trajectory.lever_arm_b_m;
-      s.filter.lever_arm_prior_m = 1e-4;
-    }
-    if (std::getenv("LPRIOR")) s.filter.lever_arm_prior_m = std::atof(std::getenv("LPRIOR"));
-    if (std::getenv("POSINT")) s.filter.position_interval_s = std::atof(std::getenv("POSINT"));
+    const mb::Scenario s = make(static_cast<std::uint64_t>(seed));
     const est::EarthModel earth(s.lat_deg, s.height_m);
     est::FilterAligner filter(s.filter, earth);
     const auto checks = mb::run(s, filter, times);
-    for (std::size_t i = 0; i < checks.size(); ++i) {
-      Row& r = filter_rows[i];
-      const auto& c = checks[i];
-      r.sum_e2 += c.heading_error_deg * c.heading_error_deg;
-      r.sum_s2 += c.heading_std_deg * c.heading_std_deg;
-      r.worst_ratio = std::max(r.worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
-      ++r.n;
-      r.aligned += c.state == est::AlignmentState::kAligned ? 1 : 0;
+    for (std::size_t i = 0; i < checks.size(); ++i) filter_rows[i].add(checks[i]);
+    if (!s.trajectory.maneuvers.empty()) {
+      for (int axis = 0; axis < 2; ++axis) {
+        const auto a = static_cast<std::size_t>(axis);
+        const double b = filter.status().gyro_bias_rad_s[axis] / mb::kRadPerDegH;
+        const double sd = filter.status().gyro_bias_std_rad_s[axis] / mb::kRadPerDegH;
+        bias_within_3sigma += std::abs(b - s.errors.gyro_bias_deg_h[a]) <= 3.0 * sd ? 1 : 0;
+        bias_sigma_max = std::max(bias_sigma_max, sd);
+        ++bias_checked;
+      }
     }
     if (with_triad) {
       est::AlignerConfig ac;
-      ac.window_s = 30.0;
       est::StaticAligner triad(ac, earth);
       const auto tchecks = mb::run(s, triad, times);
       for (std::size_t i = 0; i < tchecks.size(); ++i) {
-        Row& r = triad_rows[i];
-        const auto& c = tchecks[i];
-        if (!c.valid) continue;
-        r.sum_e2 += c.heading_error_deg * c.heading_error_deg;
-        r.sum_s2 += c.heading_std_deg * c.heading_std_deg;
-        r.worst_ratio = std::max(r.worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
-        ++r.n;
-        r.aligned += c.state == est::AlignmentState::kAligned ? 1 : 0;
+        if (tchecks[i].valid) triad_rows[i].add(tchecks[i]);
       }
     }
-    std::fflush(stdout);
   }
-  print_rows("filter", name, times, filter_rows);
-  if (with_triad) print_rows("triad", name, times, triad_rows);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const Limit limit = limit_of(times[i], filter_rows[i]);
+    print_row(name, "filter", times[i], filter_rows[i], limit);
+    if (with_triad) print_row(name, "triad", times[i], triad_rows[i], Limit{});
+  }
+  if (bias_checked > 0) {
+    std::printf(
+        "|  |  |  |  |  |  |  |  |  | horizontal gyro bias: %d of %d within 3 sigma of "
+        "the truth, largest sigma %.3f deg/h (limit 0.1) |  |  |\n",
+        bias_within_3sigma, bias_checked, bias_sigma_max);
+  }
+}
+
+// The tilt change: the worst |error| / sigma over every solution of every seed (limit 3).
+void tilt_campaign(int seeds) {
+  double worst = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const mb::Scenario s = mb::tilt_change(static_cast<std::uint64_t>(seed));
+    est::FilterAligner filter(s.filter, est::EarthModel(s.lat_deg, s.height_m));
+    mb::run<est::FilterAligner>(
+        s, filter, {}, [&](double, const est::FilterAligner& f, const auto& model) {
+          const auto& sol = f.solution();
+          if (!sol.attitude_valid) return;
+          const double truth = model.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
+          const double e = mb::wrap_deg(sol.attitude.heading_rad / mb::kDeg - truth);
+          worst = std::max(worst, std::abs(e) / (sol.uncertainty.heading_std_rad / mb::kDeg));
+        });
+  }
+  std::printf(
+      "| tilt 30 deg at 15 s | filter | all | %d |  |  |  | %.2f |  | max abs(e)/sigma <= 3 "
+      "| - | %s |\n",
+      seeds, worst, worst <= 3.0 ? "pass" : "fail");
 }
 
 bool wanted(const std::vector<std::string>& names, const std::string& name) {
   return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The sway limits of the issue: RMS <= 1.2 x the filter's own bound (its mean sigma) and
+// <= 2.5 / 1.5 / 1.2 x the still floor at 30 / 120 / 300 s; sigma / RMS in [0.7, 1.3].
+Limit sway_limit(double t_s, const Row& r) {
+  const double k = t_s < 60.0 ? 2.5 : (t_s < 200.0 ? 1.5 : 1.2);
+  const double floor_limit = k * floor_deg(t_s);
+  const double bound_limit = 1.2 * r.sigma();
+  Limit l;
+  l.rms_deg = std::min(floor_limit, bound_limit);
+  l.what = floor_limit < bound_limit ? "the floor multiple binds" : "1.2 x the filter bound";
+  l.ratio_lo = 0.7;
+  l.ratio_hi = 1.3;
+  return l;
 }
 
 }  // namespace
@@ -95,32 +164,65 @@ int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 50;
   std::vector<std::string> names;
   for (int i = 2; i < argc; ++i) names.emplace_back(argv[i]);
-  if (wanted(names, "still"))
+  std::printf(
+      "| scenario | method | t [s] | seeds | RMS [deg] | sigma [deg] | sigma/RMS | "
+      "max abs(e)/sigma | aligned | limit [deg] | sigma/RMS band | verdict |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  auto no_limit = [](double, const Row&) { return Limit{}; };
+  if (wanted(names, "still")) {
     campaign(
         "still", seeds, {30.0, 120.0, 300.0},
-        [](std::uint64_t seed) { return mb::still(seed, 300.0); }, true);
-  if (wanted(names, "sway"))
+        [](std::uint64_t seed) { return mb::still(seed, 300.0); },
+        [](double t, const Row&) {
+          return t < 60.0 ? Limit{1.1 * floor_deg(30.0), "", 0.8, 1.2} : Limit{};
+        },
+        true);
+  }
+  if (wanted(names, "sway")) {
     campaign(
         "sway", seeds, {30.0, 120.0, 300.0},
-        [](std::uint64_t seed) { return mb::sway(seed, 300.0); }, true);
-  if (wanted(names, "sway-100Hz-quantised"))
+        [](std::uint64_t seed) { return mb::sway(seed, 300.0); }, sway_limit, true);
+  }
+  if (wanted(names, "sway-100Hz-quantised")) {
     campaign(
         "sway-100Hz-quantised", seeds, {30.0, 120.0, 300.0},
-        [](std::uint64_t seed) { return mb::sway_100hz_quantised(seed, 300.0); }, false);
-  if (wanted(names, "one-position"))
+        [](std::uint64_t seed) { return mb::sway_100hz_quantised(seed, 300.0); }, sway_limit,
+        false);
+  }
+  if (wanted(names, "one-position")) {
     campaign(
-        "one-position-1deg/h", seeds, {300.0},
-        [](std::uint64_t seed) { return mb::one_position_uncalibrated(seed); }, true);
-  if (wanted(names, "two-position"))
+        "one-position, 1 deg/h", seeds, {300.0},
+        [](std::uint64_t seed) { return mb::one_position_uncalibrated(seed); }, no_limit, true);
+  }
+  if (wanted(names, "two-position")) {
     campaign(
         "two-position", seeds, {150.0, 320.0},
-        [](std::uint64_t seed) { return mb::two_position(seed); }, false);
-  if (wanted(names, "four-position"))
+        [](std::uint64_t seed) { return mb::two_position(seed); },
+        [](double t, const Row&) {
+          return t > 300.0 ? Limit{1.3 * floor_deg(300.0), "1.3 x floor(300 s)", 0.0, 0.0}
+                           : Limit{};
+        },
+        false);
+  }
+  if (wanted(names, "four-position")) {
     campaign(
         "four-position", seeds, {150.0, 660.0},
-        [](std::uint64_t seed) { return mb::four_position(seed); }, false);
-  if (wanted(names, "maytag"))
+        [](std::uint64_t seed) { return mb::four_position(seed); },
+        [](double t, const Row&) {
+          return t > 600.0 ? Limit{1.3 * floor_deg(600.0), "1.3 x floor(600 s still)", 0.0, 0.0}
+                           : Limit{};
+        },
+        false);
+  }
+  if (wanted(names, "maytag")) {
     campaign(
-        "maytag", seeds, {60.0, 540.0}, [](std::uint64_t seed) { return mb::maytag(seed); }, false);
+        "maytag", seeds, {60.0, 540.0}, [](std::uint64_t seed) { return mb::maytag(seed); },
+        [](double t, const Row&) {
+          return t > 500.0 ? Limit{1.3 * floor_deg(420.0), "1.3 x floor(420 s still)", 0.0, 0.0}
+                           : Limit{};
+        },
+        false);
+  }
+  if (wanted(names, "tilt")) tilt_campaign(seeds);
   return 0;
 }
