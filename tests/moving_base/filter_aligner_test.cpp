@@ -10,6 +10,7 @@
 #include <string>
 
 #include "alloc_counter.hpp"
+#include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "scenarios.hpp"
 
 namespace gyrocompass::moving_base {
@@ -256,6 +257,44 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return name;
     });
+
+}  // namespace
+}  // namespace gyrocompass::moving_base
+
+namespace gyrocompass::moving_base {
+namespace {
+
+TEST(Aligner, EitherMethodBehindOneInterfaceGivesItsOwnAnswer) {
+  const Scenario s = still(5, 40.0);
+  const EarthModel earth(49.0, 0.0);
+  estimator::Aligner triad(estimator::AlignerConfig{}, earth);
+  estimator::Aligner filter(s.filter, earth);
+  EXPECT_EQ(triad.method(), estimator::AlignmentMethod::kTriad);
+  EXPECT_EQ(filter.method(), estimator::AlignmentMethod::kFilter);
+  EXPECT_EQ(triad.filter_status(), nullptr);
+  ASSERT_NE(filter.filter_status(), nullptr);
+  static_cast<void>(run(s, triad, {}));
+  static_cast<void>(run(s, filter, {}));
+  hal::sim::TrajectoryModel model(s.trajectory);
+  for (const auto* a : {&triad, &filter}) {
+    EXPECT_EQ(a->solution().state, AlignmentState::kAligned);
+    const double e =
+        wrap_deg(a->solution().attitude.heading_rad / kDeg - model.at(40.0).heading_deg);
+    EXPECT_LT(std::abs(e), 4.0 * a->solution().uncertainty.heading_std_rad / kDeg);
+  }
+  filter.restart();
+  EXPECT_EQ(filter.solution().state, AlignmentState::kWaiting);
+}
+
+TEST(Aligner, MethodNamesParseCaseInsensitivelyAndRoundTrip) {
+  using estimator::AlignmentMethod;
+  EXPECT_EQ(estimator::parse_alignment_method("Filter"), AlignmentMethod::kFilter);
+  EXPECT_EQ(estimator::parse_alignment_method("TRIAD"), AlignmentMethod::kTriad);
+  EXPECT_FALSE(estimator::parse_alignment_method("kalman").has_value());
+  for (auto m : {AlignmentMethod::kTriad, AlignmentMethod::kFilter}) {
+    EXPECT_EQ(estimator::parse_alignment_method(estimator::to_string(m)), m);
+  }
+}
 
 }  // namespace
 }  // namespace gyrocompass::moving_base
