@@ -11,6 +11,7 @@ add_library(gyrocompass_estimator STATIC
   src/alignment/error_state_filter.cpp
   src/alignment/filter_aligner.cpp
   src/alignment/aligner.cpp
+  src/alignment/north_finding.cpp
   src/calibration/static_detector.cpp
   src/calibration/bias_calibration.cpp
   src/calibration/calibration_campaign.cpp
