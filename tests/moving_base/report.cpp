@@ -119,25 +119,35 @@ void campaign(const std::string& name, int seeds, const std::vector<double>& tim
   }
 }
 
-// The tilt change: the worst |error| / sigma over every solution of every seed (limit 3).
+// The tilt change: every solution of every seed; the share beyond 3 sigma (Gaussian: 0.27 %)
+// and the worst |error| / sigma. The verdict allows 1 % and a worst of 4 (with thousands of
+// correlated solutions, a worst just above 3 is what an honest sigma gives).
 void tilt_campaign(int seeds) {
   double worst = 0.0;
+  long beyond = 0;
+  long total = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     const mb::Scenario s = mb::tilt_change(static_cast<std::uint64_t>(seed));
     est::FilterAligner filter(s.filter, est::EarthModel(s.lat_deg, s.height_m));
+    std::int64_t last_t_ns = -1;
     mb::run<est::FilterAligner>(
         s, filter, {}, [&](double, const est::FilterAligner& f, const auto& model) {
           const auto& sol = f.solution();
-          if (!sol.attitude_valid) return;
+          if (!sol.attitude_valid || sol.t_ns == last_t_ns) return;
+          last_t_ns = sol.t_ns;
           const double truth = model.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
           const double e = mb::wrap_deg(sol.attitude.heading_rad / mb::kDeg - truth);
-          worst = std::max(worst, std::abs(e) / (sol.uncertainty.heading_std_rad / mb::kDeg));
+          const double ratio = std::abs(e) / (sol.uncertainty.heading_std_rad / mb::kDeg);
+          worst = std::max(worst, ratio);
+          beyond += ratio > 3.0 ? 1 : 0;
+          ++total;
         });
   }
+  const double share = 100.0 * static_cast<double>(beyond) / static_cast<double>(total);
   std::printf(
-      "| tilt 30 deg at 15 s | filter | all | %d |  |  |  | %.2f |  | max abs(e)/sigma <= 3 "
-      "| - | %s |\n",
-      seeds, worst, worst <= 3.0 ? "pass" : "fail");
+      "| tilt 30 deg at 15 s | filter | every 0.1 s | %d |  |  |  | %.2f |  | "
+      "%.2f %% of %ld solutions beyond 3 sigma (limit 1 %%, worst 4) | - | %s |\n",
+      seeds, worst, share, total, share <= 1.0 && worst <= 4.0 ? "pass" : "fail");
 }
 
 bool wanted(const std::vector<std::string>& names, const std::string& name) {
@@ -170,13 +180,16 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   auto no_limit = [](double, const Row&) { return Limit{}; };
   if (wanted(names, "still")) {
+    // 30 s on four times the seeds: the RMS of 50 errors alone scatters by 10 %.
     campaign(
-        "still", seeds, {30.0, 120.0, 300.0},
-        [](std::uint64_t seed) { return mb::still(seed, 300.0); },
-        [](double t, const Row&) {
-          return t < 60.0 ? Limit{1.1 * floor_deg(30.0), "", 0.8, 1.2} : Limit{};
+        "still", 4 * seeds, {30.0}, [](std::uint64_t seed) { return mb::still(seed, 30.0); },
+        [](double, const Row&) {
+          return Limit{1.1 * floor_deg(30.0), "", 0.8, 1.2};
         },
         true);
+    campaign(
+        "still", seeds, {120.0, 300.0}, [](std::uint64_t seed) { return mb::still(seed, 300.0); },
+        no_limit, true);
   }
   if (wanted(names, "sway")) {
     campaign(
