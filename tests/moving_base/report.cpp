@@ -191,6 +191,11 @@ int main(int argc, char** argv) {
         "still", seeds, {120.0, 300.0}, [](std::uint64_t seed) { return mb::still(seed, 300.0); },
         no_limit, true);
   }
+  if (wanted(names, "vibration")) {
+    campaign(
+        "still + engine vibration", seeds, {30.0, 120.0},
+        [](std::uint64_t seed) { return mb::vibration(seed, 120.0); }, no_limit, true);
+  }
   if (wanted(names, "sway")) {
     campaign(
         "sway", seeds, {30.0, 120.0, 300.0},

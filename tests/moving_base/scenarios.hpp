@@ -108,6 +108,19 @@ inline Scenario one_position_uncalibrated(std::uint64_t seed) {
   return positions(seed, "one-position-1deg/h", 320.0, 20.0, {});
 }
 
+/// Still base with engine vibration: 0.02 deg angular vibration at 30 Hz and 25 Hz on roll and
+/// pitch, 20 um at 45 Hz in heave (1.6 m/s^2 peak), not in the noise model.
+inline Scenario vibration(std::uint64_t seed, double duration_s) {
+  Scenario s = still(seed, duration_s);
+  s.name = "still-vibration";
+  std::mt19937_64 rng(seed * 7 + 1);
+  std::uniform_real_distribution<double> phase(-180.0, 180.0);
+  s.trajectory.roll = {0.02, 1.0 / 30.0, phase(rng)};
+  s.trajectory.pitch = {0.02, 1.0 / 25.0, phase(rng)};
+  s.trajectory.down = {20e-6, 1.0 / 45.0, phase(rng)};
+  return s;
+}
+
 /// Still, then a 30-degree pitch change over 5 s at 15 s, still to the end.
 inline Scenario tilt_change(std::uint64_t seed, double duration_s = 60.0) {
   Scenario s = still(seed, duration_s);
