@@ -14,7 +14,7 @@ function(gyrocompass_add_gtest name)
 endfunction()
 
 foreach(dir hal estimator component acceptance calibration accuracy bench install nmea interop tether
-    security)
+    security replay)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
