@@ -17,13 +17,14 @@ option(GYROCOMPASS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GyrocompassWarnings)
 include(GyrocompassDependencies)
+include(GyrocompassLayers)
 
+add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(hal)
 add_subdirectory(estimator)
-# NMEA 0183 output (no DDS); linked by the component.
-add_subdirectory(component/nmea)
 add_subdirectory(component)
+gyrocompass_check_every_library(common idl hal estimator component)
 
 # cmake --install: binary, libraries, headers, IDL, config, systemd unit, CMake package; CPack.
 include(GyrocompassInstall)

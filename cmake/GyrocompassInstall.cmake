@@ -1,11 +1,11 @@
 # Install layout and the exported CMake package (included by the top-level CMakeLists.txt after
 # every layer is defined). estimator and config carry their own install(TARGETS) rules; the
-# HAL libraries, the NMEA library, headers, IDL, configuration, systemd unit and the package
+# common helpers, the HAL libraries, the NMEA library, headers, IDL, configuration, systemd unit and the package
 # files are installed here.
 #
 #   bin/gyrocompass
 #   lib/<multiarch>/libgyrocompass_*.a
-#   include/gyrocompass/{estimator,config,hal,nmea}/...
+#   include/gyrocompass/{common,estimator,config,hal,nmea}/...
 #   share/gyrocompass/idl/gyrocompass.idl
 #   share/gyrocompass/gyrocompass.example.yaml, share/gyrocompass/cyclonedds-tether.xml
 #   lib/<multiarch>/cmake/gyrocompass/gyrocompass{Config,ConfigVersion,Targets*}.cmake
@@ -18,19 +18,14 @@ set(GYROCOMPASS_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/gyrocompass"
 set(GYROCOMPASS_SYSTEMD_UNIT_DIR "lib/systemd/system"
   CACHE STRING "Where gyrocompass@.service goes (relative to the prefix)")
 
-set(_gyrocompass_exported gyrocompass_hal gyrocompass_hal_sim gyrocompass_sources)
-if(TARGET gyrocompass_nmea)
-  list(APPEND _gyrocompass_exported gyrocompass_nmea)
-endif()
-install(TARGETS ${_gyrocompass_exported}
+install(TARGETS gyrocompass_common gyrocompass_hal gyrocompass_hal_sim gyrocompass_sources
+    gyrocompass_nmea
   EXPORT gyrocompassTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-foreach(dir hal/include hal/sim/include hal/sources/include component/nmea/include)
-  if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}")
-    install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  endif()
+foreach(dir common/include hal/include hal/sim/include hal/sources/include component/nmea/include)
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 
 install(FILES "${PROJECT_SOURCE_DIR}/idl/gyrocompass.idl"

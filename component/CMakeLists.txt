@@ -1,22 +1,26 @@
-# component: the only layer that links Cyclone DDS; also the gyrocompass executable.
+# component/: one folder per library, each with one purpose and one allowed link set (checked
+# at configure time, cmake/GyrocompassLayers.cmake):
 #
-#   gyrocompass::component  DDS RAII wrappers, topic conversions, the Component sample loop,
-#                           offline alignment (library, links CycloneDDS::ddsc)
-#   gyrocompass             the executable: run | align | echo | simulate | calibrate | allan |
-#                           bearing (component/app)
+#   config/   gyrocompass::config     the YAML configuration schema, load_config, validate
+#   nmea/     gyrocompass::nmea       NMEA 0183 sentences, sinks and pacing (the OS only)
+#   runtime/  gyrocompass::runtime    DDS-free pieces of the live loop (pacers, stamp clock,
+#                                     stop flag, console status, NMEA adapter, HAL->estimator)
+#   tools/    gyrocompass::tools      the offline jobs align | calibrate | allan | bearing, one
+#                                     read loop (no DDS)
+#   .         gyrocompass::component  the only Cyclone DDS user: RAII wrappers, QoS, topic
+#                                     conversions, the Component sample loop, DDS inputs
+#   app/      gyrocompass             the executable (composition root, the only CLI11 user)
 
-foreach(dir config tools)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(config)
+add_subdirectory(nmea)
+add_subdirectory(runtime)
+add_subdirectory(tools)
 
 add_library(gyrocompass_component STATIC
   src/dds/entity.cpp
   src/dds/error.cpp
   src/dds/participant.cpp
   src/dds/qos.cpp
-  src/alignment_report.cpp
   src/alignment_state.cpp
   src/attitude_message.cpp
   src/calibration_message.cpp
@@ -26,20 +30,12 @@ add_library(gyrocompass_component STATIC
   src/input_subscriber.cpp
   src/input_validation.cpp
   src/component.cpp
-  src/console_status.cpp
-  src/device_time_pacer.cpp
   src/health_message.cpp
   src/heading_message.cpp
   src/idl_time.cpp
   src/imu_measurement.cpp
   src/message_json.cpp
-  src/nmea_output.cpp
-  src/offline_alignment.cpp
   src/publisher.cpp
-  src/rate_meter.cpp
-  src/signal_stopper.cpp
-  src/stale_filter.cpp
-  src/stamp_clock.cpp
   src/topic_qos.cpp
   src/dds_security.cpp
   src/ros2_imu_message.cpp
@@ -60,36 +56,19 @@ target_link_libraries(gyrocompass_component
   PUBLIC
     gyrocompass::idl
     CycloneDDS::ddsc
+    gyrocompass::common
     gyrocompass::config
     gyrocompass::estimator
     gyrocompass::hal
-    gyrocompass::nmea
+    gyrocompass::runtime
     Eigen3::Eigen
     nlohmann_json::nlohmann_json
   PRIVATE
     spdlog::spdlog)
 gyrocompass_warnings(gyrocompass_component)
 
-add_executable(gyrocompass
-  app/main.cpp
-  app/align_command.cpp
-  app/echo_command.cpp
-  app/run_command.cpp
-  app/simulate_command.cpp
-  app/overrides.cpp
-  app/calibration_option.cpp
-  app/calibrate_command.cpp
-  app/allan_command.cpp
-  app/bearing_command.cpp
-  app/send_command.cpp)
-target_link_libraries(gyrocompass PRIVATE
-  gyrocompass::component
-  gyrocompass::tools
-  gyrocompass::sources
-  gyrocompass::hal_sim
-  CLI11::CLI11
-  spdlog::spdlog)
-gyrocompass_warnings(gyrocompass)
+gyrocompass_check_links(gyrocompass_component gyrocompass::idl CycloneDDS::ddsc
+  gyrocompass::common gyrocompass::config gyrocompass::estimator gyrocompass::hal
+  gyrocompass::runtime Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)
 
-include(GNUInstallDirs)
-install(TARGETS gyrocompass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_subdirectory(app)

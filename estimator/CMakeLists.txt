@@ -20,13 +20,15 @@ target_include_directories(gyrocompass_estimator
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(gyrocompass_estimator
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen gyrocompass::common
   PRIVATE GeographicLib::GeographicLib)
 target_compile_features(gyrocompass_estimator PUBLIC cxx_std_20)
 set_target_properties(gyrocompass_estimator PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME estimator)
 gyrocompass_warnings(gyrocompass_estimator)
+gyrocompass_check_links(gyrocompass_estimator Eigen3::Eigen gyrocompass::common
+  GeographicLib::GeographicLib)
 
 include(GNUInstallDirs)
 install(TARGETS gyrocompass_estimator

@@ -4,18 +4,6 @@
 #   gyrocompass::sources -> gyrocompass::hal_sim -> gyrocompass::hal -> Threads
 #                        \------------------------------^   (+ Eigen, GeographicLib for hal_sim)
 
-# gyrocompass_hal_check_links(<target> <allowed>...): fails the configure if <target> links
-# anything else, so that the dependency direction cannot erode silently.
-function(gyrocompass_hal_check_links target)
-  get_target_property(links ${target} LINK_LIBRARIES)
-  get_target_property(interface_links ${target} INTERFACE_LINK_LIBRARIES)
-  foreach(lib IN LISTS links interface_links)
-    if(lib AND NOT lib IN_LIST ARGN)
-      message(FATAL_ERROR "${target} must link only '${ARGN}', not '${lib}'")
-    endif()
-  endforeach()
-endfunction()
-
 add_library(gyrocompass_hal
   src/crc32_mpeg2.cpp
   src/csv_file_source.cpp
@@ -55,10 +43,10 @@ target_include_directories(gyrocompass_hal PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(gyrocompass_hal PUBLIC cxx_std_20)
-target_link_libraries(gyrocompass_hal PUBLIC Threads::Threads)
+target_link_libraries(gyrocompass_hal PUBLIC gyrocompass::common Threads::Threads)
 set_target_properties(gyrocompass_hal PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME hal)
 gyrocompass_warnings(gyrocompass_hal)
-gyrocompass_hal_check_links(gyrocompass_hal Threads::Threads)
+gyrocompass_check_links(gyrocompass_hal gyrocompass::common Threads::Threads)
 
 add_subdirectory(sim)
 add_subdirectory(sources)

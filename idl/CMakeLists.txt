@@ -18,6 +18,7 @@ target_include_directories(gyrocompass_idl
     "${CMAKE_CURRENT_BINARY_DIR}"
     "$<TARGET_PROPERTY:CycloneDDS::ddsc,INTERFACE_INCLUDE_DIRECTORIES>")
 set_target_properties(gyrocompass_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gyrocompass_check_links(gyrocompass_idl gyrocompass_idl_generated gyrocompass_ros2_idl_generated)
 
 # ROS 2 message types of the optional ROS 2 mirror (idl/ros2/ros2_messages.idl, rmw naming:
 # pkg::msg::dds_::Type_), generated like the topic types, without type information.

@@ -15,7 +15,5 @@ endfunction()
 
 foreach(dir hal estimator component acceptance calibration accuracy bench install nmea interop tether
     security replay)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -2,10 +2,10 @@
 
 #include "calibration_option.hpp"
 #include "commands.hpp"
-#include "gyrocompass/component/alignment_report.hpp"
-#include "gyrocompass/component/offline_alignment.hpp"
-#include "gyrocompass/component/signal_stopper.hpp"
-#include "gyrocompass/component/stop_flag.hpp"
+#include "gyrocompass/tools/alignment_report.hpp"
+#include "gyrocompass/tools/offline_alignment.hpp"
+#include "gyrocompass/runtime/signal_stopper.hpp"
+#include "gyrocompass/runtime/stop_flag.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 
 namespace gyrocompass::app {
@@ -21,14 +21,14 @@ int AlignCommand::execute() {
   config::Config config = overrides_.build();
   (void)apply_configured_calibration(config);
   const auto source = hal::open_source(config.source);
-  component::StopFlag stop;
-  const component::SignalStopper stopper(stop);
-  const component::OfflineAlignment result =
-      component::align_recording(*source, config, &stop.requested);
+  runtime::StopFlag stop;
+  const runtime::SignalStopper stopper(stop);
+  const tools::OfflineAlignment result =
+      tools::align_recording(*source, config, &stop.requested);
   if (json_) {
-    std::cout << component::alignment_json(result).dump() << '\n';
+    std::cout << tools::alignment_json(result).dump() << '\n';
   } else {
-    std::cout << component::alignment_text(result);
+    std::cout << tools::alignment_text(result);
   }
   std::cout.flush();
   return 0;

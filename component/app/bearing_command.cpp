@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gyrocompass/estimator/bearing/bearing.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/tools/bearing_campaign.hpp"
 #include "gyrocompass/tools/calibration_file.hpp"
 #include "tool_commands.hpp"
@@ -13,7 +14,7 @@
 namespace gyrocompass::app {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = common::kRadPerDeg;
 
 std::array<double, 3> three(const std::vector<double>& v, const char* flag) {
   if (v.size() == 1) return {v[0], v[0], v[0]};

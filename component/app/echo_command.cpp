@@ -12,10 +12,10 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/message_json.hpp"
-#include "gyrocompass/component/signal_stopper.hpp"
-#include "gyrocompass/component/stale_filter.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
-#include "gyrocompass/component/stop_flag.hpp"
+#include "gyrocompass/runtime/signal_stopper.hpp"
+#include "gyrocompass/runtime/stale_filter.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
+#include "gyrocompass/runtime/stop_flag.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 
@@ -38,13 +38,13 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
   component::dds::Participant participant(domain_id);
   component::dds::Topic<T> topic(participant, name);
   component::dds::Reader<T> reader(participant, topic, qos);
-  component::StopFlag stop;
-  const component::SignalStopper stopper(stop);
+  runtime::StopFlag stop;
+  const runtime::SignalStopper stopper(stop);
 
   const bool has_deadline = limits.timeout_s > 0.0;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(limits.timeout_s));
-  component::StaleFilter filter(std::chrono::duration_cast<std::chrono::nanoseconds>(
+  runtime::StaleFilter filter(std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double, std::milli>(limits.max_age_ms)));
   std::uint64_t received = 0;
   while (!stop.stop_requested() && (limits.count == 0 || received < limits.count)) {
@@ -55,7 +55,7 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
       wait = std::min(wait, std::chrono::duration_cast<std::chrono::nanoseconds>(left));
     }
     if (!reader.wait(wait)) continue;
-    const std::int64_t now_ns = component::wall_clock_ns();
+    const std::int64_t now_ns = runtime::wall_clock_ns();
     reader.take([&](const T& sample, const dds_sample_info_t& info) {
       if (limits.count != 0 && received >= limits.count) return;
       if (!filter.accept(info.source_timestamp, now_ns)) return;

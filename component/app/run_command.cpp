@@ -10,8 +10,8 @@
 #include "gyrocompass/component/component.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/dds_security.hpp"
-#include "gyrocompass/component/offline_alignment.hpp"
-#include "gyrocompass/component/signal_stopper.hpp"
+#include "gyrocompass/tools/sample_loop.hpp"
+#include "gyrocompass/runtime/signal_stopper.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 
 namespace gyrocompass::app {
@@ -40,13 +40,13 @@ int RunCommand::execute() {
   component::select_dds_security(config.security);
   component::Component component(config, hal::open_source(config.source));
   if (calibration) component.use_calibration(calibration_record(*calibration));
-  const component::SignalStopper stopper(component);
+  const runtime::SignalStopper stopper(component);
   const component::RunSummary summary = component.run();
   if (summary.end_of_stream && summary.samples_total == 0) {
     // Health with the counters went out on DDS; the operator gets the same on stderr.
     throw std::runtime_error(fmt::format("no IMU samples decoded from {} ({})",
                                          summary.source_description,
-                                         component::counters_text(summary.source_health)));
+                                         tools::counters_text(summary.source_health)));
   }
   return 0;
 }

@@ -13,7 +13,7 @@
 #include "gyrocompass/component/dds/writer.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/input_validation.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 
 namespace gyrocompass::app {
@@ -87,7 +87,7 @@ SendCommand::SendCommand(CLI::App& parent) {
 
 int SendCommand::execute() {
   using namespace component;
-  const gyrocompass_Time stamp = to_idl_time(wall_clock_ns());
+  const gyrocompass_Time stamp = to_idl_time(runtime::wall_clock_ns());
   if (topic_ == "Position") {
     gyrocompass_Position msg{};
     msg.sensor_id = sensor_id_.data();

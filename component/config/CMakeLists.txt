@@ -13,12 +13,13 @@ target_include_directories(gyrocompass_config
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(gyrocompass_config
   PUBLIC gyrocompass::estimator
-  PRIVATE yaml-cpp)
+  PRIVATE gyrocompass::common yaml-cpp)
 target_compile_features(gyrocompass_config PUBLIC cxx_std_20)
 set_target_properties(gyrocompass_config PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME config)
 gyrocompass_warnings(gyrocompass_config)
+gyrocompass_check_links(gyrocompass_config gyrocompass::estimator gyrocompass::common yaml-cpp)
 
 include(GNUInstallDirs)
 install(TARGETS gyrocompass_config

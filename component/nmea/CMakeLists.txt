@@ -12,4 +12,6 @@ target_include_directories(gyrocompass_nmea PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_features(gyrocompass_nmea PUBLIC cxx_std_20)
 set_target_properties(gyrocompass_nmea PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME nmea)
+target_link_libraries(gyrocompass_nmea PUBLIC gyrocompass::common)
 gyrocompass_warnings(gyrocompass_nmea)
+gyrocompass_check_links(gyrocompass_nmea gyrocompass::common)

@@ -13,7 +13,8 @@
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 #include "gyrocompass/component/input_controller.hpp"
-#include "gyrocompass/component/nmea_output.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
+#include "gyrocompass/runtime/nmea_output.hpp"
 #include "gyrocompass/component/ros2_mirror.hpp"
 
 namespace gyrocompass::component {
@@ -40,7 +41,7 @@ PublisherSettings publisher_settings(const config::Config& c) {
 
 std::string summary_text(const RunSummary& s) {
   std::string text =
-      fmt::format("final: {}; {} samples, {} published, {} publish errors", status_text(s.solution),
+      fmt::format("final: {}; {} samples, {} published, {} publish errors", runtime::status_text(s.solution),
                   s.samples_total, s.published_count, s.publish_errors);
   text += s.end_of_stream ? ", end of stream" : ", stopped";
   if (!s.readers_acked) text += ", not all readers acknowledged the final samples";
@@ -48,7 +49,7 @@ std::string summary_text(const RunSummary& s) {
 }
 
 Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSource> source,
-                     std::unique_ptr<ConsoleStatus> console)
+                     std::unique_ptr<runtime::ConsoleStatus> console)
     : config_(config),
       source_(std::move(source)),
       source_description_(source_->describe()),
@@ -56,7 +57,7 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
       aligner_(config_.alignment, estimator::EarthModel(config_.latitude_deg, config_.height_m)),
       publisher_(publisher_settings(config_)),
       console_(console ? std::move(console)
-                       : std::make_unique<ConsoleStatus>(::isatty(STDERR_FILENO) == 1)),
+                       : std::make_unique<runtime::ConsoleStatus>(::isatty(STDERR_FILENO) == 1)),
       heading_pacer_(config_.heading_rate_hz),
       attitude_pacer_(config_.attitude_rate_hz > 0.0 ? config_.attitude_rate_hz
                                                      : config_.heading_rate_hz),
@@ -64,7 +65,7 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
   spdlog::info("source {}; sensor_id {}; latitude {} deg, height {} m; window {} s; DDS domain {}",
                source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
                config_.alignment.window_s, config_.domain_id);
-  nmea_ = make_nmea_output(config_.nmea);
+  nmea_ = runtime::make_nmea_output(config_.nmea);
   if (config_.ros2.enabled) {
     ros2_ = std::make_unique<Ros2Mirror>(publisher_.participant(), config_.ros2.ros_namespace,
                                          config_.alignment.gyro_bias_rad_s,
@@ -115,7 +116,7 @@ void Component::publish_health(gyrocompass_SourceState source_state) {
     last_error_ = publisher_.last_error();
   }
   const HealthInputs inputs{.sensor_id = config_.sensor_id,
-                            .stamp = to_idl_time(wall_clock_ns()),
+                            .stamp = to_idl_time(runtime::wall_clock_ns()),
                             .source_description = source_description_,
                             .source = health,
                             .solution = aligner_.solution(),
@@ -167,12 +168,12 @@ void Component::note_source_error() {
 }
 
 void Component::on_sample(const hal::ImuSample& sample) {
-  if (!stamp_clock_.anchored()) stamp_clock_.anchor(sample.t_ns, wall_clock_ns());
+  if (!stamp_clock_.anchored()) stamp_clock_.anchor(sample.t_ns, runtime::wall_clock_ns());
   ++samples_total_;
   last_t_ns_ = sample.t_ns;
   temperature_c_ = sample.temperature_c;
   const estimator::AlignmentState before = aligner_.solution().state;
-  const estimator::ImuMeasurement measurement = to_measurement(sample);
+  const estimator::ImuMeasurement measurement = runtime::to_measurement(sample);
   if (ros2_) ros2_->add(measurement);
   // During a calibration campaign the samples go to it, not to the aligner.
   const estimator::AlignmentState after =
@@ -188,7 +189,7 @@ void Component::on_sample(const hal::ImuSample& sample) {
     publisher_.publish(
         make_imu_sample(sample, config_.sensor_id, to_idl_time(stamp_clock_.host_ns(sample.t_ns))));
   }
-  if (nmea_) nmea_->update(sample.t_ns, to_nmea_fix(aligner_.solution()));
+  if (nmea_) nmea_->update(sample.t_ns, runtime::to_nmea_fix(aligner_.solution()));
 }
 
 RunSummary Component::run() {

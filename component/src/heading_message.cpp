@@ -7,13 +7,6 @@
 
 namespace gyrocompass::component {
 
-double heading_rad_to_deg(double heading_rad) noexcept {
-  double deg = std::fmod(heading_rad * 180.0 / std::numbers::pi, 360.0);
-  if (deg < 0.0) deg += 360.0;
-  if (deg >= 360.0) deg = 0.0;  // -tiny + 360 rounds to 360
-  return deg;
-}
-
 gyrocompass_Heading make_heading(const estimator::AlignmentSolution& solution,
                                  const std::string& sensor_id, const gyrocompass_Time& stamp,
                                  double window_s, double latitude_deg) noexcept {

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "gyrocompass/component/idl_time.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 
 namespace gyrocompass::component {
@@ -48,7 +48,7 @@ void InputController::rebuild_aligner() noexcept {
 }
 
 void InputController::publish_calibration() noexcept {
-  if (calibration_.computed_wall_ns == 0) calibration_.computed_wall_ns = wall_clock_ns();
+  if (calibration_.computed_wall_ns == 0) calibration_.computed_wall_ns = runtime::wall_clock_ns();
   const gyrocompass_Calibration msg =
       make_calibration(calibration_, config_.sensor_id, to_idl_time(calibration_.computed_wall_ns));
   if (!writer_.publish(msg)) spdlog::warn("{}", writer_.last_error());
@@ -173,7 +173,7 @@ void InputController::end_campaign() noexcept {
       record.method.clear();
     }
     record.poses = static_cast<std::uint32_t>(result.poses);
-    record.computed_wall_ns = wall_clock_ns();
+    record.computed_wall_ns = runtime::wall_clock_ns();
     calibration_ = std::move(record);
     apply_biases(calibration_, config_);
     publish_calibration();

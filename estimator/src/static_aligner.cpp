@@ -8,11 +8,14 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gyrocompass/common/range.hpp"
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::estimator {
 namespace {
 
-constexpr double kNsPerS = 1.0e9;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kNsPerS;
+using common::kRadPerDeg;
 // fault_reason is reserved to this size at construction so that add() never allocates;
 // longer texts are truncated.
 constexpr std::size_t kReasonCapacity = 255;
@@ -21,12 +24,7 @@ constexpr char kAxisName[3] = {'x', 'y', 'z'};
 constexpr std::size_t kMaxWindowBlocks = 360000;
 
 void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    char text[200];
-    std::snprintf(text, sizeof text, "AlignerConfig: %s = %.10g is outside %s", field, value,
-                  range);
-    throw std::invalid_argument(text);
-  }
+  common::require_in_range(ok, "AlignerConfig", field, value, range);
 }
 
 bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }

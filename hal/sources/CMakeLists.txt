@@ -7,5 +7,5 @@ target_include_directories(gyrocompass_sources PUBLIC
 target_link_libraries(gyrocompass_sources PUBLIC gyrocompass::hal gyrocompass::hal_sim)
 set_target_properties(gyrocompass_sources PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sources)
 gyrocompass_warnings(gyrocompass_sources)
-gyrocompass_hal_check_links(gyrocompass_sources
+gyrocompass_check_links(gyrocompass_sources
   gyrocompass::hal gyrocompass::hal_sim)

@@ -1,16 +1,12 @@
 # The field tools (gyrocompass::tools) on simulated data: calibration file round trip, calibration
 # and Allan runs through the byte path, the bearing campaign against GeographicLib azimuths.
-if(NOT TARGET gyrocompass_tools)
-  # Until component/CMakeLists.txt adds component/tools itself.
-  add_subdirectory(${PROJECT_SOURCE_DIR}/component/tools ${CMAKE_BINARY_DIR}/component/tools)
-endif()
 gyrocompass_add_gtest(gyrocompass_tools_tests
   SOURCES
     calibration_file_test.cpp
     calibration_run_test.cpp
     allan_run_test.cpp
     bearing_campaign_test.cpp
-  LIBS gyrocompass::tools gyrocompass::sources gyrocompass::hal_sim GeographicLib::GeographicLib
+  LIBS gyrocompass::tools gyrocompass::runtime gyrocompass::sources gyrocompass::hal_sim GeographicLib::GeographicLib
   LABELS accuracy)
 target_include_directories(gyrocompass_tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/tests/calibration)
@@ -19,22 +15,20 @@ target_compile_definitions(gyrocompass_tools_tests PRIVATE
 
 # The reproduction of the paper's Fig. 3 and Table I (scripts/accuracy.sh); not a test.
 add_executable(gyrocompass_accuracy_report accuracy_report.cpp)
-target_link_libraries(gyrocompass_accuracy_report PRIVATE gyrocompass::tools gyrocompass::sources
+target_link_libraries(gyrocompass_accuracy_report PRIVATE gyrocompass::tools gyrocompass::runtime gyrocompass::sources
   gyrocompass::hal_sim GeographicLib::GeographicLib)
 gyrocompass_warnings(gyrocompass_accuracy_report)
 
 # The command line end to end (needs the gyrocompass executable with the tool commands).
-if(TARGET gyrocompass)
-  add_test(NAME gyrocompass_cli_calibration_workflow
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_workflow.sh $<TARGET_FILE:gyrocompass>
-            ${CMAKE_CURRENT_SOURCE_DIR}/data)
-  set_tests_properties(gyrocompass_cli_calibration_workflow PROPERTIES LABELS "accuracy;cli"
-    TIMEOUT 300)
-  add_test(NAME gyrocompass_cli_calibrate_needs_source COMMAND gyrocompass calibrate)
-  set_tests_properties(gyrocompass_cli_calibrate_needs_source PROPERTIES LABELS "accuracy;cli"
-    PASS_REGULAR_EXPRESSION "--source is required")
-  add_test(NAME gyrocompass_cli_bearing_bad_point
-    COMMAND gyrocompass bearing azimuth --observer 95,8 --landmark 49,8)
-  set_tests_properties(gyrocompass_cli_bearing_bad_point PROPERTIES LABELS "accuracy;cli"
-    PASS_REGULAR_EXPRESSION "observer \\(95, 8\\) deg: latitude must be in \\[-90, 90\\]")
-endif()
+add_test(NAME gyrocompass_cli_calibration_workflow
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_workflow.sh $<TARGET_FILE:gyrocompass>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(gyrocompass_cli_calibration_workflow PROPERTIES LABELS "accuracy;cli"
+  TIMEOUT 300)
+add_test(NAME gyrocompass_cli_calibrate_needs_source COMMAND gyrocompass calibrate)
+set_tests_properties(gyrocompass_cli_calibrate_needs_source PROPERTIES LABELS "accuracy;cli"
+  PASS_REGULAR_EXPRESSION "--source is required")
+add_test(NAME gyrocompass_cli_bearing_bad_point
+  COMMAND gyrocompass bearing azimuth --observer 95,8 --landmark 49,8)
+set_tests_properties(gyrocompass_cli_bearing_bad_point PROPERTIES LABELS "accuracy;cli"
+  PASS_REGULAR_EXPRESSION "observer \\(95, 8\\) deg: latitude must be in \\[-90, 90\\]")

@@ -31,6 +31,7 @@
 #include "gyrocompass/estimator/calibration/static_detector.hpp"
 #include "gyrocompass/estimator/triad.hpp"
 #include "gyrocompass/hal/open_source.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/sim_sample_source.hpp"
 #include "gyrocompass/tools/bearing_campaign.hpp"
@@ -93,7 +94,7 @@ void run_imu(std::uint64_t seed, std::mt19937_64& rng, const est::EarthModel& ea
   {
     sim::SimSampleSource source(campaign);
     (void)tools::read_all(source,
-                          [&](const gyrocompass::hal::ImuSample& s) { detector.add(tools::measurement_of(s)); });
+                          [&](const gyrocompass::hal::ImuSample& s) { detector.add(gyrocompass::runtime::to_measurement(s)); });
     detector.finish();
   }
   est::CalibrationOptions paper_options;

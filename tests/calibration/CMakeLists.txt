@@ -7,6 +7,6 @@ gyrocompass_add_gtest(gyrocompass_calibration_tests
     bias_calibration_test.cpp
     calibration_acceptance_test.cpp
     calibration_campaign_test.cpp
-  LIBS gyrocompass::estimator gyrocompass::hal_sim GeographicLib::GeographicLib
+  LIBS gyrocompass::estimator gyrocompass::runtime gyrocompass::hal_sim GeographicLib::GeographicLib
   LABELS calibration)
 target_include_directories(gyrocompass_calibration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include "gyrocompass/hal/imu_source.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_sample_source.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 
 namespace gyrocompass::caltest {
 
@@ -21,14 +22,7 @@ inline constexpr double kDeg = std::numbers::pi / 180.0;
 inline constexpr double kRadSPerDegH = kDeg / 3600.0;
 inline constexpr double kM_S2PerMg = 9.80665e-3;  // the unit mg (standard gravity), not local g
 
-inline estimator::ImuMeasurement to_measurement(const hal::ImuSample& s) {
-  estimator::ImuMeasurement m;
-  m.t_ns = s.t_ns;
-  m.gyro_rad_s = Eigen::Vector3d(s.gyro_rad_s[0], s.gyro_rad_s[1], s.gyro_rad_s[2]);
-  m.accel_m_s2 = Eigen::Vector3d(s.accel_m_s2[0], s.accel_m_s2[1], s.accel_m_s2[2]);
-  m.valid = s.all_valid();
-  return m;
-}
+using runtime::to_measurement;
 
 /// Feeds every sample of `source` to `detector`, then finish().
 inline void run_detector(hal::ImuSource& source, estimator::StaticDetector& detector) {

@@ -5,9 +5,7 @@
 # DDS tests point CYCLONEDDS_URI at cyclonedds-loopback.xml (see that file and docs/topics.md)
 # and use a domain id of their own: dds_wrapper 150-153, component 154-158, e2e 160-169.
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/config/CMakeLists.txt")
-  add_subdirectory(config)
-endif()
+add_subdirectory(config)
 
 set(GYROCOMPASS_TEST_CYCLONEDDS_XML "${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
 

@@ -169,7 +169,7 @@ class ComponentTest : public ::testing::Test {
 
   RunSummary run(const config::Config& config, ScriptedSource::Script script) {
     Component component(config, std::make_unique<ScriptedSource>(script),
-                        std::make_unique<ConsoleStatus>(false));
+                        std::make_unique<runtime::ConsoleStatus>(false));
     return component.run();
   }
 };
@@ -294,7 +294,7 @@ TEST_F(ComponentTest, StopEndsTheRunWithoutTheEndOfTheStream) {
   script.samples = 100;
   script.endless_timeouts = true;
   Component component(test_config(kStopDomain, id), std::make_unique<ScriptedSource>(script),
-                      std::make_unique<ConsoleStatus>(false));
+                      std::make_unique<runtime::ConsoleStatus>(false));
   std::thread stopper([&] {
     std::this_thread::sleep_for(300ms);
     component.stop();

@@ -22,7 +22,7 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/publisher.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 #include "gyrocompass/estimator/triad.hpp"
@@ -234,11 +234,11 @@ TEST_F(EndToEnd, EchoWithMaxAgeDropsASampleStampedTooLongAgo) {
   msg.sensor_id = const_cast<char*>(id.c_str());
   msg.state = gyrocompass_ALIGNED;
   msg.heading_deg = 11.0;
-  msg.stamp = component::to_idl_time(component::wall_clock_ns() - 2'000'000'000);
+  msg.stamp = component::to_idl_time(runtime::wall_clock_ns() - 2'000'000'000);
   ASSERT_TRUE(publisher.publish(msg));
   std::this_thread::sleep_for(200ms);
   msg.heading_deg = 22.0;
-  msg.stamp = component::to_idl_time(component::wall_clock_ns());
+  msg.stamp = component::to_idl_time(runtime::wall_clock_ns());
   ASSERT_TRUE(publisher.publish(msg));
   // THEN echo prints only the fresh one and says on stderr that it dropped one
   const std::optional<int> code = echo.wait_for(25s);

@@ -49,7 +49,7 @@ class RunningComponent {
  public:
   RunningComponent(const config::Config& config, const hal::sim::SimConfig& sim,
                    const std::function<void(Component&)>& before_run = {})
-      : component_(config, hal::sim::make_sim_source(sim), std::make_unique<ConsoleStatus>(false)) {
+      : component_(config, hal::sim::make_sim_source(sim), std::make_unique<runtime::ConsoleStatus>(false)) {
     if (before_run) before_run(component_);
     thread_ = std::thread([this] {
       summary_ = component_.run();

@@ -13,6 +13,7 @@
 #include "gyrocompass/component/heading_message.hpp"
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/estimator/triad.hpp"
 
 namespace gyrocompass::component {
@@ -260,13 +261,13 @@ TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {
   sample.accel_m_s2 = {0.1, -0.2, -7.5};
   sample.temperature_c = 41.0;
   sample.sequence = 99;
-  const estimator::ImuMeasurement m = to_measurement(sample);
+  const estimator::ImuMeasurement m = runtime::to_measurement(sample);
   EXPECT_EQ(m.t_ns, 123'000'000);
   EXPECT_EQ(m.gyro_rad_s, Eigen::Vector3d(1e-5, -2e-5, 3e-5));
   EXPECT_EQ(m.accel_m_s2, Eigen::Vector3d(0.1, -0.2, -7.5));
   EXPECT_TRUE(m.valid);
   sample.status = 0x73;  // accel z invalid
-  EXPECT_FALSE(to_measurement(sample).valid);
+  EXPECT_FALSE(runtime::to_measurement(sample).valid);
 
   const std::string id = "imu-1";
   const gyrocompass_ImuSample raw = make_imu_sample(sample, id, kStamp);

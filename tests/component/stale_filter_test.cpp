@@ -1,14 +1,14 @@
 // The reader-side stale-sample guard (stale_filter.hpp): ages are computed by hand from the
 // stamps given, the filter's verdicts and counters are checked against them.
 
-#include "gyrocompass/component/stale_filter.hpp"
+#include "gyrocompass/runtime/stale_filter.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdint>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 namespace {
 
 using namespace std::chrono_literals;
@@ -51,4 +51,4 @@ TEST(StaleFilter, GivenMaxAgeZeroThenOffAndEverythingAccepted) {
 }
 
 }  // namespace
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -5,13 +5,18 @@
 #include <cstdint>
 #include <vector>
 
-#include "gyrocompass/component/device_time_pacer.hpp"
+#include "gyrocompass/runtime/device_time_pacer.hpp"
 #include "gyrocompass/component/idl_time.hpp"
-#include "gyrocompass/component/rate_meter.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/rate_meter.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 namespace gyrocompass::component {
 namespace {
+
+using runtime::DeviceTimePacer;
+using runtime::RateMeter;
+using runtime::StampClock;
+using runtime::wall_clock_ns;
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;

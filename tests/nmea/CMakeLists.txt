@@ -13,13 +13,11 @@ gyrocompass_add_gtest(nmea_component_test
   LABELS "component;nmea")
 target_include_directories(nmea_component_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-if(TARGET gyrocompass AND TARGET gyrocompass_component_test_support)
-  gyrocompass_add_gtest(nmea_e2e_test
-    SOURCES run_udp_test.cpp
-    LIBS gyrocompass::nmea gyrocompass_component_test_support
-    LABELS "nmea;e2e")
-  target_include_directories(nmea_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(nmea_e2e_test PRIVATE
-    GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
-  add_dependencies(nmea_e2e_test gyrocompass)
-endif()
+gyrocompass_add_gtest(nmea_e2e_test
+  SOURCES run_udp_test.cpp
+  LIBS gyrocompass::nmea gyrocompass_component_test_support
+  LABELS "nmea;e2e")
+target_include_directories(nmea_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(nmea_e2e_test PRIVATE
+  GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
+add_dependencies(nmea_e2e_test gyrocompass)

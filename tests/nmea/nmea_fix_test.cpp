@@ -5,12 +5,12 @@
 #include <numbers>
 #include <string>
 
-#include "gyrocompass/component/nmea_output.hpp"
+#include "gyrocompass/runtime/nmea_output.hpp"
 #include "gyrocompass/config/config.hpp"
 #include "nmea_parser.hpp"
 #include "udp_receiver.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 namespace {
 
 using estimator::AlignmentState;
@@ -92,4 +92,4 @@ TEST(NmeaOutputConfig, GivenABadDestinationThenAnErrorNamingItAndWhatIsAllowed) 
 }
 
 }  // namespace
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -16,7 +16,7 @@
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/publisher.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 #include "support/dds_test_config.hpp"
@@ -50,7 +50,7 @@ bool eventually(const std::function<bool()>& done, std::chrono::milliseconds lim
 gyrocompass_Heading heading_sample(const std::string& sensor_id, double heading_deg) {
   gyrocompass_Heading msg{};
   msg.sensor_id = const_cast<char*>(sensor_id.c_str());
-  msg.stamp = component::to_idl_time(component::wall_clock_ns());
+  msg.stamp = component::to_idl_time(runtime::wall_clock_ns());
   msg.state = gyrocompass_ALIGNED;
   msg.heading_deg = heading_deg;
   return msg;
@@ -105,7 +105,7 @@ TEST_F(QosTest, AttitudeAtItsConfiguredRateMissesNoDeadline) {
   msg.sensor_id = const_cast<char*>(id.c_str());
   // WHEN Attitude is written at 1 Hz for 2.5 s
   for (int i = 0; i < 3; ++i) {
-    msg.stamp = component::to_idl_time(component::wall_clock_ns());
+    msg.stamp = component::to_idl_time(runtime::wall_clock_ns());
     ASSERT_TRUE(publisher.publish(msg));
     std::this_thread::sleep_for(i < 2 ? 1s : 500ms);
   }

@@ -29,8 +29,8 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/idl_time.hpp"
-#include "gyrocompass/component/stale_filter.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/stale_filter.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 
@@ -84,6 +84,8 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   using namespace gyrocompass::component;
+  using gyrocompass::runtime::StaleFilter;
+  using gyrocompass::runtime::wall_clock_ns;
   Options o;
   if (!parse(argc, argv, o)) return 2;
   try {

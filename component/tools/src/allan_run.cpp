@@ -12,8 +12,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gyrocompass/common/text.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/hal/standard_gravity.hpp"
 #include "gyrocompass/tools/sample_loop.hpp"
 
 extern char** environ;
@@ -21,19 +22,12 @@ extern char** environ;
 namespace gyrocompass::tools {
 namespace {
 
-constexpr double kDegHPerRadS = 180.0 / std::numbers::pi * 3600.0;
-constexpr double kMgPerM_S2 = 1.0 / (1e-3 * hal::kStandardGravity_m_s2);
+constexpr double kDegHPerRadS = common::kDegPerRad * 3600.0;
+constexpr double kMgPerM_S2 = 1.0 / (1e-3 * common::kStandardGravity_m_s2);
 constexpr std::uint64_t kMinSamples = 100;
 constexpr char kAxis[3] = {'x', 'y', 'z'};
 
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char text[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(text, sizeof text, fmt, args);
-  va_end(args);
-  return text;
-}
+using common::format;
 
 double arw_deg_sqrt_h(double rad_sqrt_s) {
   return rad_sqrt_s / estimator::NoiseModel::from_datasheet(1.0, 1.0).gyro_arw_rad_sqrt_s;

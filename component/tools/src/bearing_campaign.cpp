@@ -12,27 +12,23 @@
 #include <random>
 #include <sstream>
 
+#include "gyrocompass/common/text.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/pose_schedule.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/write_simulation.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/tools/sample_loop.hpp"
 
 namespace gyrocompass::tools {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = common::kRadPerDeg;
 
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char text[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(text, sizeof text, fmt, args);
-  va_end(args);
-  return text;
-}
+using common::format;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -174,7 +170,7 @@ BearingCampaignResult evaluate_campaign(const std::string& csv_path,
     estimator::StaticAligner aligner(aligner_config,
                                      estimator::EarthModel(row.observer.latitude_deg, options.height_m));
     const auto source = hal::open_source(rb.uri);
-    (void)read_all(*source, [&](const hal::ImuSample& s) { aligner.add(measurement_of(s)); });
+    (void)read_all(*source, [&](const hal::ImuSample& s) { aligner.add(runtime::to_measurement(s)); });
     const auto& sol = aligner.solution();
     rb.state = sol.state;
     rb.averaging_s = sol.averaging_s;

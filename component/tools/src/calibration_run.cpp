@@ -5,25 +5,20 @@
 #include <cstdio>
 #include <numbers>
 
+#include "gyrocompass/common/text.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/hal/standard_gravity.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/tools/sample_loop.hpp"
 
 namespace gyrocompass::tools {
 namespace {
 
-constexpr double kDegHPerRadS = 180.0 / std::numbers::pi * 3600.0;
+constexpr double kDegHPerRadS = common::kDegPerRad * 3600.0;
 // 1 mg = 1e-3 standard gravity: the datasheet unit, not local gravity.
-constexpr double kMgPerM_S2 = 1.0 / (1e-3 * hal::kStandardGravity_m_s2);
+constexpr double kMgPerM_S2 = 1.0 / (1e-3 * common::kStandardGravity_m_s2);
 
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char text[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(text, sizeof text, fmt, args);
-  va_end(args);
-  return text;
-}
+using common::format;
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
 
@@ -54,7 +49,7 @@ CalibrationRun run_calibration(hal::ImuSource& source, const CalibrationRunOptio
   run.latitude_deg = options.latitude_deg;
   run.height_m = options.height_m;
   const ReadSummary summary = read_all(
-      source, [&](const hal::ImuSample& s) { detector.add(measurement_of(s)); }, options.stop);
+      source, [&](const hal::ImuSample& s) { detector.add(runtime::to_measurement(s)); }, options.stop);
   detector.finish();
   run.source_health = source.health();
   run.samples = summary.samples;

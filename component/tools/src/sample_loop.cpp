@@ -3,16 +3,9 @@
 #include <stdexcept>
 #include <thread>
 
-namespace gyrocompass::tools {
+#include "gyrocompass/common/text.hpp"
 
-estimator::ImuMeasurement measurement_of(const hal::ImuSample& s) noexcept {
-  estimator::ImuMeasurement m;
-  m.t_ns = s.t_ns;
-  m.gyro_rad_s = Eigen::Vector3d(s.gyro_rad_s[0], s.gyro_rad_s[1], s.gyro_rad_s[2]);
-  m.accel_m_s2 = Eigen::Vector3d(s.accel_m_s2[0], s.accel_m_s2[1], s.accel_m_s2[2]);
-  m.valid = s.all_valid();
-  return m;
-}
+namespace gyrocompass::tools {
 
 std::string counters_text(const hal::SourceHealth& h) {
   std::string text = "frames_ok=" + std::to_string(h.frames_ok) +
@@ -56,10 +49,10 @@ ReadSummary read_all(hal::ImuSource& source,
     if (status == hal::ReadStatus::kEndOfStream) break;
     if (status == hal::ReadStatus::kError) std::this_thread::sleep_for(kReadTimeout);
     if (std::chrono::steady_clock::now() - last_data > stall_timeout) {
-      throw std::runtime_error(source.describe() + ": no IMU data for " +
-                               std::to_string(std::chrono::duration<double>(stall_timeout).count()) +
-                               " s (" + std::to_string(summary.samples) + " samples so far; " +
-                               counters_text(source.health()) + ")");
+      throw std::runtime_error(common::format(
+          "%s: no IMU data for %g s (%llu samples so far; %s)", source.describe().c_str(),
+          std::chrono::duration<double>(stall_timeout).count(),
+          static_cast<unsigned long long>(summary.samples), counters_text(source.health()).c_str()));
     }
   }
   if (summary.samples == 0 && !summary.stopped) {

@@ -7,16 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "gyrocompass/common/range.hpp"
+
 namespace gyrocompass::estimator {
 namespace {
 
 void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    char text[200];
-    std::snprintf(text, sizeof text, "AllanAccumulator: %s = %.10g is outside %s", field, value,
-                  range);
-    throw std::invalid_argument(text);
-  }
+  common::require_in_range(ok, "AllanAccumulator", field, value, range);
 }
 
 /// round(first * 2^(j / per_octave)) for j = 0, 1, ... while below `limit`, without repeats.

@@ -7,10 +7,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::estimator {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double wrap_two_pi(double a) noexcept {

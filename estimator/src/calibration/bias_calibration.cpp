@@ -11,6 +11,9 @@
 #include <stdexcept>
 #include <unsupported/Eigen/NonLinearOptimization>
 
+#include "gyrocompass/common/range.hpp"
+#include "gyrocompass/common/text.hpp"
+
 namespace gyrocompass::estimator {
 namespace {
 
@@ -23,14 +26,7 @@ constexpr double kJointMaxLatitudeDeg = 87.0;
 constexpr std::size_t kBiasParameters = 3;
 constexpr std::size_t kFullParameters = 9;
 
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char text[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(text, sizeof text, fmt, args);
-  va_end(args);
-  return text;
-}
+using common::format;
 
 double median_abs(const Eigen::VectorXd& z) {
   std::vector<double> values(static_cast<std::size_t>(z.size()));
@@ -330,10 +326,7 @@ FitOutcome fit(Problem& problem, const char* sensor, std::size_t poses,
 }
 
 void require_option(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    throw std::invalid_argument(
-        format("CalibrationOptions: %s = %.10g is outside %s", field, value, range));
-  }
+  common::require_in_range(ok, "CalibrationOptions", field, value, range);
 }
 
 }  // namespace

@@ -8,32 +8,24 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gyrocompass/common/range.hpp"
+#include "gyrocompass/common/text.hpp"
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::estimator {
 namespace {
 
-constexpr double kNsPerS = 1.0e9;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using common::kDegPerRad;
+using common::kNsPerS;
 constexpr std::uint64_t kMinBlockSamples = 4;  // fewer: no meaningful variance
 constexpr char kAxisName[3] = {'x', 'y', 'z'};
 constexpr std::size_t kListedIntervals = 4;
 
 void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    char text[200];
-    std::snprintf(text, sizeof text, "StaticDetectorConfig: %s = %.10g is outside %s", field, value,
-                  range);
-    throw std::invalid_argument(text);
-  }
+  common::require_in_range(ok, "StaticDetectorConfig", field, value, range);
 }
 
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char text[320];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(text, sizeof text, fmt, args);
-  va_end(args);
-  return text;
-}
+using common::format;
 
 double median(std::vector<float> values) {
   if (values.empty()) return 0.0;

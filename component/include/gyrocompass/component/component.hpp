@@ -7,11 +7,11 @@
 #include <optional>
 #include <string>
 
-#include "gyrocompass/component/console_status.hpp"
-#include "gyrocompass/component/device_time_pacer.hpp"
+#include "gyrocompass/runtime/console_status.hpp"
+#include "gyrocompass/runtime/device_time_pacer.hpp"
 #include "gyrocompass/component/publisher.hpp"
-#include "gyrocompass/component/rate_meter.hpp"
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/rate_meter.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/config/config.hpp"
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
@@ -58,7 +58,7 @@ class Component {
   /// @throws std::invalid_argument for an out-of-range earth/aligner setting, dds::Error when a
   ///         DDS entity cannot be created.
   Component(const config::Config& config, std::unique_ptr<hal::ImuSource> source,
-            std::unique_ptr<ConsoleStatus> console = nullptr);
+            std::unique_ptr<runtime::ConsoleStatus> console = nullptr);
   ~Component();
   Component(const Component&) = delete;
   Component& operator=(const Component&) = delete;
@@ -89,22 +89,22 @@ class Component {
   double nominal_rate_hz_;
   estimator::StaticAligner aligner_;
   Publisher publisher_;
-  std::unique_ptr<ConsoleStatus> console_;
-  StampClock stamp_clock_;
-  DeviceTimePacer heading_pacer_;
-  DeviceTimePacer attitude_pacer_;  // publish.attitude_rate_hz
+  std::unique_ptr<runtime::ConsoleStatus> console_;
+  runtime::StampClock stamp_clock_;
+  runtime::DeviceTimePacer heading_pacer_;
+  runtime::DeviceTimePacer attitude_pacer_;  // publish.attitude_rate_hz
   bool attitude_due_ = false;       // the attitude grid passed since the last Attitude
   bool final_publish_ = false;      // the end of run(): Attitude goes out with the last Heading
   estimator::AlignmentState last_attitude_state_ = estimator::AlignmentState::kWaiting;
-  DeviceTimePacer health_pacer_;
-  RateMeter rate_meter_;
+  runtime::DeviceTimePacer health_pacer_;
+  runtime::RateMeter rate_meter_;
   std::atomic<bool> stop_requested_{false};
   std::uint64_t samples_total_ = 0;
   double temperature_c_ = 0.0;
   std::int64_t last_t_ns_ = 0;
   std::uint64_t publish_errors_seen_ = 0;
   std::string last_error_;  // most recent source or publish error
-  std::optional<DeviceTimePacer> imu_pacer_;  // ImuSample decimation (publish.imu_rate_hz > 0)
+  std::optional<runtime::DeviceTimePacer> imu_pacer_;  // ImuSample decimation (publish.imu_rate_hz > 0)
   WriterStatusCounts dds_status_seen_;        // listener counts at the last log_dds_status()
   std::unique_ptr<nmea::Output> nmea_;  // NMEA 0183 output (nmea.enabled), else nullptr
   std::unique_ptr<Ros2Mirror> ros2_;     // ROS 2 mirror (ros2.enabled), else nullptr

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/estimator/static_aligner.hpp"
 
 namespace gyrocompass::component {
@@ -20,7 +21,7 @@ namespace gyrocompass::component {
                                                const gyrocompass_Time& stamp, double window_s,
                                                double latitude_deg) noexcept;
 
-/// Radians -> degrees, wrapped to [0, 360).
-[[nodiscard]] double heading_rad_to_deg(double heading_rad) noexcept;
+/// Radians -> degrees, wrapped to [0, 360) (common/units.hpp).
+using common::heading_rad_to_deg;
 
 }  // namespace gyrocompass::component

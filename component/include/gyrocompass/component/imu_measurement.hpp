@@ -4,13 +4,9 @@
 
 #include <string>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/imu_sample.hpp"
 
 namespace gyrocompass::component {
-
-/// HAL sample -> estimator input (same body frame, same device time; valid = all status bits).
-[[nodiscard]] estimator::ImuMeasurement to_measurement(const hal::ImuSample& sample) noexcept;
 
 /// HAL sample -> raw ImuSample topic sample; it points into `sensor_id` (keep it alive).
 /// @param stamp mapped device time of sample.t_ns (see StampClock)

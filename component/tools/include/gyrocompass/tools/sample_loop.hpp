@@ -6,13 +6,9 @@
 #include <functional>
 #include <string>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
 
 namespace gyrocompass::tools {
-
-/// HAL sample -> estimator input (same body frame and device time; valid = all status bits).
-[[nodiscard]] estimator::ImuMeasurement measurement_of(const hal::ImuSample& sample) noexcept;
 
 /// What read_all() saw.
 struct ReadSummary {
@@ -25,7 +21,9 @@ struct ReadSummary {
   double rate_hz = 0.0;
 };
 
-/// Reads `source` to its end (or `max_samples`, 0 = all), calling `on_sample` for each sample.
+/// The one read loop of the offline jobs (align, calibrate, allan, bearing): reads `source` to
+/// its end (or `max_samples`, 0 = all), calling `on_sample` for each sample. Stops early when
+/// `stop` becomes true. A read error waits one read timeout (100 ms) before the next read.
 /// @throws std::runtime_error when nothing arrives for `stall_timeout` (naming the source and
 ///         the decoder counters) or when the source delivered no sample at all.
 ReadSummary read_all(hal::ImuSource& source,
@@ -33,7 +31,8 @@ ReadSummary read_all(hal::ImuSource& source,
                      const std::atomic<bool>* stop = nullptr, std::uint64_t max_samples = 0,
                      std::chrono::milliseconds stall_timeout = std::chrono::seconds(10));
 
-/// "frames_ok=... crc_errors=... ..." for messages.
+/// "frames_ok=0 crc_errors=0 resyncs=1 bytes_discarded=4096 sequence_gaps=0 truncated_bytes=0
+/// parse_errors=0 io_errors=0[ last_error='...']" (the decoder counters, for messages and logs).
 [[nodiscard]] std::string counters_text(const hal::SourceHealth& health);
 
 }  // namespace gyrocompass::tools

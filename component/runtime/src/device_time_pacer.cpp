@@ -1,9 +1,9 @@
-#include "gyrocompass/component/device_time_pacer.hpp"
+#include "gyrocompass/runtime/device_time_pacer.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 DeviceTimePacer::DeviceTimePacer(double rate_hz) noexcept
     : period_ns_(std::max<std::int64_t>(1, std::llround(1e9 / rate_hz))) {}
@@ -18,4 +18,4 @@ bool DeviceTimePacer::due(std::int64_t t_ns) noexcept {
   return true;
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

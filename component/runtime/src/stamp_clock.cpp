@@ -1,9 +1,9 @@
-#include "gyrocompass/component/stamp_clock.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 #include <cassert>
 #include <chrono>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 std::int64_t wall_clock_ns() noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -21,4 +21,4 @@ std::int64_t StampClock::host_ns(std::int64_t t_ns) const noexcept {
   return offset_ns_ + t_ns;
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -6,7 +6,7 @@
 
 #include "gyrocompass/estimator/static_aligner.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// One line of alignment status: state, progress %, heading +/- sigma, pitch, roll, averaging
 /// time, e.g. "ALIGNED 100% heading 123.41 +/- 0.76 deg  pitch 5.00 deg  roll -3.00 deg  avg 30.0
@@ -43,4 +43,4 @@ class ConsoleStatus {
   std::chrono::steady_clock::time_point last_draw_{};
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -3,9 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "gyrocompass/component/offline_alignment.hpp"
+#include "gyrocompass/tools/offline_alignment.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::tools {
 
 /// The `align --json` object: state, heading_deg, heading_std_deg, pitch_deg, pitch_std_deg,
 /// roll_deg, roll_std_deg (null without an estimate), samples (in the average), samples_read,
@@ -16,4 +16,4 @@ namespace gyrocompass::component {
 /// A readable multi-line summary of the same.
 [[nodiscard]] std::string alignment_text(const OfflineAlignment& result);
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::tools

@@ -2,7 +2,7 @@
 
 #include <atomic>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// A stop request that a SignalStopper can set and a loop can poll.
 struct StopFlag {
@@ -13,4 +13,4 @@ struct StopFlag {
   }
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

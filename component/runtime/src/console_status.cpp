@@ -1,25 +1,22 @@
-#include "gyrocompass/component/console_status.hpp"
+#include "gyrocompass/runtime/console_status.hpp"
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
-#include "gyrocompass/component/alignment_state.hpp"
+#include "gyrocompass/common/units.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using common::kDegPerRad;
 constexpr std::int64_t kStatusPeriodNs = 5'000'000'000;  // device time
 constexpr std::chrono::milliseconds kRedrawPeriod{100};  // wall clock
 
-const char* name(estimator::AlignmentState state) noexcept {
-  return state_name(to_idl_state(state));
-}
+const char* name(estimator::AlignmentState state) noexcept { return estimator::to_string(state); }
 
 }  // namespace
 
@@ -84,4 +81,4 @@ void ConsoleStatus::finish(const std::string& summary) {
   spdlog::info("{}", summary);
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

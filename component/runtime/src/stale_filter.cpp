@@ -1,8 +1,8 @@
-#include "gyrocompass/component/stale_filter.hpp"
+#include "gyrocompass/runtime/stale_filter.hpp"
 
 #include <algorithm>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 bool StaleFilter::accept(std::int64_t source_stamp_ns, std::int64_t now_wall_ns) noexcept {
   if (!enabled()) {
@@ -20,4 +20,4 @@ bool StaleFilter::accept(std::int64_t source_stamp_ns, std::int64_t now_wall_ns)
   return true;
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

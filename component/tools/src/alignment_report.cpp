@@ -1,17 +1,15 @@
-#include "gyrocompass/component/alignment_report.hpp"
+#include "gyrocompass/tools/alignment_report.hpp"
 
 #include <spdlog/fmt/fmt.h>
 
-#include <numbers>
+#include "gyrocompass/common/units.hpp"
+#include "gyrocompass/tools/sample_loop.hpp"
 
-#include "gyrocompass/component/alignment_state.hpp"
-#include "gyrocompass/component/heading_message.hpp"
-
-namespace gyrocompass::component {
+namespace gyrocompass::tools {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using common::kDegPerRad;
 
 nlohmann::json counters_json(const hal::SourceHealth& h) {
   return {{"frames_ok", h.frames_ok},
@@ -31,9 +29,9 @@ nlohmann::json counters_json(const hal::SourceHealth& h) {
 nlohmann::json alignment_json(const OfflineAlignment& r) {
   const estimator::AlignmentSolution& s = r.solution;
   nlohmann::json j;
-  j["state"] = state_name(to_idl_state(s.state));
+  j["state"] = estimator::to_string(s.state);
   if (s.attitude_valid) {
-    j["heading_deg"] = heading_rad_to_deg(s.attitude.heading_rad);
+    j["heading_deg"] = common::heading_rad_to_deg(s.attitude.heading_rad);
     j["heading_std_deg"] = s.uncertainty.heading_std_rad * kDegPerRad;
     j["pitch_deg"] = s.attitude.pitch_rad * kDegPerRad;
     j["pitch_std_deg"] = s.uncertainty.pitch_std_rad * kDegPerRad;
@@ -65,13 +63,13 @@ std::string alignment_text(const OfflineAlignment& r) {
   const estimator::AlignmentSolution& s = r.solution;
   std::string text = fmt::format("source     {}\n", r.source_description);
   text += fmt::format(
-      "state      {}{}\n", state_name(to_idl_state(s.state)),
+      "state      {}{}\n", estimator::to_string(s.state),
       s.state == estimator::AlignmentState::kAligned
           ? ""
           : fmt::format(" (averaged {:.1f} s of the {:.1f} s window)", s.averaging_s, r.window_s));
   if (s.attitude_valid) {
     text += fmt::format("heading    {:.3f} deg +/- {:.3f} deg (1 sigma, true north)\n",
-                        heading_rad_to_deg(s.attitude.heading_rad),
+                        common::heading_rad_to_deg(s.attitude.heading_rad),
                         s.uncertainty.heading_std_rad * kDegPerRad);
     text += fmt::format("pitch      {:.3f} deg +/- {:.4f} deg\n", s.attitude.pitch_rad * kDegPerRad,
                         s.uncertainty.pitch_std_rad * kDegPerRad);
@@ -91,4 +89,4 @@ std::string alignment_text(const OfflineAlignment& r) {
   return text;
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::tools

@@ -9,7 +9,7 @@
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::tools {
 
 /// Result of north seeking over a whole recording (`gyrocompass align`).
 struct OfflineAlignment {
@@ -23,12 +23,8 @@ struct OfflineAlignment {
   bool stopped = false;            ///< interrupted before the end of the stream
 };
 
-/// "frames_ok=0 crc_errors=0 resyncs=1 bytes_discarded=4096 sequence_gaps=0 truncated_bytes=0
-/// parse_errors=0 io_errors=..." (the decoder counters, for error messages and logs).
-[[nodiscard]] std::string counters_text(const hal::SourceHealth& health);
-
-/// Reads `source` to its end and feeds a StaticAligner configured from `config` (latitude,
-/// height, alignment). No DDS. Stops early when `stop` becomes true.
+/// Reads `source` to its end (read_all()) and feeds a StaticAligner configured from `config`
+/// (latitude, height, alignment). No DDS. Stops early when `stop` becomes true.
 /// @throws std::runtime_error when the source delivered no sample at all (the message names the
 ///         source and the decoder counters), or when it delivered nothing for `stall_timeout`
 ///         (a device that sends nothing); std::invalid_argument for bad earth/aligner settings.
@@ -36,4 +32,4 @@ struct OfflineAlignment {
     hal::ImuSource& source, const config::Config& config, const std::atomic<bool>* stop = nullptr,
     std::chrono::milliseconds stall_timeout = std::chrono::seconds(10));
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::tools

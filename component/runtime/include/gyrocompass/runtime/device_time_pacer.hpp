@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// Decides when a periodic publication is due, on the DEVICE timeline, so that file playback at
 /// any speed publishes the same samples. Due instants are the multiples of the period
@@ -23,4 +23,4 @@ class DeviceTimePacer {
   std::int64_t next_ns_ = 0;
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

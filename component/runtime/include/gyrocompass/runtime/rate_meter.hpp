@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// Measured sample rate over the host wall clock between two reports: (samples since the last
 /// call) / (host seconds since the last call). With file playback faster than real time this
@@ -21,4 +21,4 @@ class RateMeter {
   std::int64_t last_ns_ = 0;
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -2,7 +2,7 @@
 
 #include <csignal>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// While alive, SIGINT and SIGTERM call `target.stop()`, which must be async-signal-safe (an
 /// atomic store, as Component::stop() is). The first signal also restores the default action,
@@ -30,4 +30,4 @@ class SignalStopper {
   struct sigaction previous_term_ {};
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

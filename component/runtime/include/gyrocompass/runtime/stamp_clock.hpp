@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// Host wall clock now [ns since the POSIX epoch] (std::chrono::system_clock).
 [[nodiscard]] std::int64_t wall_clock_ns() noexcept;
@@ -24,4 +24,4 @@ class StampClock {
   std::int64_t offset_ns_ = 0;  // host_ns - t_ns
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdint>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// A reader-side guard against stale samples: drops a sample whose source timestamp is older
 /// than `max_age` on the reader's wall clock.
@@ -40,4 +40,4 @@ class StaleFilter {
   std::int64_t oldest_dropped_ns_ = 0;
 };
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -1,6 +1,6 @@
-#include "gyrocompass/component/rate_meter.hpp"
+#include "gyrocompass/runtime/rate_meter.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 double RateMeter::update(std::uint64_t samples_total, std::int64_t host_ns) noexcept {
   double rate_hz = 0.0;
@@ -14,4 +14,4 @@ double RateMeter::update(std::uint64_t samples_total, std::int64_t host_ns) noex
   return rate_hz;
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -1,21 +1,16 @@
-#include "gyrocompass/component/nmea_output.hpp"
+#include "gyrocompass/runtime/nmea_output.hpp"
 
 #include <spdlog/spdlog.h>
 
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
-#include "gyrocompass/component/heading_message.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/nmea/destination.hpp"
 #include "gyrocompass/nmea/sinks.hpp"
 
-namespace gyrocompass::component {
-namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-}  // namespace
+namespace gyrocompass::runtime {
+using common::kDegPerRad;
 
 std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config) {
   if (!config.enabled) return nullptr;
@@ -41,7 +36,7 @@ nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept {
   nmea::Fix fix;
   fix.aligned = levelled && solution.state == AlignmentState::kAligned;
   fix.attitude_valid = levelled;
-  fix.heading_deg = heading_rad_to_deg(solution.attitude.heading_rad);
+  fix.heading_deg = common::heading_rad_to_deg(solution.attitude.heading_rad);
   fix.pitch_deg = solution.attitude.pitch_rad * kDegPerRad;
   fix.roll_deg = solution.attitude.roll_rad * kDegPerRad;
   fix.state = estimator::to_string(solution.state);
@@ -51,4 +46,4 @@ nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept {
   return fix;
 }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -6,7 +6,7 @@
 #include "gyrocompass/estimator/static_aligner.hpp"
 #include "gyrocompass/nmea/output.hpp"
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 /// The NMEA 0183 output configured by `nmea.*` (docs/nmea.md), or nullptr when nmea.enabled is
 /// false. Opens the destination (resolves the UDP host, opens the serial port) once.
@@ -18,4 +18,4 @@ namespace gyrocompass::component {
 /// predicted heading sigma) while the attitude is valid in COLLECTING or ALIGNED.
 [[nodiscard]] nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept;
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime

@@ -1,9 +1,9 @@
-#include "gyrocompass/component/signal_stopper.hpp"
+#include "gyrocompass/runtime/signal_stopper.hpp"
 
 #include <atomic>
 #include <cassert>
 
-namespace gyrocompass::component {
+namespace gyrocompass::runtime {
 
 namespace {
 
@@ -45,4 +45,4 @@ SignalStopper::~SignalStopper() {
 
 int SignalStopper::last_signal() noexcept { return g_last_signal.load(); }
 
-}  // namespace gyrocompass::component
+}  // namespace gyrocompass::runtime
