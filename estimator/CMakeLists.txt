@@ -1,11 +1,15 @@
-# estimator: calibration and north seeking; links only Eigen (PUBLIC, it is in the API) and
-# GeographicLib (PRIVATE, an implementation detail of EarthModel). No I/O, no DDS, no logging.
+# estimator: calibration and north seeking, one sub-folder per job (include/gyrocompass/estimator/
+# and src/): alignment/ (static aligner, block accumulator, TRIAD, uncertainty), calibration/,
+# allan/, bearing/; earth_model, noise_model, ros_frames and measurement at the top. It links only Eigen (PUBLIC, it is in the API), gyrocompass::common
+# (header-only) and GeographicLib (PRIVATE, an implementation detail of EarthModel). No I/O, no DDS, no logging.
 add_library(gyrocompass_estimator STATIC
   src/earth_model.cpp
   src/noise_model.cpp
-  src/triad.cpp
-  src/heading_uncertainty.cpp
-  src/static_aligner.cpp
+  src/alignment/alignment_state.cpp
+  src/alignment/block_accumulator.cpp
+  src/alignment/heading_uncertainty.cpp
+  src/alignment/static_aligner.cpp
+  src/alignment/triad.cpp
   src/calibration/static_detector.cpp
   src/calibration/bias_calibration.cpp
   src/calibration/calibration_campaign.cpp

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/kvh_stream_source.hpp"
 #include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/reconnecting_channel.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 constexpr std::array<std::string_view, 10> kCanKeys{
     "mapping", "id", "ids", "ext", "endian", "fd", "rate", "rotfmt", "rotunits", "tempunits"};
-constexpr NumberRange kRateRange{0.0, 10000.0, true, false, "Hz"};
+constexpr NumberRange kRateRange{0.0, common::kMaxImuRate_hz, true, false, "Hz"};
 
 const std::string* find(const SourceUri& uri, const char* key) {
   const auto it = uri.options.find(key);

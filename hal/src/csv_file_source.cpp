@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "text_util.hpp"
 
@@ -27,7 +28,7 @@ void CsvFileSource::LineBufferFree::operator()(char* buffer) const noexcept { st
 
 CsvFileSource::CsvFileSource(std::filesystem::path path, CsvSourceOptions options)
     : path_(std::move(path)), options_(options), pacer_(options.speed) {
-  if (!(options_.nominal_rate_hz > 0.0 && options_.nominal_rate_hz <= 10000.0)) {
+  if (!(options_.nominal_rate_hz > 0.0 && options_.nominal_rate_hz <= common::kMaxImuRate_hz)) {
     throw SourceError("CsvFileSource: nominal rate " +
                       detail::format_number(options_.nominal_rate_hz) +
                       " Hz outside (0, 10000] Hz");

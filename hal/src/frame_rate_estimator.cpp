@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::hal {
 namespace {
 
@@ -21,7 +23,7 @@ double clamp(double value, double low, double high) noexcept {
 
 FrameRateEstimator::FrameRateEstimator(const FrameRateEstimatorConfig& config) noexcept
     : config_(config) {
-  config_.nominal_rate_hz = clamp(config_.nominal_rate_hz, 1e-3, 10000.0);
+  config_.nominal_rate_hz = clamp(config_.nominal_rate_hz, 1e-3, common::kMaxImuRate_hz);
   config_.window_s = clamp(config_.window_s, 1.0, 3600.0);
   config_.min_span_s = clamp(config_.min_span_s, 0.1, 600.0);
   config_.max_deviation = clamp(config_.max_deviation, 1e-6, 0.999);

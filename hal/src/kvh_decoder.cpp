@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/standard_gravity.hpp"
 
 namespace gyrocompass::hal {
@@ -13,7 +14,7 @@ namespace {
 
 constexpr int kSequenceModulus = 128;
 constexpr double kNanosecondsPerSecond = 1e9;
-constexpr double kMaxRate_hz = 10000.0;
+constexpr double kMaxRate_hz = common::kMaxImuRate_hz;
 // A hint never adds more than this many counter periods (about 3 years at 10 kHz): keeps the
 // arithmetic far from overflow whatever the caller passes.
 constexpr double kMaxHintPeriods = 1e10;

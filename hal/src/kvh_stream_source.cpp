@@ -7,10 +7,12 @@
 
 #include "text_util.hpp"
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::hal {
 namespace {
 
-constexpr double kMaxRate_hz = 10000.0;
+constexpr double kMaxRate_hz = common::kMaxImuRate_hz;
 constexpr double kMinTemperatureLimit_c = -100.0;
 constexpr double kMaxTemperatureLimit_c = 200.0;
 constexpr double kNanosecondsPerSecond = 1e9;

@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/kvh_format_a.hpp"
 #include "gyrocompass/hal/kvh_stream_source.hpp"
 #include "gyrocompass/hal/option_values.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 constexpr std::array<std::string_view, 8> kSerialKeys{"baud",      "rate",  "rotfmt", "rotunits",
                                                       "tempunits", "setup", "bit",    "reply_ms"};
-constexpr NumberRange kRateRange{0.0, 10000.0, true, false, "Hz"};
+constexpr NumberRange kRateRange{0.0, common::kMaxImuRate_hz, true, false, "Hz"};
 constexpr NumberRange kReplyRange{1.0, 60000.0, false, false, "ms"};
 constexpr double kBitsPerByte = 10.0;  // 8N1: start + 8 data + stop
 

@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 
 namespace {

@@ -29,7 +29,7 @@
 
 #include "gyrocompass/estimator/calibration/bias_calibration.hpp"
 #include "gyrocompass/estimator/calibration/static_detector.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"

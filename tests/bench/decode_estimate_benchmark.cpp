@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/kvh_decoder.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/hal/sim/write_simulation.hpp"

@@ -16,7 +16,7 @@
 #include <random>
 
 #include "calibration_support.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator {
 namespace {

@@ -19,7 +19,7 @@
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "support/dds_test_config.hpp"
 
 namespace gyrocompass::component {

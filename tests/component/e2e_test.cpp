@@ -25,7 +25,7 @@
 #include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "support/child_process.hpp"
 #include "support/dds_test_config.hpp"
 

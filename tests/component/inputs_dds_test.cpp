@@ -23,7 +23,7 @@
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/sim_source.hpp"

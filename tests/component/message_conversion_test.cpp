@@ -14,7 +14,7 @@
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 #include "gyrocompass/runtime/imu_measurement.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 
 namespace gyrocompass::component {
 namespace {

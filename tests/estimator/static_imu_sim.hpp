@@ -10,7 +10,7 @@
 
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator::testing {
 

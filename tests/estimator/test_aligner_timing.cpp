@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "static_imu_sim.hpp"
 
 namespace gyrocompass::estimator {

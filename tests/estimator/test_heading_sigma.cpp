@@ -8,7 +8,7 @@
 #include <iostream>
 #include <random>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "static_imu_sim.hpp"
 
 namespace gyrocompass::estimator {

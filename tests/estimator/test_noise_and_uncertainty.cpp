@@ -7,7 +7,7 @@
 #include <tuple>
 
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 #include "static_imu_sim.hpp"
 

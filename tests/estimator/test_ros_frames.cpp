@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "gyrocompass/estimator/ros_frames.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 
 namespace gyrocompass::estimator {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "static_imu_sim.hpp"
 
 namespace gyrocompass::estimator {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "static_imu_sim.hpp"
 
 namespace gyrocompass::estimator {

@@ -22,7 +22,7 @@
 #include <string>
 
 #include "fake_kvh_device.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/serial_source.hpp"
 #include "gyrocompass/hal/sim/sim_frame_generator.hpp"
 #include "temp_dir.hpp"

@@ -23,7 +23,8 @@ run("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(f bin/gyrocompass share/gyrocompass/idl/gyrocompass.idl
           share/gyrocompass/gyrocompass.example.yaml share/gyrocompass/cyclonedds-tether.xml
           lib/systemd/system/gyrocompass@.service
-          include/gyrocompass/estimator/triad.hpp include/gyrocompass/nmea/sentences.hpp)
+          include/gyrocompass/estimator/alignment/triad.hpp include/gyrocompass/common/units.hpp
+          include/gyrocompass/nmea/sentences.hpp)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "installed tree lacks ${f}")
   endif()

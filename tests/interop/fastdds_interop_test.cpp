@@ -21,7 +21,7 @@
 #include "fastdds_reader.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/ros_frames.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompassPubSubTypes.h"
 #include "ros2_messagesPubSubTypes.h"
 #include "support/child_process.hpp"

@@ -22,7 +22,7 @@
 #include "gyrocompass/component/ros2_types.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "support/dds_test_config.hpp"
 
 namespace gyrocompass::component {

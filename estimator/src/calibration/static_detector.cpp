@@ -80,17 +80,8 @@ StaticDetector::StaticDetector(const StaticDetectorConfig& config, const EarthMo
           "noise.gyro_arw_rad_sqrt_s", c.noise.gyro_arw_rad_sqrt_s, "(0, inf) rad/sqrt(s)");
   require(c.noise.accel_vrw_m_s_sqrt_s > 0.0 && std::isfinite(c.noise.accel_vrw_m_s_sqrt_s),
           "noise.accel_vrw_m_s_sqrt_s", c.noise.accel_vrw_m_s_sqrt_s, "(0, inf) m/s/sqrt(s)");
-  block_len_ns_ = std::llround(c.block_s * kNsPerS);
+  blocks_ = BlockAccumulator(c.block_s);
   trim_blocks_ = static_cast<std::size_t>(std::ceil(c.trim_s / c.block_s - 1e-9));
-}
-
-double StaticDetector::period_s(const Accumulator& acc) const noexcept {
-  if (acc.interval_count > 0 && acc.interval_sum_ns > 0) {
-    return static_cast<double>(acc.interval_sum_ns) / static_cast<double>(acc.interval_count) /
-           kNsPerS;
-  }
-  if (last_interval_ns_ > 0) return static_cast<double>(last_interval_ns_) / kNsPerS;
-  return config_.block_s;
 }
 
 void StaticDetector::add(const ImuMeasurement& m) noexcept {
@@ -100,39 +91,32 @@ void StaticDetector::add(const ImuMeasurement& m) noexcept {
     return;
   }
   const std::int64_t t = m.t_ns;
-  std::int64_t interval = -1;
-  if (have_last_) {
-    if (t < last_t_ns_) {
-      close_block();
-      end_run();
-    } else {
-      interval = t - last_t_ns_;
-      if (interval > block_len_ns_) {
-        // A hole in the stream: what came before cannot be joined with what follows.
-        close_block();
-        end_run();
-        DetectorInterval gap;
-        gap.kind = IntervalKind::kGap;
-        gap.t_start_s = static_cast<double>(last_t_ns_) / kNsPerS;
-        gap.t_end_s = static_cast<double>(t) / kNsPerS;
-        gap.reason = format("no samples for %.3f s", static_cast<double>(interval) / kNsPerS);
-        if (in_motion_) {
-          intervals_.push_back({IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0,
-                                motion_reason_});
-          in_motion_ = false;
-        }
-        intervals_.push_back(gap);
-        interval = -1;
-      } else if (acc_.count > 0 && t - acc_.t_first_ns >= block_len_ns_) {
-        close_block();
-      }
+  const BlockAccumulator::Step step = blocks_.next(t);
+  if (step.backwards) {
+    close_block();
+    end_run();
+  } else if (step.gap) {
+    // A hole in the stream: what came before cannot be joined with what follows.
+    close_block();
+    end_run();
+    DetectorInterval gap;
+    gap.kind = IntervalKind::kGap;
+    gap.t_start_s = static_cast<double>(t - step.interval_ns) / kNsPerS;
+    gap.t_end_s = static_cast<double>(t) / kNsPerS;
+    gap.reason = format("no samples for %.3f s", static_cast<double>(step.interval_ns) / kNsPerS);
+    if (in_motion_) {
+      intervals_.push_back({IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0,
+                            motion_reason_});
+      in_motion_ = false;
     }
+    intervals_.push_back(gap);
+  } else if (step.close_first) {
+    close_block();
   }
-  if (acc_.count == 0) {
+  if (blocks_.count() == 0) {
     acc_ = Accumulator{};
     acc_.gyro_ref = m.gyro_rad_s;
     acc_.accel_ref = m.accel_m_s2;
-    acc_.t_first_ns = t;
   }
   const Eigen::Vector3d dg = m.gyro_rad_s - acc_.gyro_ref;
   const Eigen::Vector3d da = m.accel_m_s2 - acc_.accel_ref;
@@ -140,20 +124,7 @@ void StaticDetector::add(const ImuMeasurement& m) noexcept {
   acc_.accel_sum += da;
   acc_.gyro_sq += dg.cwiseAbs2();
   acc_.accel_sq += da.cwiseAbs2();
-  ++acc_.count;
-  acc_.t_last_ns = t;
-  if (interval >= 0 && interval < block_len_ns_) {
-    acc_.interval_sum_ns += interval;
-    ++acc_.interval_count;
-    if (interval > 0) last_interval_ns_ = interval;
-  }
-  last_t_ns_ = t;
-  have_last_ = true;
-  const std::int64_t period_ns =
-      acc_.interval_count > 0
-          ? acc_.interval_sum_ns / static_cast<std::int64_t>(acc_.interval_count)
-          : last_interval_ns_;
-  if (period_ns > 0 && t - acc_.t_first_ns >= block_len_ns_ - period_ns) close_block();
+  if (blocks_.add(t, step)) close_block();
 }
 
 void StaticDetector::finish() noexcept {
@@ -182,20 +153,21 @@ void StaticDetector::note_motion(double t_start_s, double t_end_s, const std::st
 }
 
 void StaticDetector::close_block() noexcept {
-  if (acc_.count == 0) return;
+  if (blocks_.count() == 0) return;
   const Accumulator acc = acc_;
   acc_ = Accumulator{};
-  const double n = static_cast<double>(acc.count);
-  const double period = period_s(acc);
+  const BlockAccumulator::Timing timing = blocks_.take();
+  const double n = static_cast<double>(timing.count);
+  const double period = timing.period_s;
   Block block;
-  block.count = acc.count;
-  block.t_first_ns = acc.t_first_ns;
-  block.t_last_ns = acc.t_last_ns;
+  block.count = timing.count;
+  block.t_first_ns = timing.t_first_ns;
+  block.t_last_ns = timing.t_last_ns;
   block.duration_s = n * period;
   block.gyro_mean = acc.gyro_ref + acc.gyro_sum / n;
   block.accel_mean = acc.accel_ref + acc.accel_sum / n;
-  const double t_start_s = static_cast<double>(acc.t_first_ns) / kNsPerS;
-  const double t_end_s = static_cast<double>(acc.t_last_ns) / kNsPerS + period;
+  const double t_start_s = static_cast<double>(timing.t_first_ns) / kNsPerS;
+  const double t_end_s = static_cast<double>(timing.t_last_ns) / kNsPerS + period;
 
   const double arw = config_.noise.gyro_arw_rad_sqrt_s;
   const double vrw = config_.noise.accel_vrw_m_s_sqrt_s;
@@ -215,7 +187,7 @@ void StaticDetector::close_block() noexcept {
   bool ratios_valid = false;
   double gyro_ratio = 0.0;
   double accel_ratio = 0.0;
-  if (acc.count < kMinBlockSamples) {
+  if (timing.count < kMinBlockSamples) {
     consider(2.0, format("blocks of %.0f samples are too few for a variance test (raise block_s)",
                          n));
   } else {

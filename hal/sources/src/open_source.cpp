@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/can_source.hpp"
 #include "gyrocompass/hal/csv_file_source.hpp"
 #include "gyrocompass/hal/file_channel.hpp"
@@ -20,7 +21,7 @@ namespace gyrocompass::hal {
 namespace {
 
 constexpr std::array<std::string_view, 4> kFileOptions{"format", "rate", "rotfmt", "speed"};
-constexpr NumberRange kFileRateRange{0.0, 10000.0, true, false, "Hz"};
+constexpr NumberRange kFileRateRange{0.0, common::kMaxImuRate_hz, true, false, "Hz"};
 
 const std::string* find_option(const SourceUri& uri, const char* key) {
   const auto it = uri.options.find(key);

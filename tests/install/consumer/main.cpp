@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/nmea/sentences.hpp"
 #ifdef CONSUMER_HAS_TOPIC_TYPES
 #include "gyrocompass.h"

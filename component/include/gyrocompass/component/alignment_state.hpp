@@ -2,7 +2,7 @@
 
 #include <gyrocompass.h>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::component {
 

@@ -13,7 +13,7 @@
 #include "gyrocompass/runtime/rate_meter.hpp"
 #include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
 
 namespace gyrocompass::nmea {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "gyrocompass/common/units.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::component {
 

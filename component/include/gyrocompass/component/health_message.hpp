@@ -7,7 +7,7 @@
 
 #include "gyrocompass/component/input_health.hpp"
 #include "gyrocompass/component/writer_status.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/source_health.hpp"
 
 namespace gyrocompass::component {

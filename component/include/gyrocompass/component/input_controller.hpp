@@ -14,7 +14,7 @@
 #include "gyrocompass/component/input_subscriber.hpp"
 #include "gyrocompass/config/config.hpp"
 #include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::component {
 

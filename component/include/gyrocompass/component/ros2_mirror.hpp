@@ -10,7 +10,7 @@
 #include "gyrocompass/component/dds/writer.hpp"
 #include "gyrocompass/component/ros2_imu_message.hpp"
 #include "gyrocompass/component/ros2_types.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::component {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::runtime {
 

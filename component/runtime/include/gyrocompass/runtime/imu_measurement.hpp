@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/imu_sample.hpp"
 
 namespace gyrocompass::runtime {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/nmea/output.hpp"
 
 namespace gyrocompass::runtime {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gyrocompass/estimator/bearing/bearing.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/tools/calibration_file.hpp"
 
 namespace gyrocompass::tools {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
 
 namespace gyrocompass::tools {

@@ -6,10 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/estimator/alignment/block_accumulator.hpp"
 #include "gyrocompass/estimator/calibration/static_pose.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator {
 
@@ -118,26 +119,17 @@ class StaticDetector {
     Eigen::Vector3d accel_sum = Eigen::Vector3d::Zero();
     Eigen::Vector3d gyro_sq = Eigen::Vector3d::Zero();
     Eigen::Vector3d accel_sq = Eigen::Vector3d::Zero();
-    std::uint64_t count = 0;
-    std::int64_t t_first_ns = 0;
-    std::int64_t t_last_ns = 0;
-    std::int64_t interval_sum_ns = 0;
-    std::uint64_t interval_count = 0;
   };
 
   void close_block() noexcept;
   void end_run() noexcept;
   void note_motion(double t_start_s, double t_end_s, const std::string& reason, double severity);
-  [[nodiscard]] double period_s(const Accumulator& acc) const noexcept;
 
   StaticDetectorConfig config_;
   EarthModel earth_;
-  std::int64_t block_len_ns_ = 0;
   std::size_t trim_blocks_ = 0;
-  Accumulator acc_;
-  bool have_last_ = false;
-  std::int64_t last_t_ns_ = 0;
-  std::int64_t last_interval_ns_ = 0;
+  Accumulator acc_;          // the sums of the open block
+  BlockAccumulator blocks_;  // its timing, shared with StaticAligner
   std::vector<Block> run_;
   Eigen::Vector3d run_gyro_sum_ = Eigen::Vector3d::Zero();   // sum of mean * duration
   Eigen::Vector3d run_accel_sum_ = Eigen::Vector3d::Zero();

@@ -1,4 +1,4 @@
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,13 +29,6 @@ void require(bool ok, const char* field, double value, const char* range) {
 
 bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
-// later - earlier for later >= earlier, saturated instead of overflowing on absurd timestamps.
-std::int64_t elapsed_ns(std::int64_t earlier, std::int64_t later) noexcept {
-  const std::uint64_t d = static_cast<std::uint64_t>(later) - static_cast<std::uint64_t>(earlier);
-  constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
-  return d > kMax ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(d);
-}
-
 // printf into `out` without allocating: `out` has kReasonCapacity reserved (assign within the
 // capacity does not reallocate); longer texts are truncated.
 __attribute__((format(printf, 2, 3))) void set_reason(std::string& out, const char* format,
@@ -50,22 +43,6 @@ __attribute__((format(printf, 2, 3))) void set_reason(std::string& out, const ch
 }
 
 }  // namespace
-
-const char* to_string(AlignmentState state) noexcept {
-  switch (state) {
-    case AlignmentState::kWaiting:
-      return "WAITING";
-    case AlignmentState::kCollecting:
-      return "COLLECTING";
-    case AlignmentState::kAligned:
-      return "ALIGNED";
-    case AlignmentState::kMotionDetected:
-      return "MOTION_DETECTED";
-    case AlignmentState::kFault:
-      return "FAULT";
-  }
-  return "UNKNOWN";
-}
 
 StaticAligner::StaticAligner(const AlignerConfig& config, const EarthModel& earth)
     : config_(config), earth_(earth) {
@@ -97,7 +74,7 @@ StaticAligner::StaticAligner(const AlignerConfig& config, const EarthModel& eart
   const double blocks = std::ceil(c.window_s / c.block_s - 1.0e-9);
   require(blocks <= static_cast<double>(kMaxWindowBlocks), "window_s / block_s", blocks,
           "[1, 360000] blocks (memory bound): use a longer block_s");
-  block_len_ns_ = std::llround(c.block_s * kNsPerS);
+  blocks_ = BlockAccumulator(c.block_s);
   // The window slides by time (it spans window_s); the ring has room for twice the nominal
   // number of blocks because blocks may be shorter than block_s (gaps, bursty timestamps).
   ring_.assign(2 * static_cast<std::size_t>(std::max(blocks, 1.0)), WindowBlock{});
@@ -112,58 +89,26 @@ AlignmentState StaticAligner::add(const ImuMeasurement& m) noexcept {
     return solution_.state;
   }
   const std::int64_t t = m.t_ns;
-  std::int64_t interval = -1;  // to the previous valid sample; -1: none, or time ran backwards
-  if (have_last_sample_) {
-    if (t < last_t_ns_) {
-      // Time ran backwards (device reset, clock jump): what was collected so far is one block.
-      close_block();
-    } else {
-      interval = elapsed_ns(last_t_ns_, t);
-      if (current_.count > 0 && elapsed_ns(current_.t_first_ns, t) >= block_len_ns_) {
-        close_block();  // the sample came after a gap: it belongs to the next block
-      }
-    }
-  }
+  // Time running backwards (device reset, clock jump) closes what was collected so far as one
+  // block; a sample block_s or more after the block's first belongs to the next block.
+  const BlockAccumulator::Step step = blocks_.next(t);
+  if (step.close_first) close_block();
   if (solution_.state == AlignmentState::kWaiting) {
     solution_.state = AlignmentState::kCollecting;
   }
 
-  if (current_.count == 0) {
-    current_.t_first_ns = t;
-  }
   current_.gyro_sum += m.gyro_rad_s;
   current_.accel_sum += m.accel_m_s2;
-  ++current_.count;
-  current_.t_last_ns = t;
-  if (interval > 0) {
-    last_any_interval_ns_ = interval;
-  }
-  // Equal timestamps (bursts of host arrival times) count as intervals of 0, so that the mean
-  // period of a burst pattern is right; gaps of block_s or more do not count.
-  if (interval >= 0 && interval < block_len_ns_) {
-    current_.interval_sum_ns += interval;
-    ++current_.interval_count;
-    last_interval_ns_ = interval;
-  }
-  last_t_ns_ = t;
-  have_last_sample_ = true;
-
-  // Close as soon as the block spans block_s (its last sample covers one more period), so that
-  // the answer does not wait for the next sample. The block's own mean interval predicts the
-  // period (robust to jitter and bursts); the last interval serves for its first sample.
-  const std::int64_t period_ns =
-      current_.interval_count > 0
-          ? current_.interval_sum_ns / static_cast<std::int64_t>(current_.interval_count)
-          : last_interval_ns_;
-  if (period_ns >= 0 && elapsed_ns(current_.t_first_ns, t) >= block_len_ns_ - period_ns) {
-    close_block();
-  }
+  // Closed as soon as the block spans block_s, so that the answer does not wait for the next
+  // sample (BlockAccumulator).
+  if (blocks_.add(t, step)) close_block();
   return solution_.state;
 }
 
 void StaticAligner::restart() noexcept {
   clear_window();
   current_ = Block{};
+  blocks_.drop_block();
   solution_.state = AlignmentState::kWaiting;
   solution_.fault_reason.clear();
   solution_.t_ns = 0;
@@ -177,35 +122,20 @@ void StaticAligner::set_earth(const EarthModel& earth) noexcept {
   update_solution();
 }
 
-double StaticAligner::block_period_s(const Block& block) const noexcept {
-  if (block.interval_count > 0 && block.interval_sum_ns > 0) {
-    return static_cast<double>(block.interval_sum_ns) / static_cast<double>(block.interval_count) /
-           kNsPerS;
-  }
-  // No usable interval in this block: samples further apart than block_s (every block holds one
-  // sample), or a lone sample after a gap.
-  if (last_interval_ns_ > 0) {
-    return static_cast<double>(last_interval_ns_) / kNsPerS;
-  }
-  if (last_any_interval_ns_ > 0) {
-    return static_cast<double>(last_any_interval_ns_) / kNsPerS;
-  }
-  return config_.block_s;
-}
-
 void StaticAligner::close_block() noexcept {
-  if (current_.count == 0) {
+  if (blocks_.count() == 0) {
     return;
   }
   const Block block = current_;
   current_ = Block{};
-  const double n = static_cast<double>(block.count);
+  const BlockAccumulator::Timing timing = blocks_.take();
+  const double n = static_cast<double>(timing.count);
   const Eigen::Vector3d gyro_raw_mean = block.gyro_sum / n;
   const Eigen::Vector3d accel_raw_mean = block.accel_sum / n;
   const Eigen::Vector3d gyro_mean = gyro_raw_mean - config_.gyro_bias_rad_s;
   const Eigen::Vector3d accel_mean = accel_raw_mean - config_.accel_bias_m_s2;
-  const double duration_s = n * block_period_s(block);
-  solution_.t_ns = block.t_last_ns;
+  const double duration_s = n * timing.period_s;
+  solution_.t_ns = timing.t_last_ns;
 
   // (a) gravity magnitude: catches unit errors (g instead of m/s^2), a wrong sensor, free fall.
   const double g = earth_.gravity_m_s2();
@@ -242,7 +172,7 @@ void StaticAligner::close_block() noexcept {
   WindowBlock entry;
   entry.gyro_integral = gyro_raw_mean * duration_s;
   entry.accel_integral = accel_raw_mean * duration_s;
-  entry.count = block.count;
+  entry.count = timing.count;
   entry.duration_s = duration_s;
   push_block(entry);
   solution_.state = window_full_ ? AlignmentState::kAligned : AlignmentState::kCollecting;

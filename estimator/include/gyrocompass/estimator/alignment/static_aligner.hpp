@@ -6,31 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/estimator/alignment/alignment_state.hpp"
+#include "gyrocompass/estimator/alignment/block_accumulator.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/measurement.hpp"
+#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 
 namespace gyrocompass::estimator {
-
-/// One measurement handed to the estimator (body frame = IMU case axes).
-struct ImuMeasurement {
-  std::int64_t t_ns = 0;                                 ///< device time [ns]
-  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();  ///< angular rate [rad/s]
-  Eigen::Vector3d accel_m_s2 = Eigen::Vector3d::Zero();  ///< specific force [m/s^2]
-  bool valid = true;                                     ///< all device status bits set
-};
-
-/// Alignment state, as published on the Heading topic.
-enum class AlignmentState : std::uint8_t {
-  kWaiting = 0,         ///< no data yet
-  kCollecting = 1,      ///< averaging; the solution is a running estimate
-  kAligned = 2,         ///< the averaging window is full; heading is valid
-  kMotionDetected = 3,  ///< the IMU moved; the window restarted
-  kFault = 4,           ///< data unusable (see fault_reason)
-};
-
-[[nodiscard]] const char* to_string(AlignmentState state) noexcept;
 
 /// Configuration of StaticAligner; validated by its constructor.
 struct AlignerConfig {
@@ -120,16 +104,11 @@ class StaticAligner {
   [[nodiscard]] const EarthModel& earth() const noexcept { return earth_; }
 
  private:
-  /// The block being filled: plain sums (equal weights within a block, robust to timestamp
-  /// jitter and bursts).
+  /// The sums of the block being filled (equal weights within a block, robust to timestamp
+  /// jitter and bursts); its timing is in blocks_.
   struct Block {
     Eigen::Vector3d gyro_sum = Eigen::Vector3d::Zero();
     Eigen::Vector3d accel_sum = Eigen::Vector3d::Zero();
-    std::uint64_t count = 0;
-    std::int64_t t_first_ns = 0;
-    std::int64_t t_last_ns = 0;
-    std::int64_t interval_sum_ns = 0;  // intervals in [0, block_s) ending at its samples
-    std::uint64_t interval_count = 0;
   };
   /// A closed block in the window: its means weighted by its duration (count * mean sample
   /// period), so that the window mean stays a time average when the sample rate changes.
@@ -148,8 +127,6 @@ class StaticAligner {
   void evict_oldest() noexcept;
   void clear_window() noexcept;
   void resum_window() noexcept;
-  /// Mean sample period of a block [s], from its own intervals or the last ones seen.
-  [[nodiscard]] double block_period_s(const Block& block) const noexcept;
 
   AlignerConfig config_;
   EarthModel earth_;
@@ -157,14 +134,10 @@ class StaticAligner {
   std::size_t ring_head_ = 0;      // oldest block
   std::size_t ring_size_ = 0;
   Block current_;
+  BlockAccumulator blocks_;  // the timing of current_ and the stream
   WindowBlock window_;  // sums over the ring
-  std::int64_t block_len_ns_ = 0;
   AlignmentSolution solution_;
   bool window_full_ = false;  // sticky until the window is cleared
-  bool have_last_sample_ = false;
-  std::int64_t last_t_ns_ = 0;             // last valid sample
-  std::int64_t last_interval_ns_ = -1;     // last interval in [0, block_s) (-1: none yet)
-  std::int64_t last_any_interval_ns_ = 0;  // last positive interval of any length
   std::size_t evictions_since_resum_ = 0;
 };
 

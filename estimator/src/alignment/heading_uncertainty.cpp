@@ -1,4 +1,4 @@
-#include "gyrocompass/estimator/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
