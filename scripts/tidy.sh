@@ -4,8 +4,9 @@
 # The headers of the libraries are checked through the sources that include them.
 #
 # By default the DDS-free libraries that the next issues change: estimator/, common/ (through
-# its users), component/{config,nmea,runtime,tools}/ (about 40 files, 4-5 minutes on 2 idle
-# cores; clang-tidy costs about 15 s of CPU per file here). --all adds hal/, the DDS component
+# its users), component/{config,nmea,runtime,tools}/ (41 files, about 4 minutes of CPU:
+# measured 10 min 45 s wall with -j1 on a 2-core machine shared with two other builds, so
+# 2-3 minutes with -j2 on idle cores). --all adds hal/, the DDS component
 # and the executable (about 4 times as long). Tests, benchmarks and fuzzers are not checked.
 #
 # Usage: scripts/tidy.sh [--all] [build dir]   default: build (configure first: cmake --preset ci)
