@@ -2,11 +2,11 @@
 
 #include "calibration_option.hpp"
 #include "commands.hpp"
-#include "gyrocompass/tools/alignment_report.hpp"
-#include "gyrocompass/tools/offline_alignment.hpp"
+#include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/runtime/signal_stopper.hpp"
 #include "gyrocompass/runtime/stop_flag.hpp"
-#include "gyrocompass/hal/open_source.hpp"
+#include "gyrocompass/tools/alignment_report.hpp"
+#include "gyrocompass/tools/offline_alignment.hpp"
 
 namespace gyrocompass::app {
 
@@ -23,8 +23,7 @@ int AlignCommand::execute() {
   const auto source = hal::open_source(config.source);
   runtime::StopFlag stop;
   const runtime::SignalStopper stopper(stop);
-  const tools::OfflineAlignment result =
-      tools::align_recording(*source, config, &stop.requested);
+  const tools::OfflineAlignment result = tools::align_recording(*source, config, &stop.requested);
   if (json_) {
     std::cout << tools::alignment_json(result).dump() << '\n';
   } else {

@@ -2,11 +2,11 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
-#include "gyrocompass/estimator/bearing/bearing.hpp"
 #include "gyrocompass/common/units.hpp"
+#include "gyrocompass/estimator/bearing/bearing.hpp"
 #include "gyrocompass/tools/bearing_campaign.hpp"
 #include "gyrocompass/tools/calibration_file.hpp"
 #include "tool_commands.hpp"
@@ -38,22 +38,29 @@ BearingCommand::BearingCommand(CLI::App& parent) {
 
   azimuth_ = command_->add_subcommand(
       "azimuth", "Ground-truth heading from an observer to a landmark (WGS84 geodesic)");
-  azimuth_->add_option("--observer", observer_, "observer LAT,LON [deg]")->delimiter(',')->required();
-  azimuth_->add_option("--landmark", landmark_, "landmark LAT,LON [deg]")->delimiter(',')->required();
+  azimuth_->add_option("--observer", observer_, "observer LAT,LON [deg]")
+      ->delimiter(',')
+      ->required();
+  azimuth_->add_option("--landmark", landmark_, "landmark LAT,LON [deg]")
+      ->delimiter(',')
+      ->required();
   azimuth_->add_flag("--json", json_, "print exactly one JSON object on stdout");
 
   evaluate_ = command_->add_subcommand(
       "evaluate",
       "Heading of each recording of a campaign through the tube mount (Eq. 9-10), compared as "
       "differences between bearings so that the tube misalignment drops out");
-  evaluate_->add_option("--campaign", campaign_,
-                        "CSV: recording,observer_lat_deg,observer_lon_deg,landmark_lat_deg,"
-                        "landmark_lon_deg[,landmark] (paths relative to the CSV)")
+  evaluate_
+      ->add_option("--campaign", campaign_,
+                   "CSV: recording,observer_lat_deg,observer_lon_deg,landmark_lat_deg,"
+                   "landmark_lon_deg[,landmark] (paths relative to the CSV)")
       ->required();
-  evaluate_->add_option("--calibration", calibration_,
-                        "calibration YAML (gyrocompass calibrate --out) applied to every recording");
-  evaluate_->add_option("--tube-rpy", tube_rpy_deg_,
-                        "tube -> body rotation R_bt as roll,pitch,yaw [deg] (ZYX), default 0,0,0")
+  evaluate_->add_option(
+      "--calibration", calibration_,
+      "calibration YAML (gyrocompass calibrate --out) applied to every recording");
+  evaluate_
+      ->add_option("--tube-rpy", tube_rpy_deg_,
+                   "tube -> body rotation R_bt as roll,pitch,yaw [deg] (ZYX), default 0,0,0")
       ->delimiter(',')
       ->expected(3);
   evaluate_->add_option("--window", window_s_, "averaging window per recording [s]")
@@ -71,18 +78,21 @@ BearingCommand::BearingCommand(CLI::App& parent) {
   simulate_->add_option("--spec", spec_, "landmark spec CSV")->required();
   simulate_->add_flag("--json", json_, "print exactly one JSON object on stdout");
   simulate_->add_option("--out", out_dir_, "output directory (created)")->required();
-  simulate_->add_option("--tube-misalignment", misalignment_deg_,
-                        "true tube-to-IMU yaw the evaluation does not know [deg]")
+  simulate_
+      ->add_option("--tube-misalignment", misalignment_deg_,
+                   "true tube-to-IMU yaw the evaluation does not know [deg]")
       ->capture_default_str();
   simulate_->add_option("--gyro-bias", gyro_bias_deg_h_, "gyro bias [deg/h]: one value or x,y,z")
       ->delimiter(',');
-  simulate_->add_option("--accel-bias", accel_bias_mg_, "accelerometer bias [mg]: one value or x,y,z")
+  simulate_
+      ->add_option("--accel-bias", accel_bias_mg_, "accelerometer bias [mg]: one value or x,y,z")
       ->delimiter(',');
   simulate_->add_option("--seed", seed_, "noise and set-up seed")->capture_default_str();
   simulate_->add_option("--duration", duration_s_, "length of each bearing recording [s]")
       ->capture_default_str();
-  simulate_->add_option("--calibration-hold", calibration_hold_s_,
-                        "hold per pose of calibration.kvh [s] (0: do not write it)")
+  simulate_
+      ->add_option("--calibration-hold", calibration_hold_s_,
+                   "hold per pose of calibration.kvh [s] (0: do not write it)")
       ->capture_default_str();
 }
 

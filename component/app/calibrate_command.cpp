@@ -23,35 +23,43 @@ CalibrateCommand::CalibrateCommand(CLI::App& parent) {
                                        "geodetic latitude [deg], [-89, 89] (default: config, 49)");
   height_opt_ = command_->add_option("--height", height_m_,
                                      "height above the WGS84 ellipsoid [m] (default: config, 0)");
-  command_->add_option("--out", out_, "write the calibration YAML here (for align/run --calibration)");
+  command_->add_option("--out", out_,
+                       "write the calibration YAML here (for align/run --calibration)");
   command_->add_flag("--json", json_, "print exactly one JSON object on stdout");
-  command_->add_option("--method", method_,
-                       "joint: magnitudes + the vertical earth-rate component (default); paper: "
-                       "magnitudes only (Eq. 6-7)")
+  command_
+      ->add_option("--method", method_,
+                   "joint: magnitudes + the vertical earth-rate component (default); paper: "
+                   "magnitudes only (Eq. 6-7)")
       ->check(CLI::IsMember({"joint", "paper"}))
       ->capture_default_str();
-  command_->add_option("--accel-model", accel_model_,
-                       "bias (3 parameters) or full (bias, scale, misalignment: 9; >= 12 poses)")
+  command_
+      ->add_option("--accel-model", accel_model_,
+                   "bias (3 parameters) or full (bias, scale, misalignment: 9; >= 12 poses)")
       ->check(CLI::IsMember({"bias", "full"}))
       ->capture_default_str();
-  command_->add_option("--min-pose", min_pose_s_,
-                       "shortest still interval used as a pose [s], [1, 1e5]")
+  command_
+      ->add_option("--min-pose", min_pose_s_,
+                   "shortest still interval used as a pose [s], [1, 1e5]")
       ->capture_default_str();
-  command_->add_option("--min-poses", min_poses_,
-                       "fewest poses accepted (0: accelerometer parameters + 3)")
+  command_
+      ->add_option("--min-poses", min_poses_,
+                   "fewest poses accepted (0: accelerometer parameters + 3)")
       ->capture_default_str();
   command_->add_option("--block", block_s_, "static-detector block [s], [0.01, 10]")
       ->capture_default_str();
   command_->add_option("--trim", trim_s_, "cut from both ends of each still interval [s], [0, 60]")
       ->capture_default_str();
-  command_->add_option("--variance-factor", variance_factor_,
-                       "still when every axis's variance < factor x the noise model's, [1.2, 1e4]")
+  command_
+      ->add_option("--variance-factor", variance_factor_,
+                   "still when every axis's variance < factor x the noise model's, [1.2, 1e4]")
       ->capture_default_str();
-  command_->add_option("--max-condition", max_condition_,
-                       "refuse above this condition number (poses too similar), [10, 1e8]")
+  command_
+      ->add_option("--max-condition", max_condition_,
+                   "refuse above this condition number (poses too similar), [10, 1e8]")
       ->capture_default_str();
-  command_->add_option("--huber", huber_k_,
-                       "Huber threshold on standardised residuals, 0 = plain least squares")
+  command_
+      ->add_option("--huber", huber_k_,
+                   "Huber threshold on standardised residuals, 0 = plain least squares")
       ->capture_default_str();
 }
 
@@ -70,8 +78,8 @@ int CalibrateCommand::execute() {
   options.detector.block_s = block_s_;
   options.detector.trim_s = trim_s_;
   options.detector.variance_factor = variance_factor_;
-  options.calibration.method =
-      method_ == "paper" ? estimator::CalibrationMethod::kPaper : estimator::CalibrationMethod::kJoint;
+  options.calibration.method = method_ == "paper" ? estimator::CalibrationMethod::kPaper
+                                                  : estimator::CalibrationMethod::kJoint;
   options.calibration.accel_model = accel_model_ == "full"
                                         ? estimator::AccelModel::kScaleMisalignment
                                         : estimator::AccelModel::kBias;

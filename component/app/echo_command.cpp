@@ -12,12 +12,12 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/message_json.hpp"
+#include "gyrocompass/component/topic_qos.hpp"
+#include "gyrocompass/component/topic_types.hpp"
 #include "gyrocompass/runtime/signal_stopper.hpp"
 #include "gyrocompass/runtime/stale_filter.hpp"
 #include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/runtime/stop_flag.hpp"
-#include "gyrocompass/component/topic_qos.hpp"
-#include "gyrocompass/component/topic_types.hpp"
 
 namespace gyrocompass::app {
 

@@ -10,9 +10,9 @@
 #include "gyrocompass/component/component.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/dds_security.hpp"
-#include "gyrocompass/tools/sample_loop.hpp"
-#include "gyrocompass/runtime/signal_stopper.hpp"
 #include "gyrocompass/hal/open_source.hpp"
+#include "gyrocompass/runtime/signal_stopper.hpp"
+#include "gyrocompass/tools/sample_loop.hpp"
 
 namespace gyrocompass::app {
 

@@ -13,8 +13,8 @@
 #include "gyrocompass/component/dds/writer.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/input_validation.hpp"
-#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_types.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 namespace gyrocompass::app {
 

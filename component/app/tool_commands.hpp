@@ -5,7 +5,6 @@
 // code), bad input thrown and turned into one "gyrocompass: error:" line by main.cpp.
 
 #include <CLI/CLI.hpp>
-
 #include <array>
 #include <cstdint>
 #include <string>

@@ -13,9 +13,9 @@
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 #include "gyrocompass/component/input_controller.hpp"
+#include "gyrocompass/component/ros2_mirror.hpp"
 #include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/runtime/nmea_output.hpp"
-#include "gyrocompass/component/ros2_mirror.hpp"
 
 namespace gyrocompass::component {
 
@@ -40,9 +40,9 @@ PublisherSettings publisher_settings(const config::Config& c) {
 }  // namespace
 
 std::string summary_text(const RunSummary& s) {
-  std::string text =
-      fmt::format("final: {}; {} samples, {} published, {} publish errors", runtime::status_text(s.solution),
-                  s.samples_total, s.published_count, s.publish_errors);
+  std::string text = fmt::format("final: {}; {} samples, {} published, {} publish errors",
+                                 runtime::status_text(s.solution), s.samples_total,
+                                 s.published_count, s.publish_errors);
   text += s.end_of_stream ? ", end of stream" : ", stopped";
   if (!s.readers_acked) text += ", not all readers acknowledged the final samples";
   return text;

@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "gyrocompass/component/idl_time.hpp"
-#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 namespace gyrocompass::component {
 

@@ -56,15 +56,16 @@ void InputSubscriber::poll(std::vector<InputEvent>& events) noexcept {
     failed(InputEvent::Topic::kCommand, e.what());
   }
   try {
-    (void)position_reader_.take([&](const gyrocompass_Position& msg, const dds_sample_info_t& info) {
-      if (!addressed_to(msg.sensor_id, sensor_id_)) return;
-      Validated<PositionFix> v = validate_position(msg);
-      InputEvent event = InputEvent::refused(InputEvent::Topic::kPosition, std::move(v.reason));
-      event.ok = v.ok;
-      event.position = std::move(v.value);
-      event.source_timestamp_ns = info.source_timestamp;
-      events.push_back(std::move(event));
-    });
+    (void)position_reader_.take(
+        [&](const gyrocompass_Position& msg, const dds_sample_info_t& info) {
+          if (!addressed_to(msg.sensor_id, sensor_id_)) return;
+          Validated<PositionFix> v = validate_position(msg);
+          InputEvent event = InputEvent::refused(InputEvent::Topic::kPosition, std::move(v.reason));
+          event.ok = v.ok;
+          event.position = std::move(v.value);
+          event.source_timestamp_ns = info.source_timestamp;
+          events.push_back(std::move(event));
+        });
   } catch (const std::exception& e) {
     failed(InputEvent::Topic::kPosition, e.what());
   }

@@ -5,9 +5,8 @@
 #include <limits>
 #include <utility>
 
-#include "text_util.hpp"
-
 #include "gyrocompass/common/units.hpp"
+#include "text_util.hpp"
 
 namespace gyrocompass::hal {
 namespace {

@@ -6,14 +6,14 @@
 // Truth is independent of the code under test: the heading each recording was simulated with,
 // and the floor computed here from GeographicLib's earth rate and the datasheet ARW.
 
+#include <gtest/gtest.h>
+
 #include <GeographicLib/Constants.hpp>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/open_source.hpp"
@@ -28,9 +28,7 @@ constexpr double kLatitudeDeg = 49.0;
 constexpr double kWindowS = 30.0;
 constexpr double kArwDegSqrtH = 0.012;
 
-double wrap_pi(double angle_rad) {
-  return std::remainder(angle_rad, 2.0 * std::numbers::pi);
-}
+double wrap_pi(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
 
 struct RunResult {
   double heading_error_rad = 0.0;
@@ -89,10 +87,11 @@ TEST(NorthSeekingAcceptance, TwentySeedsAtLatitude49ReachTheNoiseFloor) {
   }
   const double rms_rad = std::sqrt(sum_sq / kRuns);
   const double mean_std_rad = sum_std / kRuns;
-  std::printf("floor %.3f deg, RMS heading error %.3f deg (%.2fx floor), mean reported sigma %.3f deg"
-              " (%.1f %% of RMS)\n",
-              floor_rad / kDeg, rms_rad / kDeg, rms_rad / floor_rad, mean_std_rad / kDeg,
-              100.0 * mean_std_rad / rms_rad);
+  std::printf(
+      "floor %.3f deg, RMS heading error %.3f deg (%.2fx floor), mean reported sigma %.3f deg"
+      " (%.1f %% of RMS)\n",
+      floor_rad / kDeg, rms_rad / kDeg, rms_rad / floor_rad, mean_std_rad / kDeg,
+      100.0 * mean_std_rad / rms_rad);
 
   // THEN the error is at the physical floor and the reported sigma is honest
   EXPECT_NEAR(floor_rad / kDeg, 0.76, 0.01);

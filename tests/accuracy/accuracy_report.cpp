@@ -27,13 +27,13 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/estimator/calibration/bias_calibration.hpp"
 #include "gyrocompass/estimator/calibration/static_detector.hpp"
-#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/hal/open_source.hpp"
-#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/sim_sample_source.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/tools/bearing_campaign.hpp"
 #include "gyrocompass/tools/calibration_run.hpp"
 #include "gyrocompass/tools/sample_loop.hpp"
@@ -93,14 +93,16 @@ void run_imu(std::uint64_t seed, std::mt19937_64& rng, const est::EarthModel& ea
   est::StaticDetector detector({}, earth);
   {
     sim::SimSampleSource source(campaign);
-    (void)tools::read_all(source,
-                          [&](const gyrocompass::hal::ImuSample& s) { detector.add(gyrocompass::runtime::to_measurement(s)); });
+    (void)tools::read_all(source, [&](const gyrocompass::hal::ImuSample& s) {
+      detector.add(gyrocompass::runtime::to_measurement(s));
+    });
     detector.finish();
   }
   est::CalibrationOptions paper_options;
   paper_options.method = est::CalibrationMethod::kPaper;
   const est::CalibrationResult joint = est::calibrate_biases(detector.poses(), earth);
-  const est::CalibrationResult paper = est::calibrate_biases(detector.poses(), earth, paper_options);
+  const est::CalibrationResult paper =
+      est::calibrate_biases(detector.poses(), earth, paper_options);
   if (!joint.ok || !paper.ok) {
     std::fprintf(stderr, "seed %llu: calibration failed: %s %s\n",
                  static_cast<unsigned long long>(seed), joint.reason.c_str(), paper.reason.c_str());
@@ -204,7 +206,8 @@ void run_campaign(int index, std::uint64_t seed, std::mt19937_64& rng,
   }
   tools::BearingCampaignOptions raw_options;
   tools::BearingCampaignOptions cal_eval;
-  cal_eval.calibration = tools::calibration_file_from(cal.result, cal.source_description, obs_lat, 0.0);
+  cal_eval.calibration =
+      tools::calibration_file_from(cal.result, cal.source_description, obs_lat, 0.0);
   const auto raw = tools::evaluate_campaign(files.campaign_csv, raw_options);
   const auto fixed = tools::evaluate_campaign(files.campaign_csv, cal_eval);
   stats.mad_raw.push_back(raw.evaluation.mean_abs_deviation_rad / kDeg);
@@ -243,15 +246,23 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--out") out_dir = value();
-    else if (a == "--markdown") markdown = value();
-    else if (a == "--figure") figure = value();
-    else if (a == "--seeds") seeds = std::stoi(value());
-    else if (a == "--campaigns") campaigns = std::stoi(value());
-    else if (a == "--seed") base_seed = std::stoull(value());
+    if (a == "--out")
+      out_dir = value();
+    else if (a == "--markdown")
+      markdown = value();
+    else if (a == "--figure")
+      figure = value();
+    else if (a == "--seeds")
+      seeds = std::stoi(value());
+    else if (a == "--campaigns")
+      campaigns = std::stoi(value());
+    else if (a == "--seed")
+      base_seed = std::stoull(value());
     else {
-      std::fprintf(stderr, "usage: %s --out DIR [--seeds N] [--campaigns M] [--seed S] "
-                           "[--markdown FILE] [--figure NAME]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s --out DIR [--seeds N] [--campaigns M] [--seed S] "
+                   "[--markdown FILE] [--figure NAME]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -268,7 +279,8 @@ int main(int argc, char** argv) {
   fig.sum_sq_raw.assign(kAveragingS.size(), 0.0);
   fig.sum_sq_joint.assign(kAveragingS.size(), 0.0);
   fig.sum_sq_paper.assign(kAveragingS.size(), 0.0);
-  for (int s = 0; s < seeds; ++s) run_imu(base_seed + static_cast<std::uint64_t>(s), rng, earth, fig);
+  for (int s = 0; s < seeds; ++s)
+    run_imu(base_seed + static_cast<std::uint64_t>(s), rng, earth, fig);
 
   CampaignStats stats;
   for (int c = 0; c < campaigns; ++c) {
@@ -296,8 +308,11 @@ int main(int argc, char** argv) {
     const double pp = std::sqrt(fig.sum_sq_paper[k] / fig.runs) / kDeg;
     if (T == 30.0) i30 = k;
     tsv << T << '\t' << floor_deg(T) << '\t' << raw << '\t' << jt << '\t' << pp << '\n';
-    curve.push_back({{"averaging_s", T}, {"floor_deg", floor_deg(T)}, {"uncalibrated_deg", raw},
-                     {"calibrated_joint_deg", jt}, {"calibrated_paper_deg", pp}});
+    curve.push_back({{"averaging_s", T},
+                     {"floor_deg", floor_deg(T)},
+                     {"uncalibrated_deg", raw},
+                     {"calibrated_joint_deg", jt},
+                     {"calibrated_paper_deg", pp}});
   }
   j["fig3"] = curve;
   const double ratio = std::sqrt(fig.bias_err2_joint / fig.bias_err2_paper);
@@ -346,17 +361,19 @@ int main(int argc, char** argv) {
           "east component of the gyro bias sets a heading error of b_E / (Omega_e cos(lat)) "
           "(5.8 deg per deg/h at 49 deg) that no averaging removes. Calibrated, the error "
           "follows the floor until the residual bias error of the calibration (about "
-       << fmt("%.3f", joint_rms_deg_h)
-       << " deg/h per axis, i.e. ~" << fmt("%.2f", joint_rms_deg_h * kRadSPerDegH / (omega * std::cos(kLatitudeDeg * kDeg)) / kDeg)
+       << fmt("%.3f", joint_rms_deg_h) << " deg/h per axis, i.e. ~"
+       << fmt("%.2f",
+              joint_rms_deg_h * kRadSPerDegH / (omega * std::cos(kLatitudeDeg * kDeg)) / kDeg)
        << " deg) takes over at a few hundred seconds: a longer calibration campaign pushes "
           "that knee out. As the paper notes, calibration does not change the precision (the "
           "noise part); it removes the bias part.\n\n"
           "## Default (joint) vs the paper's magnitude-only estimator\n\n"
        << "Over the same " << fig.runs << " campaigns the RMS gyro-bias error is "
-       << fmt("%.4f", joint_rms_deg_h) << " deg/h with the joint estimator (magnitudes + the "
-          "vertical earth-rate component) and " << fmt("%.4f", paper_rms_deg_h)
-       << " deg/h with `--method paper` (Eq. 7): ratio **" << fmt("%.2f", ratio)
-       << "**. The RMS of (error / reported sigma) of the joint estimate is "
+       << fmt("%.4f", joint_rms_deg_h)
+       << " deg/h with the joint estimator (magnitudes + the "
+          "vertical earth-rate component) and "
+       << fmt("%.4f", paper_rms_deg_h) << " deg/h with `--method paper` (Eq. 7): ratio **"
+       << fmt("%.2f", ratio) << "**. The RMS of (error / reported sigma) of the joint estimate is "
        << fmt("%.2f", std::sqrt(fig.gyro_z2 / fig.gyro_z_n))
        << " (1 = honest sigmas). The vertical constraint fixes the earth rate's up component "
           "in every pose, in addition to the magnitude (which fixes the component along the "
@@ -366,15 +383,19 @@ int main(int argc, char** argv) {
           "around the observer, three 30 s bearings each, a 1.5 deg tube misalignment the "
           "evaluation does not know, mean absolute deviation over all pairs of bearings to "
           "different landmarks (`gyrocompass bearing evaluate`), averaged over "
-       << campaigns << " simulated units (each with its own biases and calibration campaign).\n\n"
-          "| | AHRS (Octans Nano class) | paper (real KVH 1750) | this project (simulated KVH 1750) |\n"
+       << campaigns
+       << " simulated units (each with its own biases and calibration campaign).\n\n"
+          "| | AHRS (Octans Nano class) | paper (real KVH 1750) | this project (simulated KVH "
+          "1750) |\n"
           "|---|---:|---:|---:|\n"
           "| heading accuracy @ lat 49 deg | 0.76 deg | 2.11 deg calibrated, 2.47 deg "
           "uncalibrated (pair deviation) | "
-       << fmt("%.2f", mean(stats.mad_cal)) << " deg calibrated, " << fmt("%.2f", mean(stats.mad_raw))
+       << fmt("%.2f", mean(stats.mad_cal)) << " deg calibrated, "
+       << fmt("%.2f", mean(stats.mad_raw))
        << " deg uncalibrated (pair deviation); RMS heading error at 30 s: "
        << fmt("%.2f", c30["calibrated_joint_deg"].get<double>()) << " deg calibrated, "
-       << fmt("%.2f", c30["uncalibrated_deg"].get<double>()) << " deg uncalibrated |\n"
+       << fmt("%.2f", c30["uncalibrated_deg"].get<double>())
+       << " deg uncalibrated |\n"
           "| settling time | < 300 s | 30 s | 30 s |\n"
           "| weight | 9.5 kg | 0.7 kg | 0.7 kg (same IMU) |\n\n"
           "The pair deviation of two bearings with independent errors of sigma has a mean "
@@ -389,8 +410,8 @@ int main(int argc, char** argv) {
       md << " " << fmt("%.2f", stats.mad_cal[c]) << " / " << fmt("%.2f", stats.mad_raw[c])
          << (c + 1 < stats.mad_cal.size() ? ";" : ".");
     }
-    md << "\n\n## Reproduce\n\n```sh\nscripts/accuracy.sh      # Release build, "
-       << fig.runs << " units + " << campaigns
+    md << "\n\n## Reproduce\n\n```sh\nscripts/accuracy.sh      # Release build, " << fig.runs
+       << " units + " << campaigns
        << " campaigns, about a minute\n```\n\nThe acceptance tests check the same claims on "
           "20 seeds (tests/calibration/calibration_acceptance_test.cpp): sigmas within a factor "
           "2 of the scatter, calibrated 30 s RMS within 1.3x the floor, several degrees "

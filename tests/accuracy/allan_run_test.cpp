@@ -30,8 +30,8 @@ TEST(AllanRun, SimulatedWhiteNoiseReadsBackAsTheConfiguredDensities) {
   const AllanRun run = simulated(0.016, 0.12, 1200.0);
   // THEN ARW and accelerometer noise are the simulated ones within 3 % on every axis
   for (std::size_t i = 0; i < 3; ++i) {
-    const double arw_deg_sqrt_h =
-        run.noise[i].white_density / estimator::NoiseModel::from_datasheet(1, 1).gyro_arw_rad_sqrt_s;
+    const double arw_deg_sqrt_h = run.noise[i].white_density /
+                                  estimator::NoiseModel::from_datasheet(1, 1).gyro_arw_rad_sqrt_s;
     EXPECT_NEAR(arw_deg_sqrt_h / 0.016, 1.0, 0.03) << i;
     const double mg = run.noise[3 + i].white_density /
                       estimator::NoiseModel::from_datasheet(1, 1).accel_vrw_m_s_sqrt_s;
@@ -44,7 +44,8 @@ TEST(AllanRun, SimulatedWhiteNoiseReadsBackAsTheConfiguredDensities) {
   EXPECT_LT(run.memory_bytes, 2u * 1024u * 1024u);
   // AND the JSON and the text carry the config's noise keys
   const nlohmann::json j = allan_json(run);
-  EXPECT_NEAR(j["config"]["noise.gyro_arw_deg_sqrt_h"].get<double>(), run.gyro_arw_deg_sqrt_h, 1e-12);
+  EXPECT_NEAR(j["config"]["noise.gyro_arw_deg_sqrt_h"].get<double>(), run.gyro_arw_deg_sqrt_h,
+              1e-12);
   EXPECT_TRUE(j["config"].contains("noise.accel_noise_mg_sqrt_hz"));
   EXPECT_EQ(j["gyro"].size(), 3u);
   const std::string text = allan_text(run);

@@ -40,10 +40,9 @@ TEST(BearingCampaign, SimulatedExampleEvaluatesAsThePaperDoes) {
     double s12 = 0.0;
     double azi1 = 0.0;
     double azi2 = 0.0;
-    GeographicLib::Geodesic::WGS84().Inverse(r.row.observer.latitude_deg,
-                                             r.row.observer.longitude_deg,
-                                             r.row.landmark.latitude_deg,
-                                             r.row.landmark.longitude_deg, s12, azi1, azi2);
+    GeographicLib::Geodesic::WGS84().Inverse(
+        r.row.observer.latitude_deg, r.row.observer.longitude_deg, r.row.landmark.latitude_deg,
+        r.row.landmark.longitude_deg, s12, azi1, azi2);
     EXPECT_NEAR(std::remainder(r.truth_rad - azi1 * kDeg, 2 * std::numbers::pi), 0.0, 1e-12);
     EXPECT_NEAR(r.distance_m, s12, 1e-6);
     EXPECT_GT(r.distance_m, 1000.0);
@@ -61,11 +60,11 @@ TEST(BearingCampaign, SimulatedExampleEvaluatesAsThePaperDoes) {
   BearingCampaignOptions calibrated;
   calibrated.calibration = calibration_file_from(cal.result, cal.source_description, 49.013, 0.0);
   const BearingCampaignResult fixed = evaluate_campaign(files.campaign_csv, calibrated);
-  std::printf("mean absolute pair deviation: uncalibrated %.3f deg, calibrated %.3f deg; "
-              "offset %.3f / %.3f deg\n",
-              raw.evaluation.mean_abs_deviation_rad / kDeg,
-              fixed.evaluation.mean_abs_deviation_rad / kDeg, raw.evaluation.offset_rad / kDeg,
-              fixed.evaluation.offset_rad / kDeg);
+  std::printf(
+      "mean absolute pair deviation: uncalibrated %.3f deg, calibrated %.3f deg; "
+      "offset %.3f / %.3f deg\n",
+      raw.evaluation.mean_abs_deviation_rad / kDeg, fixed.evaluation.mean_abs_deviation_rad / kDeg,
+      raw.evaluation.offset_rad / kDeg, fixed.evaluation.offset_rad / kDeg);
   // THEN calibrated, the deviations are at the 30 s noise level (floor 0.76 deg per bearing,
   // E|e_i - e_j| = 1.13 sigma) and well below the uncalibrated ones
   EXPECT_LT(fixed.evaluation.mean_abs_deviation_rad, 1.3 * kDeg);

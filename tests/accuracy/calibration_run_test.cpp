@@ -41,9 +41,9 @@ TEST(CalibrationRun, KvhCaptureOfTwelvePosesGivesTheBiasesWithinThreeSigma) {
   }
   // AND the JSON has the documented keys, with one entry per pose
   const nlohmann::json j = calibration_json(run);
-  for (const char* key : {"accel_bias_m_s2", "gyro_bias_rad_s", "accel_bias_std_m_s2",
-                          "gyro_bias_std_rad_s", "poses", "accel_residual_rms_m_s2",
-                          "gyro_residual_rms_rad_s", "method"}) {
+  for (const char* key :
+       {"accel_bias_m_s2", "gyro_bias_rad_s", "accel_bias_std_m_s2", "gyro_bias_std_rad_s", "poses",
+        "accel_residual_rms_m_s2", "gyro_residual_rms_rad_s", "method"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["method"], "joint");

@@ -43,8 +43,8 @@ void noise_only(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["samples_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
 }
 
 void allan_accumulator(benchmark::State& state) {
@@ -63,8 +63,8 @@ void allan_accumulator(benchmark::State& state) {
     benchmark::DoNotOptimize(curve.back().adev[0]);
     memory = allan.memory_bytes();
   }
-  state.counters["samples_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
   state.counters["accumulator_KiB"] = static_cast<double>(memory) / 1024.0;
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }

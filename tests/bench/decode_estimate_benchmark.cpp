@@ -63,7 +63,8 @@ void raw_read(benchmark::State& state) {
     const int fd = ::open(capture_path().c_str(), O_RDONLY | O_CLOEXEC);
     std::uint64_t total = 0;
     ssize_t n = 0;
-    while ((n = ::read(fd, buffer.data(), buffer.size())) > 0) total += static_cast<std::uint64_t>(n);
+    while ((n = ::read(fd, buffer.data(), buffer.size())) > 0)
+      total += static_cast<std::uint64_t>(n);
     ::close(fd);
     benchmark::DoNotOptimize(total);
   }

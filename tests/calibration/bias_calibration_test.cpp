@@ -36,8 +36,9 @@ std::vector<Eigen::Matrix3d> attitudes(const std::vector<hal::sim::SimPose>& pos
 /// the body, biases, accelerometer raw = M^-1 f + b_a, plus white noise of `noise` averaged
 /// over T when `rng` is given. noise_dof = 0: the calibration weights with options.noise.
 std::vector<StaticPose> synthetic(const EarthModel& earth, const std::vector<Eigen::Matrix3d>& R,
-                                  const Eigen::Vector3d& gyro_bias, const Eigen::Vector3d& accel_bias,
-                                  double T_s, std::mt19937_64* rng,
+                                  const Eigen::Vector3d& gyro_bias,
+                                  const Eigen::Vector3d& accel_bias, double T_s,
+                                  std::mt19937_64* rng,
                                   const Eigen::Matrix3d& M = Eigen::Matrix3d::Identity(),
                                   const NoiseModel& noise = NoiseModel::kvh1750()) {
   std::normal_distribution<double> n01;
@@ -123,10 +124,11 @@ TEST(BiasCalibration, ReportedSigmasMatchTheScatterAndJointBeatsPaper) {
   const Eigen::Array3d rz_paper = (z2_paper / kTrials).sqrt();
   const Eigen::Array3d rz_accel = (z2_accel / kTrials).sqrt();
   const Eigen::Array3d ratio = (err2_joint / err2_paper).sqrt();
-  std::printf("RMS z gyro joint (%.2f %.2f %.2f) paper (%.2f %.2f %.2f) accel (%.2f %.2f %.2f); "
-              "gyro error joint/paper (%.2f %.2f %.2f)\n",
-              rz_joint[0], rz_joint[1], rz_joint[2], rz_paper[0], rz_paper[1], rz_paper[2],
-              rz_accel[0], rz_accel[1], rz_accel[2], ratio[0], ratio[1], ratio[2]);
+  std::printf(
+      "RMS z gyro joint (%.2f %.2f %.2f) paper (%.2f %.2f %.2f) accel (%.2f %.2f %.2f); "
+      "gyro error joint/paper (%.2f %.2f %.2f)\n",
+      rz_joint[0], rz_joint[1], rz_joint[2], rz_paper[0], rz_paper[1], rz_paper[2], rz_accel[0],
+      rz_accel[1], rz_accel[2], ratio[0], ratio[1], ratio[2]);
   // THEN the sigmas are honest: errors / sigma have an RMS near 1 (the covariance is scaled by
   // max(1, chi2/dof), which can only widen it)
   for (int i = 0; i < 3; ++i) {
@@ -151,9 +153,9 @@ TEST(BiasCalibration, TooFewPosesAreRefusedWithFoundAndNeeded) {
   // The 9-parameter model needs 12 by default.
   R = attitudes(hal::sim::calibration_poses_12());
   R.resize(11);
-  const auto full = calibrate_biases(synthetic(earth, R, kGyroBias, kAccelBias, 60, nullptr),
-                                     earth, with(CalibrationMethod::kJoint,
-                                                 AccelModel::kScaleMisalignment));
+  const auto full =
+      calibrate_biases(synthetic(earth, R, kGyroBias, kAccelBias, 60, nullptr), earth,
+                       with(CalibrationMethod::kJoint, AccelModel::kScaleMisalignment));
   EXPECT_FALSE(full.ok);
   EXPECT_NE(full.reason.find("found 11 static poses, need 12"), std::string::npos) << full.reason;
 }
@@ -200,8 +202,8 @@ TEST(BiasCalibration, HuberLossResistsAnOutlierPose) {
   // along its own gravity direction (40 sigma) and its gyro by 0.3 deg/h
   const EarthModel earth(49.0, 0.0);
   std::mt19937_64 rng(5);
-  auto poses = synthetic(earth, attitudes(hal::sim::calibration_poses_12()), kGyroBias,
-                         kAccelBias, 60.0, &rng);
+  auto poses = synthetic(earth, attitudes(hal::sim::calibration_poses_12()), kGyroBias, kAccelBias,
+                         60.0, &rng);
   StaticPose& bad = poses[6];
   bad.accel_mean_m_s2 += bad.accel_mean_m_s2.normalized() * 0.5 * kM_S2PerMg;
   bad.gyro_mean_rad_s += bad.gyro_mean_rad_s.normalized() * 0.3 * kRadSPerDegH;
@@ -214,11 +216,12 @@ TEST(BiasCalibration, HuberLossResistsAnOutlierPose) {
   // THEN the robust fit is much closer to the truth and has down-weighted that pose
   const double ls_error = (ls.accel_bias_m_s2 - kAccelBias).norm();
   const double robust_error = (robust.accel_bias_m_s2 - kAccelBias).norm();
-  std::printf("accel bias error: least squares %.4f mg, Huber %.4f mg; weight of the bad pose "
-              "%.3f; gyro error %.4f vs %.4f deg/h\n",
-              ls_error / kM_S2PerMg, robust_error / kM_S2PerMg, robust.residuals[6].accel_weight,
-              (ls.gyro_bias_rad_s - kGyroBias).norm() / kRadSPerDegH,
-              (robust.gyro_bias_rad_s - kGyroBias).norm() / kRadSPerDegH);
+  std::printf(
+      "accel bias error: least squares %.4f mg, Huber %.4f mg; weight of the bad pose "
+      "%.3f; gyro error %.4f vs %.4f deg/h\n",
+      ls_error / kM_S2PerMg, robust_error / kM_S2PerMg, robust.residuals[6].accel_weight,
+      (ls.gyro_bias_rad_s - kGyroBias).norm() / kRadSPerDegH,
+      (robust.gyro_bias_rad_s - kGyroBias).norm() / kRadSPerDegH);
   EXPECT_LT(robust_error, 0.5 * ls_error);
   EXPECT_LT(robust.residuals[6].accel_weight, 0.2);
   EXPECT_LT(robust.residuals[6].gyro_weight, 0.5);
@@ -240,22 +243,26 @@ TEST(BiasCalibration, NineParameterModelRecoversScaleAndMisalignment) {
       0.0, 0.9993, 5e-4,     //
       0.0, 0.0, 1.0008;
   auto set = hal::sim::calibration_poses_12();
-  for (const auto& extra : std::vector<hal::sim::SimPose>{{10, 60, 30, 0, 0}, {110, -20, -100, 0, 0},
-                                                        {200, 70, 170, 0, 0}, {290, -70, -30, 0, 0},
-                                                        {50, 30, 100, 0, 0}, {240, -40, -160, 0, 0}}) {
+  for (const auto& extra : std::vector<hal::sim::SimPose>{{10, 60, 30, 0, 0},
+                                                          {110, -20, -100, 0, 0},
+                                                          {200, 70, 170, 0, 0},
+                                                          {290, -70, -30, 0, 0},
+                                                          {50, 30, 100, 0, 0},
+                                                          {240, -40, -160, 0, 0}}) {
     set.push_back(extra);
   }
   std::mt19937_64 rng(11);
   const auto poses = synthetic(earth, attitudes(set), kGyroBias, kAccelBias, 120.0, &rng, M);
   // WHEN fitted with the 9-parameter model
-  const auto full = calibrate_biases(poses, earth, with(CalibrationMethod::kJoint,
-                                                        AccelModel::kScaleMisalignment));
+  const auto full = calibrate_biases(
+      poses, earth, with(CalibrationMethod::kJoint, AccelModel::kScaleMisalignment));
   ASSERT_TRUE(full.ok) << full.reason;
   // THEN bias, scale and misalignment are within 4 sigma of the truth, with small sigmas
   for (int i = 0; i < 3; ++i) {
     EXPECT_LT(std::abs(full.accel_bias_m_s2[i] - kAccelBias[i]), 4 * full.accel_bias_std_m_s2[i]);
     for (int j = i; j < 3; ++j) {
-      EXPECT_LT(std::abs(full.accel_matrix(i, j) - M(i, j)), 4 * full.accel_matrix_std(i, j) + 1e-12)
+      EXPECT_LT(std::abs(full.accel_matrix(i, j) - M(i, j)),
+                4 * full.accel_matrix_std(i, j) + 1e-12)
           << i << j << " got " << full.accel_matrix(i, j);
       EXPECT_LT(full.accel_matrix_std(i, j), 5e-5);
     }

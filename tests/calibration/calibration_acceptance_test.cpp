@@ -88,16 +88,14 @@ TEST(CalibrationAcceptance, TwelvePoseCampaignsCalibrateNorthSeekingToTheNoiseFl
     const Eigen::Array3d za = ea / joint.accel_bias_std_m_s2.array();
     if (seed == 1) {
       // THEN (the recording) every bias is within 3 of its sigmas of the truth
-      std::printf("seed 1: gyro bias error (%.4f, %.4f, %.4f) deg/h, sigma (%.4f, %.4f, %.4f) "
-                  "deg/h; accel bias error (%.4f, %.4f, %.4f) mg, sigma (%.4f, %.4f, %.4f) mg\n",
-                  eg[0] / kRadSPerDegH, eg[1] / kRadSPerDegH, eg[2] / kRadSPerDegH,
-                  joint.gyro_bias_std_rad_s[0] / kRadSPerDegH,
-                  joint.gyro_bias_std_rad_s[1] / kRadSPerDegH,
-                  joint.gyro_bias_std_rad_s[2] / kRadSPerDegH, ea[0] / kM_S2PerMg,
-                  ea[1] / kM_S2PerMg, ea[2] / kM_S2PerMg,
-                  joint.accel_bias_std_m_s2[0] / kM_S2PerMg,
-                  joint.accel_bias_std_m_s2[1] / kM_S2PerMg,
-                  joint.accel_bias_std_m_s2[2] / kM_S2PerMg);
+      std::printf(
+          "seed 1: gyro bias error (%.4f, %.4f, %.4f) deg/h, sigma (%.4f, %.4f, %.4f) "
+          "deg/h; accel bias error (%.4f, %.4f, %.4f) mg, sigma (%.4f, %.4f, %.4f) mg\n",
+          eg[0] / kRadSPerDegH, eg[1] / kRadSPerDegH, eg[2] / kRadSPerDegH,
+          joint.gyro_bias_std_rad_s[0] / kRadSPerDegH, joint.gyro_bias_std_rad_s[1] / kRadSPerDegH,
+          joint.gyro_bias_std_rad_s[2] / kRadSPerDegH, ea[0] / kM_S2PerMg, ea[1] / kM_S2PerMg,
+          ea[2] / kM_S2PerMg, joint.accel_bias_std_m_s2[0] / kM_S2PerMg,
+          joint.accel_bias_std_m_s2[1] / kM_S2PerMg, joint.accel_bias_std_m_s2[2] / kM_S2PerMg);
       for (int i = 0; i < 3; ++i) {
         EXPECT_LE(std::abs(zg[i]), 3.0) << "gyro axis " << i;
         EXPECT_LE(std::abs(za[i]), 3.0) << "accel axis " << i;
@@ -140,7 +138,8 @@ TEST(CalibrationAcceptance, TwelvePoseCampaignsCalibrateNorthSeekingToTheNoiseFl
       without_cal.add(m);
     }
     ASSERT_EQ(with_cal.solution().state, AlignmentState::kAligned);
-    const double e_cal = wrap_pi(with_cal.solution().attitude.heading_rad - still.heading_deg * kDeg);
+    const double e_cal =
+        wrap_pi(with_cal.solution().attitude.heading_rad - still.heading_deg * kDeg);
     const double e_raw =
         wrap_pi(without_cal.solution().attitude.heading_rad - still.heading_deg * kDeg);
     sum_sq_calibrated += e_cal * e_cal;
@@ -157,17 +156,19 @@ TEST(CalibrationAcceptance, TwelvePoseCampaignsCalibrateNorthSeekingToTheNoiseFl
   const double rms_cal = std::sqrt(sum_sq_calibrated / kSeeds);
   const double rms_raw = std::sqrt(sum_sq_uncalibrated / kSeeds);
   const double joint_vs_paper = std::sqrt(err2_joint_total / err2_paper_total);
-  std::printf("over %d seeds: gyro sigma/scatter (%.2f, %.2f, %.2f), accel sigma/scatter "
-              "(%.2f, %.2f, %.2f), max |z| %.2f\n",
-              kSeeds, sigma_gyro[0] / scatter_gyro[0], sigma_gyro[1] / scatter_gyro[1],
-              sigma_gyro[2] / scatter_gyro[2], sigma_accel[0] / scatter_accel[0],
-              sigma_accel[1] / scatter_accel[1], sigma_accel[2] / scatter_accel[2], max_abs_z);
+  std::printf(
+      "over %d seeds: gyro sigma/scatter (%.2f, %.2f, %.2f), accel sigma/scatter "
+      "(%.2f, %.2f, %.2f), max |z| %.2f\n",
+      kSeeds, sigma_gyro[0] / scatter_gyro[0], sigma_gyro[1] / scatter_gyro[1],
+      sigma_gyro[2] / scatter_gyro[2], sigma_accel[0] / scatter_accel[0],
+      sigma_accel[1] / scatter_accel[1], sigma_accel[2] / scatter_accel[2], max_abs_z);
   std::printf("gyro bias RMS error: joint %.4f deg/h, paper %.4f deg/h (ratio %.2f)\n",
               std::sqrt(err2_joint_total / (3 * kSeeds)) / kRadSPerDegH,
               std::sqrt(err2_paper_total / (3 * kSeeds)) / kRadSPerDegH, joint_vs_paper);
-  std::printf("30 s north seeking at 49 deg: floor %.3f deg, RMS calibrated %.3f deg (%.2fx), "
-              "uncalibrated %.2f deg\n",
-              floor_rad / kDeg, rms_cal / kDeg, rms_cal / floor_rad, rms_raw / kDeg);
+  std::printf(
+      "30 s north seeking at 49 deg: floor %.3f deg, RMS calibrated %.3f deg (%.2fx), "
+      "uncalibrated %.2f deg\n",
+      floor_rad / kDeg, rms_cal / kDeg, rms_cal / floor_rad, rms_raw / kDeg);
 
   // THEN the reported sigmas are within a factor 2 of the scatter, for all six biases
   for (int i = 0; i < 3; ++i) {

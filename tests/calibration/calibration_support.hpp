@@ -34,8 +34,9 @@ inline void run_detector(hal::ImuSource& source, estimator::StaticDetector& dete
 }
 
 /// Simulates `config` without the byte path and returns the detector after the whole stream.
-inline estimator::StaticDetector detect(const hal::sim::SimConfig& config,
-                                        const estimator::StaticDetectorConfig& detector_config = {}) {
+inline estimator::StaticDetector detect(
+    const hal::sim::SimConfig& config,
+    const estimator::StaticDetectorConfig& detector_config = {}) {
   hal::sim::SimSampleSource source(config);
   estimator::StaticDetector detector(detector_config,
                                      estimator::EarthModel(config.lat_deg, config.height_m));

@@ -96,8 +96,8 @@ TEST(SimMultiPose, ScheduleLengthIsHoldsPlusTransitions) {
 
 TEST(SimMultiPose, HoldsReadEarthRateAndGravityOfEachPose) {
   // GIVEN three noise-free poses with biases at lat -33
-  SimConfig config = quiet_poses({{10, 5, -3, 2.0, 1.0}, {200, -40, 120, 2.0, 1.0},
-                                  {-90, 89, 0, 2.0, 0.5}});
+  SimConfig config =
+      quiet_poses({{10, 5, -3, 2.0, 1.0}, {200, -40, 120, 2.0, 1.0}, {-90, 89, 0, 2.0, 0.5}});
   config.lat_deg = -33.0;
   config.gyro_bias_deg_h = {1.0, -2.0, 0.5};
   config.accel_bias_mg = {3.0, 0.0, -1.0};
@@ -127,8 +127,10 @@ TEST(SimMultiPose, HoldsReadEarthRateAndGravityOfEachPose) {
 
 TEST(SimMultiPose, TransitionRatesIntegrateToTheNextPose) {
   // GIVEN noise-free turns between very different attitudes (one of them 180 deg)
-  const std::vector<SimPose> poses{{0, 0, 0, 1.0, 0.0}, {100, 0, 180, 1.0, 3.0},
-                                   {45, 90, 0, 1.0, 2.0}, {160, -45, 45, 1.0, 4.0}};
+  const std::vector<SimPose> poses{{0, 0, 0, 1.0, 0.0},
+                                   {100, 0, 180, 1.0, 3.0},
+                                   {45, 90, 0, 1.0, 2.0},
+                                   {160, -45, 45, 1.0, 4.0}};
   SimConfig config = quiet_poses(poses, 1000.0);
   const Earth earth = earth_at(config.lat_deg);
   SimSampleSource source(config);

@@ -50,7 +50,8 @@ TEST(StaticDetector, TwelvePoseCampaignGivesTwelvePosesInsideTheHolds) {
     const Eigen::Vector3d f = -(R.transpose() * truth.g_n) + truth.accel_bias_m_s2;
     const double root_t = std::sqrt(pose.duration_s);
     const NoiseModel noise = NoiseModel::kvh1750();
-    EXPECT_LT((pose.gyro_mean_rad_s - w).cwiseAbs().maxCoeff(), 5 * noise.gyro_arw_rad_sqrt_s / root_t);
+    EXPECT_LT((pose.gyro_mean_rad_s - w).cwiseAbs().maxCoeff(),
+              5 * noise.gyro_arw_rad_sqrt_s / root_t);
     EXPECT_LT((pose.accel_mean_m_s2 - f).cwiseAbs().maxCoeff(),
               5 * noise.accel_vrw_m_s_sqrt_s / root_t);
     // AND the noise measured inside it is the simulated density (57 dof: within 30 %)

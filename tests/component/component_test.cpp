@@ -18,8 +18,8 @@
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
-#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "support/dds_test_config.hpp"
 
 namespace gyrocompass::component {
@@ -94,7 +94,8 @@ class ScriptedSource : public hal::ImuSource {
     h.frames_ok = delivered_;
     h.crc_errors = 3;
     // a live link that dropped once while stalled and came back
-    const bool in_stall = script_.stall_after != 0 && delivered_ == script_.stall_after && !stalled_;
+    const bool in_stall =
+        script_.stall_after != 0 && delivered_ == script_.stall_after && !stalled_;
     h.device_state = in_stall ? hal::DeviceState::kStalled : hal::DeviceState::kConnected;
     h.stalls = script_.stall_after != 0 && delivered_ >= script_.stall_after ? 1 : 0;
     h.measured_rate_hz = 962.4;

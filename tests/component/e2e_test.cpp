@@ -22,10 +22,10 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/publisher.hpp"
-#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "support/child_process.hpp"
 #include "support/dds_test_config.hpp"
 

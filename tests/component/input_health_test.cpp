@@ -1,10 +1,11 @@
 // The inputs/campaign block of Health: filled from InputHealth, and printed by `echo`.
 
+#include "gyrocompass/component/input_health.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "gyrocompass/component/input_health.hpp"
 #include "gyrocompass/component/message_json.hpp"
 
 namespace gyrocompass::component {

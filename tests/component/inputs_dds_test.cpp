@@ -22,8 +22,8 @@
 #include "gyrocompass/component/input_subscriber.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
-#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/sim_source.hpp"
@@ -49,7 +49,8 @@ class RunningComponent {
  public:
   RunningComponent(const config::Config& config, const hal::sim::SimConfig& sim,
                    const std::function<void(Component&)>& before_run = {})
-      : component_(config, hal::sim::make_sim_source(sim), std::make_unique<runtime::ConsoleStatus>(false)) {
+      : component_(config, hal::sim::make_sim_source(sim),
+                   std::make_unique<runtime::ConsoleStatus>(false)) {
     if (before_run) before_run(component_);
     thread_ = std::thread([this] {
       summary_ = component_.run();

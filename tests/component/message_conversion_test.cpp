@@ -13,8 +13,8 @@
 #include "gyrocompass/component/heading_message.hpp"
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
-#include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 
 namespace gyrocompass::component {
 namespace {
@@ -248,10 +248,8 @@ TEST(HealthConversion, DeviceStatesMapOneToOne) {
             gyrocompass_DEVICE_NOT_APPLICABLE);
   EXPECT_EQ(to_idl_device_state(hal::DeviceState::kConnected), gyrocompass_DEVICE_CONNECTED);
   EXPECT_EQ(to_idl_device_state(hal::DeviceState::kStalled), gyrocompass_DEVICE_STALLED);
-  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kDisconnected),
-            gyrocompass_DEVICE_DISCONNECTED);
-  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kReconnecting),
-            gyrocompass_DEVICE_RECONNECTING);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kDisconnected), gyrocompass_DEVICE_DISCONNECTED);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kReconnecting), gyrocompass_DEVICE_RECONNECTING);
 }
 
 TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {

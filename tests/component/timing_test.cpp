@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "gyrocompass/runtime/device_time_pacer.hpp"
 #include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/runtime/device_time_pacer.hpp"
 #include "gyrocompass/runtime/rate_meter.hpp"
 #include "gyrocompass/runtime/stamp_clock.hpp"
 

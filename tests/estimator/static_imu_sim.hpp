@@ -8,9 +8,9 @@
 #include <numbers>
 #include <random>
 
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator::testing {
 

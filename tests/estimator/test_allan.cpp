@@ -61,7 +61,8 @@ TEST(AllanDeviation, EqualsBruteForceOverlappingAdevOnTheSameClusterGrid) {
   std::vector<double> y(N);
   std::mt19937_64 rng(9);
   std::normal_distribution<double> n01;
-  for (std::size_t k = 0; k < N; ++k) y[k] = n01(rng) + 0.3 * std::sin(1e-3 * static_cast<double>(k));
+  for (std::size_t k = 0; k < N; ++k)
+    y[k] = n01(rng) + 0.3 * std::sin(1e-3 * static_cast<double>(k));
   AllanConfig config;
   config.base_lag = 8;
   config.points_per_octave = 2;

@@ -1,8 +1,6 @@
 // Bearing ground truth and the paper's campaign evaluation (Eq. 9-10, differences of bearings):
 // azimuths against GeographicLib called here, the tube heading of known attitudes, and the
 // tube misalignment dropping out of the pair deviations.
-#include "gyrocompass/estimator/bearing/bearing.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -11,6 +9,8 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+
+#include "gyrocompass/estimator/bearing/bearing.hpp"
 
 namespace gyrocompass::estimator {
 namespace {
@@ -29,9 +29,10 @@ TEST(LandmarkBearing, EqualsGeographicLibInverseAzimuth) {
   struct Case {
     double lat1, lon1, lat2, lon2;
   };
-  for (const Case c : {Case{49.0130, 8.4040, 49.0931, 8.4561}, Case{49.0130, 8.4040, 48.9500, 8.3000},
-                       Case{-33.86, 151.21, -33.80, 151.30}, Case{10.0, 179.9, 10.1, -179.9},
-                       Case{60.0, 0.0, 60.0, 0.001}, Case{0.0, 0.0, -1e-3, 0.0}}) {
+  for (const Case c :
+       {Case{49.0130, 8.4040, 49.0931, 8.4561}, Case{49.0130, 8.4040, 48.9500, 8.3000},
+        Case{-33.86, 151.21, -33.80, 151.30}, Case{10.0, 179.9, 10.1, -179.9},
+        Case{60.0, 0.0, 60.0, 0.001}, Case{0.0, 0.0, -1e-3, 0.0}}) {
     double s12 = 0.0;
     double azi1 = 0.0;
     double azi2 = 0.0;
@@ -62,10 +63,10 @@ TEST(TubeHeading, IsTheHeadingOfTheTubeAxisInNed) {
   for (const double h : {0.0, 45.0, 181.0, 359.5}) {
     for (const double p : {-30.0, 0.0, 20.0}) {
       for (const double r : {-170.0, 0.0, 10.0}) {
-        EXPECT_NEAR(std::remainder(tube_heading_rad(zyx(h, p, r), Eigen::Matrix3d::Identity()) -
-                                       h * kDeg,
-                                   2 * std::numbers::pi),
-                    0.0, 1e-12);
+        EXPECT_NEAR(
+            std::remainder(tube_heading_rad(zyx(h, p, r), Eigen::Matrix3d::Identity()) - h * kDeg,
+                           2 * std::numbers::pi),
+            0.0, 1e-12);
       }
     }
   }
@@ -85,8 +86,8 @@ TEST(BearingEvaluation, TubeMisalignmentDropsOutOfThePairDeviations) {
   std::vector<BearingObservation> base;
   for (int l = 0; l < 5; ++l) {
     for (int k = 0; k < 3; ++k) {
-      base.push_back({"rec", std::string(1, static_cast<char>('A' + l)), 0.0,
-                      truths_deg[l] * kDeg});
+      base.push_back(
+          {"rec", std::string(1, static_cast<char>('A' + l)), 0.0, truths_deg[l] * kDeg});
     }
   }
   std::vector<double> e(base.size());
@@ -95,8 +96,8 @@ TEST(BearingEvaluation, TubeMisalignmentDropsOutOfThePairDeviations) {
   for (const double delta_deg : {0.0, 3.0, -170.0}) {
     std::vector<BearingObservation> obs = base;
     for (std::size_t i = 0; i < obs.size(); ++i) {
-      obs[i].measured_rad = std::fmod(obs[i].truth_rad + delta_deg * kDeg + e[i] + 4 * std::numbers::pi,
-                                      2 * std::numbers::pi);
+      obs[i].measured_rad = std::fmod(
+          obs[i].truth_rad + delta_deg * kDeg + e[i] + 4 * std::numbers::pi, 2 * std::numbers::pi);
     }
     // WHEN evaluated
     const BearingEvaluation ev = evaluate_bearings(obs);

@@ -6,8 +6,8 @@
 #include <limits>
 #include <tuple>
 
-#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 #include "static_imu_sim.hpp"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "gyrocompass/estimator/ros_frames.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/estimator/ros_frames.hpp"
 
 namespace gyrocompass::estimator {
 namespace {

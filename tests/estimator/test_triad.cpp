@@ -9,8 +9,8 @@
 #include <tuple>
 #include <vector>
 
-#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "static_imu_sim.hpp"
 
 namespace gyrocompass::estimator {

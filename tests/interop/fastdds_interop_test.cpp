@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "fastdds_reader.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/ros_frames.hpp"
-#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompassPubSubTypes.h"
 #include "ros2_messagesPubSubTypes.h"
 #include "support/child_process.hpp"

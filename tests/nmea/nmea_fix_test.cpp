@@ -5,8 +5,8 @@
 #include <numbers>
 #include <string>
 
-#include "gyrocompass/runtime/nmea_output.hpp"
 #include "gyrocompass/config/config.hpp"
+#include "gyrocompass/runtime/nmea_output.hpp"
 #include "nmea_parser.hpp"
 #include "udp_receiver.hpp"
 

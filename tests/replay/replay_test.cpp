@@ -95,16 +95,17 @@ class ReplayTest : public ::testing::Test {
     dir_ = test::make_temp_dir("replay");
     recording_ = (dir_ / "golden.kvh").string();
     const test::ProcessResult sim = gyrocompass(
-        {"simulate", "--out", recording_, "--format", "kvh", "--heading", "123.4", "--pitch",
-         "4.5", "--roll", "-2.5", "--lat", "49", "--height", "-30", "--seed", "20261218",
-         "--duration", "12", "--rate", "1000"});
+        {"simulate", "--out",  recording_, "--format",   "kvh",   "--heading", "123.4",
+         "--pitch",  "4.5",    "--roll",   "-2.5",       "--lat", "49",        "--height",
+         "-30",      "--seed", "20261218", "--duration", "12",    "--rate",    "1000"});
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   /// `gyrocompass align` of the recording with `extra` arguments; the temp dir removed.
   std::string align(const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"align", "--source", "file://" + recording_, "--lat", "49",
-                                     "--height", "-30", "--window", "10"};
+    std::vector<std::string> args = {"align", "--source", "file://" + recording_,
+                                     "--lat", "49",       "--height",
+                                     "-30",   "--window", "10"};
     args.insert(args.end(), extra.begin(), extra.end());
     const test::ProcessResult r = gyrocompass(args);
     EXPECT_EQ(r.exit_code, 0) << r.err;

@@ -10,11 +10,11 @@
 namespace gyrocompass {
 namespace {
 
-using component::cyclonedds_uri_for;
-using component::tether_profile_fragment;
 using component::apply_tether_rates;
+using component::cyclonedds_uri_for;
 using component::kTetherAttitudeRateHz;
 using component::kTetherHealthRateHz;
+using component::tether_profile_fragment;
 
 TEST(TetherProfile, FragmentIsOneUriElementWithTheTetherSettings) {
   const std::string xml = tether_profile_fragment();

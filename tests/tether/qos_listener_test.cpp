@@ -16,9 +16,9 @@
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/publisher.hpp"
-#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "support/dds_test_config.hpp"
 
 namespace gyrocompass {

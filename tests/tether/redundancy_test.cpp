@@ -60,15 +60,22 @@ Sender sender_of(const gyrocompass_Heading& h) {
 std::vector<std::string> gyrocompass_args(std::uint32_t domain, const std::string& sensor_id,
                                           double heading_deg, double lat_deg, int strength) {
   const std::string lat = std::to_string(lat_deg);
-  return {kExe,          "run",
-          "--source",    "sim://?heading=" + std::to_string(heading_deg) + "&lat=" + lat +
-                             "&duration=0",
-          "--lat",       lat,
-          "--window",    "2",
-          "--domain",    std::to_string(domain),
-          "--sensor-id", sensor_id,
-          "--set",       "dds.ownership=exclusive",
-          "--set",       "dds.ownership_strength=" + std::to_string(strength)};
+  return {kExe,
+          "run",
+          "--source",
+          "sim://?heading=" + std::to_string(heading_deg) + "&lat=" + lat + "&duration=0",
+          "--lat",
+          lat,
+          "--window",
+          "2",
+          "--domain",
+          std::to_string(domain),
+          "--sensor-id",
+          sensor_id,
+          "--set",
+          "dds.ownership=exclusive",
+          "--set",
+          "dds.ownership_strength=" + std::to_string(strength)};
 }
 
 /// The EXCLUSIVE reader and what it saw.
@@ -175,9 +182,10 @@ void expect_failover(std::uint32_t domain, int stop_signal, const char* tag) {
   if (losses == 0) {
     EXPECT_EQ(reader.count(Sender::kWeak), 0);
   } else {
-    std::printf("%s: the stronger writer lost liveliness %d time(s) in the steady window; "
-                "%d sample(s) of the weaker one delivered meanwhile\n",
-                tag, losses, reader.count(Sender::kWeak));
+    std::printf(
+        "%s: the stronger writer lost liveliness %d time(s) in the steady window; "
+        "%d sample(s) of the weaker one delivered meanwhile\n",
+        tag, losses, reader.count(Sender::kWeak));
   }
 
   // WHEN the stronger one stops / loses liveliness

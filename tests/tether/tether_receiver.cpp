@@ -29,10 +29,10 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/idl_time.hpp"
-#include "gyrocompass/runtime/stale_filter.hpp"
-#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
+#include "gyrocompass/runtime/stale_filter.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 namespace {
 

@@ -521,12 +521,11 @@ bool operator==(const Config& a, const Config& b) noexcept {
          x.noise.gyro_arw_rad_sqrt_s == y.noise.gyro_arw_rad_sqrt_s &&
          x.noise.accel_vrw_m_s_sqrt_s == y.noise.accel_vrw_m_s_sqrt_s &&
          x.gyro_bias_rad_s == y.gyro_bias_rad_s && x.accel_bias_m_s2 == y.accel_bias_m_s2 &&
-         a.calibration_file == b.calibration_file &&
-         a.heading_rate_hz == b.heading_rate_hz && a.health_rate_hz == b.health_rate_hz &&
-         a.domain_id == b.domain_id && a.dds_profile == b.dds_profile &&
-         a.ownership == b.ownership && a.ownership_strength == b.ownership_strength &&
-         a.imu_rate_hz == b.imu_rate_hz && a.attitude_rate_hz == b.attitude_rate_hz &&
-         a.nmea.enabled == b.nmea.enabled &&
+         a.calibration_file == b.calibration_file && a.heading_rate_hz == b.heading_rate_hz &&
+         a.health_rate_hz == b.health_rate_hz && a.domain_id == b.domain_id &&
+         a.dds_profile == b.dds_profile && a.ownership == b.ownership &&
+         a.ownership_strength == b.ownership_strength && a.imu_rate_hz == b.imu_rate_hz &&
+         a.attitude_rate_hz == b.attitude_rate_hz && a.nmea.enabled == b.nmea.enabled &&
          a.nmea.destination == b.nmea.destination && a.nmea.rate_hz == b.nmea.rate_hz &&
          a.nmea.when_not_aligned == b.nmea.when_not_aligned && a.ros2.enabled == b.ros2.enabled &&
          a.ros2.ros_namespace == b.ros2.ros_namespace && a.security.enabled == b.security.enabled &&

@@ -191,9 +191,8 @@ const std::array kEntries = {
           .bounds = closed(0, 2147483647),
           .description = "exclusive ownership: readers follow the strongest live writer",
           .get_number = [](const Config& c) -> double { return c.ownership_strength; },
-          .set_number = [](Config& c, double v) {
-            c.ownership_strength = static_cast<std::int32_t>(v);
-          }},
+          .set_number = [](Config& c,
+                           double v) { c.ownership_strength = static_cast<std::int32_t>(v); }},
     Entry{.key = "nmea.enabled",
           .kind = Kind::kString,
           .bounds = closed(4, 5),
@@ -229,7 +228,9 @@ const std::array kEntries = {
           .description = "publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data "
                          "and std_msgs/Float64 on rt/<namespace>/heading (docs/interop.md)",
           .choices = kBooleans,
-          .get_string = [](const Config& c) -> std::string { return c.ros2.enabled ? "true" : "false"; },
+          .get_string = [](const Config& c) -> std::string {
+            return c.ros2.enabled ? "true" : "false";
+          },
           .set_string = [](Config& c, const std::string& v) { c.ros2.enabled = v == "true"; }},
     Entry{.key = "ros2.namespace",
           .kind = Kind::kString,
@@ -245,7 +246,9 @@ const std::array kEntries = {
           .description = "run with DDS Security (Cyclone plugins); needs every security file "
                          "below (scripts/make-security.sh, docs/security.md)",
           .choices = kBooleans,
-          .get_string = [](const Config& c) -> std::string { return c.security.enabled ? "true" : "false"; },
+          .get_string = [](const Config& c) -> std::string {
+            return c.security.enabled ? "true" : "false";
+          },
           .set_string = [](Config& c, const std::string& v) { c.security.enabled = v == "true"; }},
     Entry{.key = "security.identity_ca",
           .kind = Kind::kString,
@@ -253,12 +256,14 @@ const std::array kEntries = {
           .description = "identity CA certificate (PEM); file path, \"\" = none",
           .get_string = [](const Config& c) { return c.security.identity_ca; },
           .set_string = [](Config& c, const std::string& v) { c.security.identity_ca = v; }},
-    Entry{.key = "security.identity_certificate",
-          .kind = Kind::kString,
-          .bounds = closed(0, 4096),
-          .description = "this participant's certificate (PEM), signed by the identity CA; file path, \"\" = none",
-          .get_string = [](const Config& c) { return c.security.identity_certificate; },
-          .set_string = [](Config& c, const std::string& v) { c.security.identity_certificate = v; }},
+    Entry{
+        .key = "security.identity_certificate",
+        .kind = Kind::kString,
+        .bounds = closed(0, 4096),
+        .description = "this participant's certificate (PEM), signed by the identity CA; file "
+                       "path, \"\" = none",
+        .get_string = [](const Config& c) { return c.security.identity_certificate; },
+        .set_string = [](Config& c, const std::string& v) { c.security.identity_certificate = v; }},
     Entry{.key = "security.private_key",
           .kind = Kind::kString,
           .bounds = closed(0, 4096),
@@ -274,13 +279,15 @@ const std::array kEntries = {
     Entry{.key = "security.governance",
           .kind = Kind::kString,
           .bounds = closed(0, 4096),
-          .description = "governance XML signed by the permissions CA (S/MIME); file path, \"\" = none",
+          .description =
+              "governance XML signed by the permissions CA (S/MIME); file path, \"\" = none",
           .get_string = [](const Config& c) { return c.security.governance; },
           .set_string = [](Config& c, const std::string& v) { c.security.governance = v; }},
     Entry{.key = "security.permissions",
           .kind = Kind::kString,
           .bounds = closed(0, 4096),
-          .description = "permissions XML signed by the permissions CA (S/MIME); file path, \"\" = none",
+          .description =
+              "permissions XML signed by the permissions CA (S/MIME); file path, \"\" = none",
           .get_string = [](const Config& c) { return c.security.permissions; },
           .set_string = [](Config& c, const std::string& v) { c.security.permissions = v; }},
 };

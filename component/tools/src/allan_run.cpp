@@ -58,11 +58,11 @@ AllanRun run_allan(hal::ImuSource& source, const AllanRunOptions& options) {
       },
       options.stop, options.max_samples);
   if (allan.samples() < kMinSamples) {
-    throw std::runtime_error(format("%s: %llu valid samples, too few for an Allan deviation "
-                                    "(need %llu; hours give the bias instability)",
-                                    run.source_description.c_str(),
-                                    static_cast<unsigned long long>(allan.samples()),
-                                    static_cast<unsigned long long>(kMinSamples)));
+    throw std::runtime_error(
+        format("%s: %llu valid samples, too few for an Allan deviation "
+               "(need %llu; hours give the bias instability)",
+               run.source_description.c_str(), static_cast<unsigned long long>(allan.samples()),
+               static_cast<unsigned long long>(kMinSamples)));
   }
   run.samples = summary.samples;
   run.rate_hz = summary.rate_hz;
@@ -88,13 +88,14 @@ std::string allan_text(const AllanRun& run) {
   out += format("samples: %llu, %.1f s at %.3f Hz; accumulator memory %.1f KiB\n",
                 static_cast<unsigned long long>(run.samples), run.duration_s, run.rate_hz,
                 static_cast<double>(run.memory_bytes) / 1024.0);
-  out += "      tau_s   gyro_x_deg_h   gyro_y_deg_h   gyro_z_deg_h   accel_x_mg   accel_y_mg   "
-         "accel_z_mg  clusters\n";
+  out +=
+      "      tau_s   gyro_x_deg_h   gyro_y_deg_h   gyro_z_deg_h   accel_x_mg   accel_y_mg   "
+      "accel_z_mg  clusters\n";
   for (const auto& p : run.curve) {
-    out += format("  %9.4g  %13.5g  %13.5g  %13.5g  %11.5g  %11.5g  %11.5g  %8.0f\n", p.tau_s,
-                  p.adev[0] * kDegHPerRadS, p.adev[1] * kDegHPerRadS, p.adev[2] * kDegHPerRadS,
-                  p.adev[3] * kMgPerM_S2, p.adev[4] * kMgPerM_S2, p.adev[5] * kMgPerM_S2,
-                  p.clusters);
+    out +=
+        format("  %9.4g  %13.5g  %13.5g  %13.5g  %11.5g  %11.5g  %11.5g  %8.0f\n", p.tau_s,
+               p.adev[0] * kDegHPerRadS, p.adev[1] * kDegHPerRadS, p.adev[2] * kDegHPerRadS,
+               p.adev[3] * kMgPerM_S2, p.adev[4] * kMgPerM_S2, p.adev[5] * kMgPerM_S2, p.clusters);
   }
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& g = run.noise[i];
@@ -118,8 +119,9 @@ std::string allan_text(const AllanRun& run) {
   const bool any_floor = std::any_of(run.noise.begin(), run.noise.end(),
                                      [](const auto& n) { return !n.bias_instability_found; });
   if (any_floor) {
-    out += "('<': the curve still falls at its end; the record is too short to show the bias "
-           "instability floor, the value is an upper bound)\n";
+    out +=
+        "('<': the curve still falls at its end; the record is too short to show the bias "
+        "instability floor, the value is an upper bound)\n";
   }
   out += "# measured noise in the configuration's keys (largest axis):\nnoise:\n";
   out += "  gyro_arw_deg_sqrt_h: " + shortest(run.gyro_arw_deg_sqrt_h) + "\n";
@@ -168,13 +170,14 @@ nlohmann::json allan_json(const AllanRun& run) {
 }
 
 std::string allan_tsv(const AllanRun& run) {
-  std::string out = "# tau_s\tgyro_x_deg_h\tgyro_y_deg_h\tgyro_z_deg_h\taccel_x_mg\taccel_y_mg\t"
-                    "accel_z_mg\tclusters\n";
+  std::string out =
+      "# tau_s\tgyro_x_deg_h\tgyro_y_deg_h\tgyro_z_deg_h\taccel_x_mg\taccel_y_mg\t"
+      "accel_z_mg\tclusters\n";
   for (const auto& p : run.curve) {
-    out += format("%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.1f\n", p.tau_s,
-                  p.adev[0] * kDegHPerRadS, p.adev[1] * kDegHPerRadS, p.adev[2] * kDegHPerRadS,
-                  p.adev[3] * kMgPerM_S2, p.adev[4] * kMgPerM_S2, p.adev[5] * kMgPerM_S2,
-                  p.clusters);
+    out +=
+        format("%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.1f\n", p.tau_s,
+               p.adev[0] * kDegHPerRadS, p.adev[1] * kDegHPerRadS, p.adev[2] * kDegHPerRadS,
+               p.adev[3] * kMgPerM_S2, p.adev[4] * kMgPerM_S2, p.adev[5] * kMgPerM_S2, p.clusters);
   }
   return out;
 }
@@ -223,32 +226,38 @@ PlotOutcome plot_allan(const AllanRun& run, const std::string& png_path) {
   }
   const std::string data = gnuplot_string(outcome.data_path);
   std::string gp;
-  gp += "# gnuplot script written by `gyrocompass allan`; run: gnuplot " + outcome.script_path + "\n";
+  gp +=
+      "# gnuplot script written by `gyrocompass allan`; run: gnuplot " + outcome.script_path + "\n";
   gp += "set terminal pngcairo size 1200,500 font ',10'\n";
   gp += "set output " + gnuplot_string(png_path) + "\n";
   gp += "set logscale xy\nset grid xtics ytics mxtics mytics\nset key bottom left\n";
   gp += "set format x '10^{%L}'\nset xlabel 'cluster time tau [s]'\n";
   gp += "set multiplot layout 1,2 title " +
-        gnuplot_string("Overlapping Allan deviation: " + run.source_description.substr(0, 90)) + "\n";
+        gnuplot_string("Overlapping Allan deviation: " + run.source_description.substr(0, 90)) +
+        "\n";
   gp += "set title 'gyro'\nset ylabel 'ADEV [deg/h]'\n";
-  gp += format("plot %s u 1:2 w lp pt 7 ps 0.5 t 'x', '' u 1:3 w lp pt 7 ps 0.5 t 'y', "
-               "'' u 1:4 w lp pt 7 ps 0.5 t 'z', %.9g/sqrt(x) dt 2 lc rgb 'black' t "
-               "'ARW %.4g deg/sqrt(h)'\n",
-               data.c_str(), gyro_n, run.gyro_arw_deg_sqrt_h);
+  gp += format(
+      "plot %s u 1:2 w lp pt 7 ps 0.5 t 'x', '' u 1:3 w lp pt 7 ps 0.5 t 'y', "
+      "'' u 1:4 w lp pt 7 ps 0.5 t 'z', %.9g/sqrt(x) dt 2 lc rgb 'black' t "
+      "'ARW %.4g deg/sqrt(h)'\n",
+      data.c_str(), gyro_n, run.gyro_arw_deg_sqrt_h);
   gp += "set title 'accelerometer'\nset ylabel 'ADEV [mg]'\n";
-  gp += format("plot %s u 1:5 w lp pt 7 ps 0.5 t 'x', '' u 1:6 w lp pt 7 ps 0.5 t 'y', "
-               "'' u 1:7 w lp pt 7 ps 0.5 t 'z', %.9g/sqrt(x) dt 2 lc rgb 'black' t "
-               "'%.4g mg/sqrt(Hz)'\n",
-               data.c_str(), accel_n, run.accel_noise_mg_sqrt_hz);
+  gp += format(
+      "plot %s u 1:5 w lp pt 7 ps 0.5 t 'x', '' u 1:6 w lp pt 7 ps 0.5 t 'y', "
+      "'' u 1:7 w lp pt 7 ps 0.5 t 'z', %.9g/sqrt(x) dt 2 lc rgb 'black' t "
+      "'%.4g mg/sqrt(Hz)'\n",
+      data.c_str(), accel_n, run.accel_noise_mg_sqrt_hz);
   gp += "unset multiplot\n";
   write_text(outcome.script_path, gp);
   const int status = run_gnuplot(outcome.script_path);
   if (status == -1) {
-    outcome.message = "gnuplot not found: no plot (install gnuplot-nox, e.g. scripts/setup.sh); "
-                      "the data is in " + outcome.data_path + ", run `gnuplot " +
-                      outcome.script_path + "` to plot it";
+    outcome.message =
+        "gnuplot not found: no plot (install gnuplot-nox, e.g. scripts/setup.sh); "
+        "the data is in " +
+        outcome.data_path + ", run `gnuplot " + outcome.script_path + "` to plot it";
   } else if (status != 0) {
-    outcome.message = format("gnuplot failed (status %d) on %s", status, outcome.script_path.c_str());
+    outcome.message =
+        format("gnuplot failed (status %d) on %s", status, outcome.script_path.c_str());
   } else {
     outcome.plotted = true;
     outcome.message = "wrote " + png_path;

@@ -16,8 +16,8 @@
 #include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
-#include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/pose_schedule.hpp"
+#include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/write_simulation.hpp"
 #include "gyrocompass/runtime/imu_measurement.hpp"
@@ -103,7 +103,8 @@ double number_field(const std::string& path, std::size_t line, const std::string
 std::string resolve(const std::string& csv_path, const std::string& recording) {
   if (recording.find("://") != std::string::npos) return recording;
   std::filesystem::path p(recording);
-  if (p.is_relative()) p = std::filesystem::absolute(std::filesystem::path(csv_path).parent_path() / p);
+  if (p.is_relative())
+    p = std::filesystem::absolute(std::filesystem::path(csv_path).parent_path() / p);
   return "file://" + p.lexically_normal().string();
 }
 
@@ -135,15 +136,19 @@ std::vector<CampaignRow> read_campaign_csv(const std::string& path) {
     CampaignRow row;
     row.line = line;
     row.recording = r.at("recording");
-    if (row.recording.empty()) throw CampaignError(format("%s:%zu: empty recording", path.c_str(), line));
-    row.observer = {number_field(path, line, "observer_lat_deg", r.at("observer_lat_deg"), -89, 89),
-                    number_field(path, line, "observer_lon_deg", r.at("observer_lon_deg"), -540, 540)};
-    row.landmark = {number_field(path, line, "landmark_lat_deg", r.at("landmark_lat_deg"), -90, 90),
-                    number_field(path, line, "landmark_lon_deg", r.at("landmark_lon_deg"), -540, 540)};
+    if (row.recording.empty())
+      throw CampaignError(format("%s:%zu: empty recording", path.c_str(), line));
+    row.observer = {
+        number_field(path, line, "observer_lat_deg", r.at("observer_lat_deg"), -89, 89),
+        number_field(path, line, "observer_lon_deg", r.at("observer_lon_deg"), -540, 540)};
+    row.landmark = {
+        number_field(path, line, "landmark_lat_deg", r.at("landmark_lat_deg"), -90, 90),
+        number_field(path, line, "landmark_lon_deg", r.at("landmark_lon_deg"), -540, 540)};
     const auto name = r.find("landmark");
-    row.landmark_name = name != r.end() && !name->second.empty()
-                            ? name->second
-                            : format("%.7f,%.7f", row.landmark.latitude_deg, row.landmark.longitude_deg);
+    row.landmark_name =
+        name != r.end() && !name->second.empty()
+            ? name->second
+            : format("%.7f,%.7f", row.landmark.latitude_deg, row.landmark.longitude_deg);
     rows.push_back(row);
   }
   if (rows.empty()) throw CampaignError(path + ": no recordings listed");
@@ -159,7 +164,8 @@ BearingCampaignResult evaluate_campaign(const std::string& csv_path,
     RecordingBearing rb;
     rb.row = row;
     rb.uri = resolve(csv_path, row.recording);
-    const estimator::LandmarkBearing truth = estimator::landmark_bearing(row.observer, row.landmark);
+    const estimator::LandmarkBearing truth =
+        estimator::landmark_bearing(row.observer, row.landmark);
     rb.truth_rad = truth.azimuth_rad;
     rb.distance_m = truth.distance_m;
     estimator::AlignerConfig aligner_config = options.aligner;
@@ -167,10 +173,11 @@ BearingCampaignResult evaluate_campaign(const std::string& csv_path,
       aligner_config.gyro_bias_rad_s = options.calibration->gyro_bias_rad_s;
       aligner_config.accel_bias_m_s2 = options.calibration->accel_bias_m_s2;
     }
-    estimator::StaticAligner aligner(aligner_config,
-                                     estimator::EarthModel(row.observer.latitude_deg, options.height_m));
+    estimator::StaticAligner aligner(
+        aligner_config, estimator::EarthModel(row.observer.latitude_deg, options.height_m));
     const auto source = hal::open_source(rb.uri);
-    (void)read_all(*source, [&](const hal::ImuSample& s) { aligner.add(runtime::to_measurement(s)); });
+    (void)read_all(*source,
+                   [&](const hal::ImuSample& s) { aligner.add(runtime::to_measurement(s)); });
     const auto& sol = aligner.solution();
     rb.state = sol.state;
     rb.averaging_s = sol.averaging_s;
@@ -192,8 +199,9 @@ std::string campaign_text(const BearingCampaignResult& result, bool list_pairs) 
   const auto& ev = result.evaluation;
   std::string out = format("%zu recordings, %s\n", result.recordings.size(),
                            result.calibrated ? "biases from the calibration file" : "uncalibrated");
-  out += "   #  landmark              truth_deg  measured_deg  measured-truth_deg  residual_deg  "
-         "sigma_deg  distance_m  state\n";
+  out +=
+      "   #  landmark              truth_deg  measured_deg  measured-truth_deg  residual_deg  "
+      "sigma_deg  distance_m  state\n";
   for (std::size_t i = 0; i < result.recordings.size(); ++i) {
     const auto& r = result.recordings[i];
     const double diff = std::remainder(r.measured_rad - r.truth_rad, 2 * std::numbers::pi);
@@ -210,10 +218,11 @@ std::string campaign_text(const BearingCampaignResult& result, bool list_pairs) 
     }
   }
   out += format("common offset (tube misalignment + mean error): %.3f deg\n", ev.offset_rad / kDeg);
-  out += format("%zu pairs of bearings to different landmarks: mean absolute deviation %.3f deg, "
-                "RMS %.3f deg, max %.3f deg\n",
-                ev.pairs.size(), ev.mean_abs_deviation_rad / kDeg, ev.rms_deviation_rad / kDeg,
-                ev.max_abs_deviation_rad / kDeg);
+  out += format(
+      "%zu pairs of bearings to different landmarks: mean absolute deviation %.3f deg, "
+      "RMS %.3f deg, max %.3f deg\n",
+      ev.pairs.size(), ev.mean_abs_deviation_rad / kDeg, ev.rms_deviation_rad / kDeg,
+      ev.max_abs_deviation_rad / kDeg);
   out += format("per bearing, offset removed: mean absolute %.3f deg, RMS %.3f deg\n",
                 ev.residual_mean_abs_rad / kDeg, ev.residual_rms_rad / kDeg);
   return out;
@@ -265,10 +274,12 @@ std::vector<LandmarkSpec> read_landmark_spec(const std::string& path) {
     LandmarkSpec s;
     s.line = line;
     s.name = r.at("landmark");
-    s.observer = {number_field(path, line, "observer_lat_deg", r.at("observer_lat_deg"), -89, 89),
-                  number_field(path, line, "observer_lon_deg", r.at("observer_lon_deg"), -540, 540)};
-    s.landmark = {number_field(path, line, "landmark_lat_deg", r.at("landmark_lat_deg"), -90, 90),
-                  number_field(path, line, "landmark_lon_deg", r.at("landmark_lon_deg"), -540, 540)};
+    s.observer = {
+        number_field(path, line, "observer_lat_deg", r.at("observer_lat_deg"), -89, 89),
+        number_field(path, line, "observer_lon_deg", r.at("observer_lon_deg"), -540, 540)};
+    s.landmark = {
+        number_field(path, line, "landmark_lat_deg", r.at("landmark_lat_deg"), -90, 90),
+        number_field(path, line, "landmark_lon_deg", r.at("landmark_lon_deg"), -540, 540)};
     s.repeats = static_cast<int>(number_field(path, line, "repeats", r.at("repeats"), 1, 100));
     specs.push_back(s);
   }
@@ -314,10 +325,12 @@ SimulatedCampaign simulate_campaign(const std::string& spec_path, const std::str
       c.duration_s = sim.duration_s;
       c.seed = sim.seed + k;
       const std::string name = safe_name(spec.name) + "_" + std::to_string(rep) + ".kvh";
-      hal::sim::write_simulation(c, std::filesystem::path(out_dir) / name, hal::RecordingFormat::kKvh);
-      csv << name << format(",%.9f,%.9f,%.9f,%.9f,", spec.observer.latitude_deg,
-                            spec.observer.longitude_deg, spec.landmark.latitude_deg,
-                            spec.landmark.longitude_deg)
+      hal::sim::write_simulation(c, std::filesystem::path(out_dir) / name,
+                                 hal::RecordingFormat::kKvh);
+      csv << name
+          << format(",%.9f,%.9f,%.9f,%.9f,", spec.observer.latitude_deg,
+                    spec.observer.longitude_deg, spec.landmark.latitude_deg,
+                    spec.landmark.longitude_deg)
           << spec.name << "\n";
       ++out.recordings;
     }

@@ -16,8 +16,8 @@
 namespace gyrocompass::tools {
 namespace {
 
-constexpr double kMaxGyroBiasRadS = 0.01;   // as the config key bias.gyro_rad_s
-constexpr double kMaxAccelBiasM_S2 = 1.0;   // as the config key bias.accel_m_s2
+constexpr double kMaxGyroBiasRadS = 0.01;  // as the config key bias.gyro_rad_s
+constexpr double kMaxAccelBiasM_S2 = 1.0;  // as the config key bias.accel_m_s2
 
 std::string number(double x) {
   char text[40];
@@ -68,9 +68,10 @@ Eigen::Vector3d read_vector(const std::string& origin, const std::string& key,
   for (std::size_t i = 0; i < 3; ++i) {
     v[static_cast<Eigen::Index>(i)] = read_number(origin, key, node[i]);
     if (std::abs(v[static_cast<Eigen::Index>(i)]) > limit) {
-      fail(origin, "calibration." + key + "[" + std::to_string(i) + "] = " +
-                       number(v[static_cast<Eigen::Index>(i)]) + ": out of range, allowed [" +
-                       number(-limit) + ", " + number(limit) + "]",
+      fail(origin,
+           "calibration." + key + "[" + std::to_string(i) +
+               "] = " + number(v[static_cast<Eigen::Index>(i)]) + ": out of range, allowed [" +
+               number(-limit) + ", " + number(limit) + "]",
            &node);
     }
   }
@@ -140,7 +141,8 @@ std::string to_yaml(const CalibrationFile& f) {
   }
   out << "  gyro_residual_rms_rad_s: " << number(f.gyro_residual_rms_rad_s) << "\n";
   out << "  accel_residual_rms_m_s2: " << number(f.accel_residual_rms_m_s2) << "\n";
-  out << "  # white noise measured inside the poses (the config's noise.* keys; 0 = not measured)\n";
+  out << "  # white noise measured inside the poses (the config's noise.* keys; 0 = not "
+         "measured)\n";
   out << "  gyro_arw_deg_sqrt_h: " << number(f.gyro_arw_deg_sqrt_h) << "\n";
   out << "  accel_noise_mg_sqrt_hz: " << number(f.accel_noise_mg_sqrt_hz) << "\n";
   return out.str();
@@ -156,8 +158,9 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
                                std::to_string(e.mark.column + 1) + ")");
   }
   if (!root.IsMap() || !root["calibration"]) {
-    fail(origin, "expected a top-level 'calibration:' map (is this a gyrocompass calibration "
-                 "file? `gyrocompass calibrate --out FILE` writes one)");
+    fail(origin,
+         "expected a top-level 'calibration:' map (is this a gyrocompass calibration "
+         "file? `gyrocompass calibrate --out FILE` writes one)");
   }
   for (const auto& item : root) {
     const std::string key = item.first.as<std::string>();
@@ -165,11 +168,22 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
   }
   const YAML::Node c = root["calibration"];
   if (!c.IsMap()) fail(origin, "'calibration' must be a map", &c);
-  static const std::set<std::string> kKeys{
-      "method", "accel_model", "source", "created_utc", "latitude_deg", "height_m", "poses",
-      "gyro_bias_rad_s", "gyro_bias_std_rad_s", "accel_bias_m_s2", "accel_bias_std_m_s2",
-      "accel_matrix", "gyro_residual_rms_rad_s", "accel_residual_rms_m_s2",
-      "gyro_arw_deg_sqrt_h", "accel_noise_mg_sqrt_hz"};
+  static const std::set<std::string> kKeys{"method",
+                                           "accel_model",
+                                           "source",
+                                           "created_utc",
+                                           "latitude_deg",
+                                           "height_m",
+                                           "poses",
+                                           "gyro_bias_rad_s",
+                                           "gyro_bias_std_rad_s",
+                                           "accel_bias_m_s2",
+                                           "accel_bias_std_m_s2",
+                                           "accel_matrix",
+                                           "gyro_residual_rms_rad_s",
+                                           "accel_residual_rms_m_s2",
+                                           "gyro_arw_deg_sqrt_h",
+                                           "accel_noise_mg_sqrt_hz"};
   for (const auto& item : c) {
     const std::string key = item.first.as<std::string>();
     if (!kKeys.count(key)) {
@@ -194,8 +208,8 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
   text("accel_model", f.accel_model);
   if (f.accel_model != "bias" && f.accel_model != "scale_misalignment") {
     const YAML::Node node = c["accel_model"];
-    fail(origin, "calibration.accel_model = '" + f.accel_model +
-                     "': allowed bias, scale_misalignment",
+    fail(origin,
+         "calibration.accel_model = '" + f.accel_model + "': allowed bias, scale_misalignment",
          &node);
   }
   text("source", f.source);
@@ -212,13 +226,17 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
     }
     f.poses = static_cast<std::uint32_t>(poses);
   }
-  f.gyro_bias_rad_s = read_vector(origin, "gyro_bias_rad_s", c["gyro_bias_rad_s"], kMaxGyroBiasRadS);
-  f.accel_bias_m_s2 = read_vector(origin, "accel_bias_m_s2", c["accel_bias_m_s2"], kMaxAccelBiasM_S2);
+  f.gyro_bias_rad_s =
+      read_vector(origin, "gyro_bias_rad_s", c["gyro_bias_rad_s"], kMaxGyroBiasRadS);
+  f.accel_bias_m_s2 =
+      read_vector(origin, "accel_bias_m_s2", c["accel_bias_m_s2"], kMaxAccelBiasM_S2);
   if (c["gyro_bias_std_rad_s"]) {
-    f.gyro_bias_std_rad_s = read_vector(origin, "gyro_bias_std_rad_s", c["gyro_bias_std_rad_s"], 1.0);
+    f.gyro_bias_std_rad_s =
+        read_vector(origin, "gyro_bias_std_rad_s", c["gyro_bias_std_rad_s"], 1.0);
   }
   if (c["accel_bias_std_m_s2"]) {
-    f.accel_bias_std_m_s2 = read_vector(origin, "accel_bias_std_m_s2", c["accel_bias_std_m_s2"], 10.0);
+    f.accel_bias_std_m_s2 =
+        read_vector(origin, "accel_bias_std_m_s2", c["accel_bias_std_m_s2"], 10.0);
   }
   if (const YAML::Node m = c["accel_matrix"]) {
     if (!m.IsSequence() || m.size() != 3) {

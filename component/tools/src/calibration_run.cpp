@@ -49,7 +49,8 @@ CalibrationRun run_calibration(hal::ImuSource& source, const CalibrationRunOptio
   run.latitude_deg = options.latitude_deg;
   run.height_m = options.height_m;
   const ReadSummary summary = read_all(
-      source, [&](const hal::ImuSample& s) { detector.add(runtime::to_measurement(s)); }, options.stop);
+      source, [&](const hal::ImuSample& s) { detector.add(runtime::to_measurement(s)); },
+      options.stop);
   detector.finish();
   run.source_health = source.health();
   run.samples = summary.samples;
@@ -89,8 +90,8 @@ std::string calibration_text(const CalibrationRun& run) {
     if (have_residuals) {
       const auto& res = r.residuals[i];
       out += format("  %12.5f  %18.5f  %19.5f  %8.3f  %8.3f", res.accel_magnitude_m_s2 * kMgPerM_S2,
-                    res.gyro_magnitude_rad_s * kDegHPerRadS,
-                    res.gyro_vertical_rad_s * kDegHPerRadS, res.accel_weight, res.gyro_weight);
+                    res.gyro_magnitude_rad_s * kDegHPerRadS, res.gyro_vertical_rad_s * kDegHPerRadS,
+                    res.accel_weight, res.gyro_weight);
     }
     out += "\n";
   }
@@ -124,10 +125,11 @@ std::string calibration_text(const CalibrationRun& run) {
                     r.accel_matrix_std(i, 1), r.accel_matrix_std(i, 2));
     }
   }
-  out += format("residual RMS: accel %.5f mg, gyro %.5f deg/h; chi2/dof %.2f (accel), %.2f (gyro); "
-                "condition number %.3g (accel), %.3g (gyro)\n",
-                r.accel_residual_rms_m_s2 * kMgPerM_S2, r.gyro_residual_rms_rad_s * kDegHPerRadS,
-                r.accel_chi2_dof, r.gyro_chi2_dof, r.accel_condition, r.gyro_condition);
+  out += format(
+      "residual RMS: accel %.5f mg, gyro %.5f deg/h; chi2/dof %.2f (accel), %.2f (gyro); "
+      "condition number %.3g (accel), %.3g (gyro)\n",
+      r.accel_residual_rms_m_s2 * kMgPerM_S2, r.gyro_residual_rms_rad_s * kDegHPerRadS,
+      r.accel_chi2_dof, r.gyro_chi2_dof, r.accel_condition, r.gyro_condition);
   out += format("noise %s: gyro %.4g deg/sqrt(h), accel %.4g mg/sqrt(Hz)\n",
                 r.noise_measured ? "measured in the poses" : "from the noise model",
                 arw_deg_sqrt_h(r.gyro_density_rad_sqrt_s),
@@ -154,17 +156,17 @@ nlohmann::json calibration_json(const CalibrationRun& run) {
   j["gyro_bias_std_rad_s"] = vec(r.gyro_bias_std_rad_s);
   j["accel_bias_m_s2"] = vec(r.accel_bias_m_s2);
   j["accel_bias_std_m_s2"] = vec(r.accel_bias_std_m_s2);
-  j["accel_matrix"] = nlohmann::json::array(
-      {vec(r.accel_matrix.row(0).transpose()), vec(r.accel_matrix.row(1).transpose()),
-       vec(r.accel_matrix.row(2).transpose())});
+  j["accel_matrix"] = nlohmann::json::array({vec(r.accel_matrix.row(0).transpose()),
+                                             vec(r.accel_matrix.row(1).transpose()),
+                                             vec(r.accel_matrix.row(2).transpose())});
   j["accel_residual_rms_m_s2"] = r.accel_residual_rms_m_s2;
   j["gyro_residual_rms_rad_s"] = r.gyro_residual_rms_rad_s;
   j["accel_chi2_dof"] = r.accel_chi2_dof;
   j["gyro_chi2_dof"] = r.gyro_chi2_dof;
   j["accel_condition"] = std::isfinite(r.accel_condition) ? nlohmann::json(r.accel_condition)
                                                           : nlohmann::json(nullptr);
-  j["gyro_condition"] = std::isfinite(r.gyro_condition) ? nlohmann::json(r.gyro_condition)
-                                                        : nlohmann::json(nullptr);
+  j["gyro_condition"] =
+      std::isfinite(r.gyro_condition) ? nlohmann::json(r.gyro_condition) : nlohmann::json(nullptr);
   j["noise_measured"] = r.noise_measured;
   j["gyro_arw_deg_sqrt_h"] = arw_deg_sqrt_h(r.gyro_density_rad_sqrt_s);
   j["accel_noise_mg_sqrt_hz"] = noise_mg_sqrt_hz(r.accel_density_m_s_sqrt_s);

@@ -49,10 +49,11 @@ ReadSummary read_all(hal::ImuSource& source,
     if (status == hal::ReadStatus::kEndOfStream) break;
     if (status == hal::ReadStatus::kError) std::this_thread::sleep_for(kReadTimeout);
     if (std::chrono::steady_clock::now() - last_data > stall_timeout) {
-      throw std::runtime_error(common::format(
-          "%s: no IMU data for %g s (%llu samples so far; %s)", source.describe().c_str(),
-          std::chrono::duration<double>(stall_timeout).count(),
-          static_cast<unsigned long long>(summary.samples), counters_text(source.health()).c_str()));
+      throw std::runtime_error(common::format("%s: no IMU data for %g s (%llu samples so far; %s)",
+                                              source.describe().c_str(),
+                                              std::chrono::duration<double>(stall_timeout).count(),
+                                              static_cast<unsigned long long>(summary.samples),
+                                              counters_text(source.health()).c_str()));
     }
   }
   if (summary.samples == 0 && !summary.stopped) {

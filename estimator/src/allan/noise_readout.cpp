@@ -52,8 +52,8 @@ ChannelNoise read_channel_noise(std::span<const AllanPoint> curve, std::size_t c
   out.bias_instability = *min_it / kFlickerFactor;
   out.bias_instability_tau_s = tau[imin];
   out.bias_instability_found =
-      imin + 1 < n && *std::max_element(adev.begin() + static_cast<std::ptrdiff_t>(imin), adev.end()) >
-                          kRiseForFloor * *min_it;
+      imin + 1 < n && *std::max_element(adev.begin() + static_cast<std::ptrdiff_t>(imin),
+                                        adev.end()) > kRiseForFloor * *min_it;
 
   std::vector<double> white;
   std::vector<double> walk;

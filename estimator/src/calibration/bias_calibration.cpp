@@ -78,7 +78,11 @@ class AccelProblem final : public Problem {
  public:
   AccelProblem(const std::vector<Eigen::Vector3d>& a, const std::vector<double>& sigma, double g,
                bool full, double bias_scale)
-      : a_(a), sigma_(sigma), g_(g), full_(full), bias_scale_(bias_scale),
+      : a_(a),
+        sigma_(sigma),
+        g_(g),
+        full_(full),
+        bias_scale_(bias_scale),
         matrix_scale_(bias_scale / g) {
     sqrt_w = Eigen::VectorXd::Ones(values());
   }
@@ -136,8 +140,8 @@ class AccelProblem final : public Problem {
     }
   }
   [[nodiscard]] std::string name(int j) const override {
-    static const char* const kNames[] = {"bias x",        "bias y",        "bias z",
-                                         "scale x",       "scale y",       "scale z",
+    static const char* const kNames[] = {"bias x",          "bias y",          "bias z",
+                                         "scale x",         "scale y",         "scale z",
                                          "misalignment xy", "misalignment xz", "misalignment yz"};
     return std::string("accelerometer ") + kNames[j];
   }
@@ -157,8 +161,13 @@ class GyroProblem final : public Problem {
   GyroProblem(const std::vector<Eigen::Vector3d>& w, const std::vector<Eigen::Vector3d>& up,
               const std::vector<double>& sigma, double omega, double sin_lat, bool joint,
               double bias_scale)
-      : w_(w), up_(up), sigma_(sigma), omega_(omega), sin_lat_(sin_lat),
-        cos_lat_(std::sqrt(std::max(0.0, 1.0 - sin_lat * sin_lat))), joint_(joint),
+      : w_(w),
+        up_(up),
+        sigma_(sigma),
+        omega_(omega),
+        sin_lat_(sin_lat),
+        cos_lat_(std::sqrt(std::max(0.0, 1.0 - sin_lat * sin_lat))),
+        joint_(joint),
         bias_scale_(bias_scale) {
     sqrt_w = Eigen::VectorXd::Ones(values());
   }
@@ -284,8 +293,7 @@ FitOutcome fit(Problem& problem, const char* sensor, std::size_t poses,
     Eigen::LevenbergMarquardt<WeightedFunctor> lm(functor);
     const auto status = lm.minimize(out.x);
     if (status == Eigen::LevenbergMarquardtSpace::ImproperInputParameters ||
-        status == Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation ||
-        !out.x.allFinite()) {
+        status == Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation || !out.x.allFinite()) {
       out.reason = format("the %s fit did not converge (Levenberg-Marquardt status %d)", sensor,
                           static_cast<int>(status));
       return out;
@@ -355,10 +363,10 @@ CalibrationResult calibrate_biases(std::span<const StaticPose> poses, const Eart
                                    const CalibrationOptions& options) {
   const bool full = options.accel_model == AccelModel::kScaleMisalignment;
   const std::size_t accel_params = full ? kFullParameters : kBiasParameters;
-  require_option(options.min_poses == 0 || options.min_poses > accel_params, "min_poses",
-                 static_cast<double>(options.min_poses),
-                 full ? "0 (automatic) or [10, inf) for the 9-parameter model"
-                      : "0 (automatic) or [4, inf)");
+  require_option(
+      options.min_poses == 0 || options.min_poses > accel_params, "min_poses",
+      static_cast<double>(options.min_poses),
+      full ? "0 (automatic) or [10, inf) for the 9-parameter model" : "0 (automatic) or [4, inf)");
   require_option(options.max_condition >= 10.0 && options.max_condition <= 1e8, "max_condition",
                  options.max_condition, "[10, 1e8]");
   require_option(options.huber_k >= 0.0 && options.huber_k <= 10.0, "huber_k", options.huber_k,
@@ -379,8 +387,8 @@ CalibrationResult calibrate_biases(std::span<const StaticPose> poses, const Eart
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (!(poses[i].duration_s > 0.0) || !poses[i].gyro_mean_rad_s.allFinite() ||
         !poses[i].accel_mean_m_s2.allFinite()) {
-      result.reason = format("pose %zu has no usable mean (duration %.3g s)", i + 1,
-                             poses[i].duration_s);
+      result.reason =
+          format("pose %zu has no usable mean (duration %.3g s)", i + 1, poses[i].duration_s);
       return result;
     }
   }
@@ -402,8 +410,9 @@ CalibrationResult calibrate_biases(std::span<const StaticPose> poses, const Eart
   result.accel_density_m_s_sqrt_s =
       result.noise_measured ? std::sqrt(accel_ss / dof) : options.noise.accel_vrw_m_s_sqrt_s;
   if (!(result.gyro_density_rad_sqrt_s > 0.0) || !(result.accel_density_m_s_sqrt_s > 0.0)) {
-    result.reason = "no noise density to weight the poses: the poses carry no noise estimate "
-                    "and the noise model is zero";
+    result.reason =
+        "no noise density to weight the poses: the poses carry no noise estimate "
+        "and the noise model is zero";
     return result;
   }
 
@@ -494,15 +503,15 @@ CalibrationResult calibrate_biases(std::span<const StaticPose> poses, const Eart
     r.accel_weight = af.weights[row];
     gyro_problem.raw(i, result.gyro_bias_rad_s, r.gyro_magnitude_rad_s, r.gyro_vertical_rad_s);
     r.gyro_weight = gf.weights[row];
-    if (joint) r.gyro_weight = std::min(r.gyro_weight, gf.weights[static_cast<Eigen::Index>(n) + row]);
+    if (joint)
+      r.gyro_weight = std::min(r.gyro_weight, gf.weights[static_cast<Eigen::Index>(n) + row]);
     accel_ss_r += r.accel_magnitude_m_s2 * r.accel_magnitude_m_s2;
     gyro_ss_r += r.gyro_magnitude_rad_s * r.gyro_magnitude_rad_s;
     if (joint) gyro_ss_r += r.gyro_vertical_rad_s * r.gyro_vertical_rad_s;
     result.residuals.push_back(r);
   }
   result.accel_residual_rms_m_s2 = std::sqrt(accel_ss_r / static_cast<double>(n));
-  result.gyro_residual_rms_rad_s =
-      std::sqrt(gyro_ss_r / static_cast<double>(joint ? 2 * n : n));
+  result.gyro_residual_rms_rad_s = std::sqrt(gyro_ss_r / static_cast<double>(joint ? 2 * n : n));
   result.ok = true;
   return result;
 }

@@ -105,8 +105,8 @@ void StaticDetector::add(const ImuMeasurement& m) noexcept {
     gap.t_end_s = static_cast<double>(t) / kNsPerS;
     gap.reason = format("no samples for %.3f s", static_cast<double>(step.interval_ns) / kNsPerS);
     if (in_motion_) {
-      intervals_.push_back({IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0,
-                            motion_reason_});
+      intervals_.push_back(
+          {IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0, motion_reason_});
       in_motion_ = false;
     }
     intervals_.push_back(gap);
@@ -131,7 +131,8 @@ void StaticDetector::finish() noexcept {
   close_block();
   end_run();
   if (in_motion_) {
-    intervals_.push_back({IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0, motion_reason_});
+    intervals_.push_back(
+        {IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0, motion_reason_});
     in_motion_ = false;
   }
 }
@@ -188,8 +189,8 @@ void StaticDetector::close_block() noexcept {
   double gyro_ratio = 0.0;
   double accel_ratio = 0.0;
   if (timing.count < kMinBlockSamples) {
-    consider(2.0, format("blocks of %.0f samples are too few for a variance test (raise block_s)",
-                         n));
+    consider(2.0,
+             format("blocks of %.0f samples are too few for a variance test (raise block_s)", n));
   } else {
     const Eigen::Vector3d gyro_var =
         ((acc.gyro_sq - acc.gyro_sum.cwiseAbs2() / n) / (n - 1.0)).cwiseMax(0.0);
@@ -247,7 +248,8 @@ void StaticDetector::close_block() noexcept {
     }
   }
   if (in_motion_) {
-    intervals_.push_back({IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0, motion_reason_});
+    intervals_.push_back(
+        {IntervalKind::kMotion, motion_start_s_, motion_end_s_, 0, motion_reason_});
     in_motion_ = false;
   }
   run_.push_back(block);
@@ -331,13 +333,9 @@ void StaticDetector::end_run() noexcept {
   intervals_.push_back(accepted);
 }
 
-double StaticDetector::gyro_variance_ratio() const noexcept {
-  return median(gyro_ratios_);
-}
+double StaticDetector::gyro_variance_ratio() const noexcept { return median(gyro_ratios_); }
 
-double StaticDetector::accel_variance_ratio() const noexcept {
-  return median(accel_ratios_);
-}
+double StaticDetector::accel_variance_ratio() const noexcept { return median(accel_ratios_); }
 
 std::vector<std::string> StaticDetector::rejection_summary() const {
   std::vector<std::string> lines;
@@ -393,10 +391,11 @@ std::vector<std::string> StaticDetector::rejection_summary() const {
   const double gyro_ratio = gyro_variance_ratio();
   const double accel_ratio = accel_variance_ratio();
   if (gyro_ratio > 0.5 * config_.variance_factor || accel_ratio > 0.5 * config_.variance_factor) {
-    lines.push_back(format("the data is noisier than the noise model (median variance %.3g x "
-                           "(gyro), %.3g x (accel), limit %.3g x): measure the noise with "
-                           "`gyrocompass allan` and configure it",
-                           gyro_ratio, accel_ratio, config_.variance_factor));
+    lines.push_back(
+        format("the data is noisier than the noise model (median variance %.3g x "
+               "(gyro), %.3g x (accel), limit %.3g x): measure the noise with "
+               "`gyrocompass allan` and configure it",
+               gyro_ratio, accel_ratio, config_.variance_factor));
   }
   return lines;
 }

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <numbers>
 
-#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/nmea/sentences.hpp"
 #ifdef CONSUMER_HAS_TOPIC_TYPES
 #include "gyrocompass.h"

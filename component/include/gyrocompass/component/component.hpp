@@ -7,14 +7,14 @@
 #include <optional>
 #include <string>
 
-#include "gyrocompass/runtime/console_status.hpp"
-#include "gyrocompass/runtime/device_time_pacer.hpp"
 #include "gyrocompass/component/publisher.hpp"
-#include "gyrocompass/runtime/rate_meter.hpp"
-#include "gyrocompass/runtime/stamp_clock.hpp"
 #include "gyrocompass/config/config.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
+#include "gyrocompass/runtime/console_status.hpp"
+#include "gyrocompass/runtime/device_time_pacer.hpp"
+#include "gyrocompass/runtime/rate_meter.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 namespace gyrocompass::nmea {
 class Output;
@@ -93,8 +93,8 @@ class Component {
   runtime::StampClock stamp_clock_;
   runtime::DeviceTimePacer heading_pacer_;
   runtime::DeviceTimePacer attitude_pacer_;  // publish.attitude_rate_hz
-  bool attitude_due_ = false;       // the attitude grid passed since the last Attitude
-  bool final_publish_ = false;      // the end of run(): Attitude goes out with the last Heading
+  bool attitude_due_ = false;                // the attitude grid passed since the last Attitude
+  bool final_publish_ = false;  // the end of run(): Attitude goes out with the last Heading
   estimator::AlignmentState last_attitude_state_ = estimator::AlignmentState::kWaiting;
   runtime::DeviceTimePacer health_pacer_;
   runtime::RateMeter rate_meter_;
@@ -104,10 +104,11 @@ class Component {
   std::int64_t last_t_ns_ = 0;
   std::uint64_t publish_errors_seen_ = 0;
   std::string last_error_;  // most recent source or publish error
-  std::optional<runtime::DeviceTimePacer> imu_pacer_;  // ImuSample decimation (publish.imu_rate_hz > 0)
-  WriterStatusCounts dds_status_seen_;        // listener counts at the last log_dds_status()
+  std::optional<runtime::DeviceTimePacer>
+      imu_pacer_;                       // ImuSample decimation (publish.imu_rate_hz > 0)
+  WriterStatusCounts dds_status_seen_;  // listener counts at the last log_dds_status()
   std::unique_ptr<nmea::Output> nmea_;  // NMEA 0183 output (nmea.enabled), else nullptr
-  std::unique_ptr<Ros2Mirror> ros2_;     // ROS 2 mirror (ros2.enabled), else nullptr
+  std::unique_ptr<Ros2Mirror> ros2_;    // ROS 2 mirror (ros2.enabled), else nullptr
   // Command/Position readers, Calibration writer, calibration campaign (acts on config_ and
   // aligner_).
   std::unique_ptr<InputController> inputs_;

@@ -29,7 +29,7 @@ struct HealthInputs {
   const std::string& last_error;      ///< most recent source or publish error
   const std::string& bit_summary;     ///< source.bit.summary() (made by the caller: it allocates)
   PublisherStatus dds_status{};       ///< writer listener counts (Publisher::status())
-  InputHealth inputs{};               ///< Command/Position counters, the campaign (input_health.hpp)
+  InputHealth inputs{};  ///< Command/Position counters, the campaign (input_health.hpp)
 };
 
 /// The IDL value of a HAL device link state.

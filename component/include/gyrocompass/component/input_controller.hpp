@@ -13,8 +13,8 @@
 #include "gyrocompass/component/input_health.hpp"
 #include "gyrocompass/component/input_subscriber.hpp"
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
 
 namespace gyrocompass::component {
 

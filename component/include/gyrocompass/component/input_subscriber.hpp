@@ -20,9 +20,9 @@ struct InputEvent {
   enum class Topic : std::uint8_t { kCommand, kPosition };
   Topic topic = Topic::kCommand;
   bool ok = false;
-  std::string reason;      ///< why it was refused (ok false)
-  CommandRequest command;  ///< kCommand and ok
-  PositionFix position;    ///< kPosition and ok
+  std::string reason;                    ///< why it was refused (ok false)
+  CommandRequest command;                ///< kCommand and ok
+  PositionFix position;                  ///< kPosition and ok
   std::int64_t source_timestamp_ns = 0;  ///< the writer's DDS source timestamp (poll() order)
 
   [[nodiscard]] static InputEvent refused(Topic topic, std::string why) {
@@ -49,7 +49,8 @@ class InputSubscriber {
 
   /// Appends the inputs that arrived since the last call to `events`, in arrival order per topic
   /// (in the order they were written: by DDS source timestamp, across both topics, so that a
-  /// Position sent after a set_position Command wins). A failing take is reported as one refused event with the DDS error.
+  /// Position sent after a set_position Command wins). A failing take is reported as one refused
+  /// event with the DDS error.
   void poll(std::vector<InputEvent>& events) noexcept;
 
  private:

@@ -18,14 +18,14 @@ namespace gyrocompass::component {
 
 /// What the publisher's entities are made from (config dds.*, publish.*).
 struct PublisherSettings {
-  std::uint32_t domain_id = 0;     ///< DDS domain, [0, 232]
+  std::uint32_t domain_id = 0;         ///< DDS domain, [0, 232]
   NavigationQosSettings navigation{};  ///< Heading/Attitude rate and ownership
-  bool imu_samples = false;        ///< create the ImuSample writer (publish.imu_rate_hz > 0)
+  bool imu_samples = false;            ///< create the ImuSample writer (publish.imu_rate_hz > 0)
 };
 
 /// The participant and the writers (Heading, Attitude, Health, optionally ImuSample) with their
-/// QoS (topic_qos.hpp, docs/qos.md) and status listeners. Writing never throws and never blocks: a failed write is counted and its
-/// text kept for the next Health report.
+/// QoS (topic_qos.hpp, docs/qos.md) and status listeners. Writing never throws and never blocks: a
+/// failed write is counted and its text kept for the next Health report.
 class Publisher {
  public:
   /// @throws dds::Error when an entity cannot be created.

@@ -95,9 +95,9 @@ class KvhStreamSource final : public ImuSource {
   // Whole counter periods are recovered from arrival times only across a quiet line: a read
   // that timed out or failed, or one that waited a while for its bytes, since the last data.
   // Bytes that were already waiting (a reader that fell behind) say nothing about lost frames.
-  bool line_quiet_ = false;        // seen since the last chunk
+  bool line_quiet_ = false;         // seen since the last chunk
   bool chunk_after_quiet_ = false;  // the next decoded frame is the first after a quiet line
-  double host_offset_ns_ = 0.0;  // smoothed arrival - t_ns
+  double host_offset_ns_ = 0.0;     // smoothed arrival - t_ns
   bool have_host_offset_ = false;
   // temperature
   double temperature_c_;

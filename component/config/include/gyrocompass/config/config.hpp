@@ -21,14 +21,14 @@ struct NmeaConfig {
   bool enabled = false;  ///< send NMEA sentences
   /// udp://HOST:PORT or serial:///dev/ttyX[?baud=4800] (nmea::parse_destination)
   std::string destination = "udp://127.0.0.1:10110";
-  double rate_hz = 1.0;                     ///< sentence groups per second of device time, (0, 100]
+  double rate_hz = 1.0;  ///< sentence groups per second of device time, (0, 100]
   std::string when_not_aligned = "invalid";  ///< "invalid" (empty HDT field) | "silent" (no HDT)
 };
 
 /// The optional ROS 2 mirror of `gyrocompass run` (docs/interop.md): sensor_msgs/Imu on
 /// rt/<namespace>/imu/data and std_msgs/Float64 on rt/<namespace>/heading.
 struct Ros2Config {
-  bool enabled = false;                ///< publish the mirror topics
+  bool enabled = false;                       ///< publish the mirror topics
   std::string ros_namespace = "gyrocompass";  ///< ROS namespace, no leading "/", 1..64 chars
 };
 
@@ -65,9 +65,9 @@ struct Config {
   /// Transport profile: "default" (CYCLONEDDS_URI as given) or "tether" (the shipped tether
   /// profile, packaging/cyclonedds-tether.xml, ahead of CYCLONEDDS_URI).
   std::string dds_profile = "default";
-  std::string ownership = "shared";    ///< Heading/Attitude OWNERSHIP: "shared" or "exclusive"
-  std::int32_t ownership_strength = 0; ///< EXCLUSIVE: the strongest live writer wins, >= 0
-  double imu_rate_hz = 0.0;            ///< ImuSample rate [Hz], [0, 1000]; 0 = not published
+  std::string ownership = "shared";     ///< Heading/Attitude OWNERSHIP: "shared" or "exclusive"
+  std::int32_t ownership_strength = 0;  ///< EXCLUSIVE: the strongest live writer wins, >= 0
+  double imu_rate_hz = 0.0;             ///< ImuSample rate [Hz], [0, 1000]; 0 = not published
   /// Attitude rate [Hz], [0, 100]: 0 = with every Heading (default); else on its own
   /// device-time grid and on every state change. 1 on a 100 kbit/s tether (docs/tether.md).
   double attitude_rate_hz = 0.0;

@@ -1,10 +1,9 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,7 +25,7 @@ struct AllanRunOptions {
 struct AllanRun {
   std::string source_description;
   std::uint64_t samples = 0;
-  double rate_hz = 0.0;     ///< measured from the device time stamps
+  double rate_hz = 0.0;  ///< measured from the device time stamps
   double duration_s = 0.0;
   bool stopped = false;
   std::size_t memory_bytes = 0;  ///< of the accumulator (independent of the record length)

@@ -1,16 +1,15 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "gyrocompass/estimator/bearing/bearing.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/estimator/bearing/bearing.hpp"
 #include "gyrocompass/tools/calibration_file.hpp"
 
 namespace gyrocompass::tools {
@@ -95,8 +94,8 @@ struct CampaignSimulation {
   std::array<double, 3> accel_bias_mg{2.0, -1.5, 2.5};
   double arw_deg_sqrt_h = 0.012;
   double accel_noise_mg_sqrt_hz = 0.12;
-  double duration_s = 30.0;  ///< per bearing [s]
-  std::uint64_t seed = 1;    ///< bearing k gets seed + k; setups (tilt, roll) from it too
+  double duration_s = 30.0;        ///< per bearing [s]
+  std::uint64_t seed = 1;          ///< bearing k gets seed + k; setups (tilt, roll) from it too
   double max_roll_deg = 5.0;       ///< uniform in [-max, max]
   double max_elevation_deg = 2.0;  ///< tube elevation, uniform in [-max, max]
   /// Also write calibration.kvh: the 12-pose campaign with the same biases (0 = none).
@@ -105,8 +104,8 @@ struct CampaignSimulation {
 
 /// What simulate_campaign() wrote.
 struct SimulatedCampaign {
-  std::string campaign_csv;      ///< OUT/campaign.csv (recording paths relative to OUT)
-  std::string calibration_kvh;   ///< OUT/calibration.kvh (empty when not written)
+  std::string campaign_csv;     ///< OUT/campaign.csv (recording paths relative to OUT)
+  std::string calibration_kvh;  ///< OUT/calibration.kvh (empty when not written)
   std::size_t recordings = 0;
 };
 

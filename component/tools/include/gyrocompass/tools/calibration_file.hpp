@@ -21,10 +21,10 @@ struct CalibrationFile {
   double latitude_deg = 0.0;                    ///< of the campaign [deg]
   double height_m = 0.0;                        ///< [m]
   std::uint32_t poses = 0;                      ///< static poses used
-  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();       ///< [rad/s], |.| <= 0.01
-  Eigen::Vector3d gyro_bias_std_rad_s = Eigen::Vector3d::Zero();   ///< 1-sigma [rad/s]
-  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();       ///< [m/s^2], |.| <= 1
-  Eigen::Vector3d accel_bias_std_m_s2 = Eigen::Vector3d::Zero();   ///< 1-sigma [m/s^2]
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();      ///< [rad/s], |.| <= 0.01
+  Eigen::Vector3d gyro_bias_std_rad_s = Eigen::Vector3d::Zero();  ///< 1-sigma [rad/s]
+  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();      ///< [m/s^2], |.| <= 1
+  Eigen::Vector3d accel_bias_std_m_s2 = Eigen::Vector3d::Zero();  ///< 1-sigma [m/s^2]
   /// corrected accel = accel_matrix * (raw - accel_bias_m_s2); identity for the bias model.
   Eigen::Matrix3d accel_matrix = Eigen::Matrix3d::Identity();
   double gyro_residual_rms_rad_s = 0.0;
@@ -44,8 +44,8 @@ class CalibrationFileError : public std::runtime_error {
 
 /// The file's content from a successful calibration (`result.ok`).
 [[nodiscard]] CalibrationFile calibration_file_from(const estimator::CalibrationResult& result,
-                                                    const std::string& source,
-                                                    double latitude_deg, double height_m);
+                                                    const std::string& source, double latitude_deg,
+                                                    double height_m);
 
 /// Commented YAML; numbers written with 17 significant digits, so that
 /// parse_calibration(to_yaml(f)) reproduces every number exactly.

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -31,8 +30,8 @@ struct CalibrationRun {
   double height_m = 0.0;
   std::uint64_t samples = 0;
   std::uint64_t invalid_samples = 0;
-  double rate_hz = 0.0;           ///< measured from the device time stamps
-  double duration_s = 0.0;        ///< of the recording
+  double rate_hz = 0.0;     ///< measured from the device time stamps
+  double duration_s = 0.0;  ///< of the recording
   bool stopped = false;
   std::vector<estimator::StaticPose> poses;
   std::vector<estimator::DetectorInterval> intervals;

@@ -12,11 +12,11 @@ namespace gyrocompass::tools {
 
 /// What read_all() saw.
 struct ReadSummary {
-  std::uint64_t samples = 0;   ///< samples delivered
-  std::int64_t first_t_ns = 0; ///< device time of the first and last sample
+  std::uint64_t samples = 0;    ///< samples delivered
+  std::int64_t first_t_ns = 0;  ///< device time of the first and last sample
   std::int64_t last_t_ns = 0;
-  bool stopped = false;        ///< `stop` became true before the end
-  bool limited = false;        ///< max_samples reached before the end
+  bool stopped = false;  ///< `stop` became true before the end
+  bool limited = false;  ///< max_samples reached before the end
   /// Mean sample rate from the device time stamps [Hz]; the nominal rate with < 2 samples.
   double rate_hz = 0.0;
 };

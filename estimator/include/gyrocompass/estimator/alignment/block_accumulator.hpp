@@ -29,10 +29,10 @@ class BlockAccumulator {
   };
   /// The timing of a closed block.
   struct Timing {
-    std::uint64_t count = 0;     ///< samples
+    std::uint64_t count = 0;  ///< samples
     std::int64_t t_first_ns = 0;
     std::int64_t t_last_ns = 0;
-    double period_s = 0.0;       ///< mean sample period (see the rules above) [s]
+    double period_s = 0.0;  ///< mean sample period (see the rules above) [s]
   };
 
   /// @param block_s block length [s], > 0 (rounded to whole ns)

@@ -8,11 +8,11 @@
 
 #include "gyrocompass/estimator/alignment/alignment_state.hpp"
 #include "gyrocompass/estimator/alignment/block_accumulator.hpp"
+#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/measurement.hpp"
-#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/alignment/triad.hpp"
 
 namespace gyrocompass::estimator {
 
@@ -135,7 +135,7 @@ class StaticAligner {
   std::size_t ring_size_ = 0;
   Block current_;
   BlockAccumulator blocks_;  // the timing of current_ and the stream
-  WindowBlock window_;  // sums over the ring
+  WindowBlock window_;       // sums over the ring
   AlignmentSolution solution_;
   bool window_full_ = false;  // sticky until the window is cleared
   std::size_t evictions_since_resum_ = 0;

@@ -21,10 +21,10 @@ struct AllanConfig {
 
 /// One point of an Allan deviation curve.
 struct AllanPoint {
-  double tau_s = 0.0;           ///< cluster time [s]
-  std::vector<double> adev;     ///< Allan deviation per channel, in the channel's units
-  double clusters = 0.0;        ///< non-overlapping clusters in the data, N / m
-  std::uint64_t terms = 0;      ///< overlapping second differences averaged
+  double tau_s = 0.0;        ///< cluster time [s]
+  std::vector<double> adev;  ///< Allan deviation per channel, in the channel's units
+  double clusters = 0.0;     ///< non-overlapping clusters in the data, N / m
+  std::uint64_t terms = 0;   ///< overlapping second differences averaged
   /// Approximate 1-sigma relative uncertainty of adev, 1 / sqrt(2 (clusters - 1)).
   double relative_error = 0.0;
 };
@@ -66,14 +66,14 @@ class AllanAccumulator {
 
  private:
   struct Level {
-    std::vector<std::size_t> lags;      // m of this level
-    std::vector<double> theta;          // ring: cumulative sums, ring_size x channels
-    std::vector<double> theta_last;     // theta at the newest index, per channel
-    std::vector<double> sum_sq;         // lags x channels
-    std::vector<std::uint64_t> count;   // lags
-    std::vector<double> pending;        // a value waiting for its pair, per channel
+    std::vector<std::size_t> lags;     // m of this level
+    std::vector<double> theta;         // ring: cumulative sums, ring_size x channels
+    std::vector<double> theta_last;    // theta at the newest index, per channel
+    std::vector<double> sum_sq;        // lags x channels
+    std::vector<std::uint64_t> count;  // lags
+    std::vector<double> pending;       // a value waiting for its pair, per channel
     bool has_pending = false;
-    std::uint64_t n = 0;                // values received
+    std::uint64_t n = 0;  // values received
   };
   void push(std::size_t level, const double* values) noexcept;
 

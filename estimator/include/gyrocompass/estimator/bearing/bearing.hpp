@@ -35,8 +35,8 @@ struct LandmarkBearing {
 
 /// One bearing of a campaign: the tube heading measured by the gyrocompass and the ground truth.
 struct BearingObservation {
-  std::string name;        ///< e.g. the recording
-  std::string landmark;    ///< which landmark (pairs are formed across landmarks)
+  std::string name;           ///< e.g. the recording
+  std::string landmark;       ///< which landmark (pairs are formed across landmarks)
   double measured_rad = 0.0;  ///< tube heading from the gyrocompass (Eq. 10) [rad]
   double truth_rad = 0.0;     ///< geodesic azimuth [rad]
 };
@@ -44,7 +44,7 @@ struct BearingObservation {
 /// A pair of bearings to different landmarks: the measured and the true angle between them.
 /// The unknown tube-to-IMU misalignment adds the same angle to both bearings and drops out.
 struct BearingPair {
-  std::size_t first = 0;   ///< index into the observations
+  std::size_t first = 0;  ///< index into the observations
   std::size_t second = 0;
   double measured_delta_rad = 0.0;  ///< measured(second) - measured(first), (-pi, pi]
   double truth_delta_rad = 0.0;     ///< truth(second) - truth(first), (-pi, pi]
@@ -53,7 +53,7 @@ struct BearingPair {
 
 /// Campaign evaluation as in the paper (section III.B).
 struct BearingEvaluation {
-  std::vector<BearingPair> pairs;  ///< every pair of observations of different landmarks
+  std::vector<BearingPair> pairs;       ///< every pair of observations of different landmarks
   double mean_abs_deviation_rad = 0.0;  ///< the paper's figure: mean |deviation| over the pairs
   double max_abs_deviation_rad = 0.0;
   double rms_deviation_rad = 0.0;

@@ -60,8 +60,8 @@ struct PoseResidual {
   double gyro_magnitude_rad_s = 0.0;  ///< |w_i - b_w| - Omega_e
   /// (w_i - b_w) . u_i - Omega_e sin(lat) (plumb line); also reported for kPaper (not fitted).
   double gyro_vertical_rad_s = 0.0;
-  double accel_weight = 1.0;          ///< final robust (Huber) weight, (0, 1]
-  double gyro_weight = 1.0;           ///< smaller of the two gyro residuals' weights
+  double accel_weight = 1.0;  ///< final robust (Huber) weight, (0, 1]
+  double gyro_weight = 1.0;   ///< smaller of the two gyro residuals' weights
 };
 
 /// Result of calibrate_biases(). `ok` false: `reason` says why (too few poses, unobservable,
@@ -99,7 +99,7 @@ struct CalibrationResult {
   /// options' noise model. Gyro [rad/sqrt(s)], accelerometer [m/s/sqrt(s)].
   double gyro_density_rad_sqrt_s = 0.0;
   double accel_density_m_s_sqrt_s = 0.0;
-  bool noise_measured = false;  ///< the densities came from the data
+  bool noise_measured = false;          ///< the densities came from the data
   std::vector<PoseResidual> residuals;  ///< one per pose, in the order given
 };
 
@@ -109,12 +109,12 @@ struct CalibrationResult {
 /// normal gravity of `earth` (GeographicLib) and sigma_a,i = density_a / sqrt(T_i).
 /// Gyro (kJoint): per pose the magnitude residual r1 = |w_i - b_w| - Omega_e and the vertical
 /// residual r2 = (w_i - b_w) . u_i - Omega_e sin(lat) (exactly: the earth rate's component along
-/// the normal-gravity plumb line, which above the ellipsoid tilts by ~1e-7 rad). Both are projections of the same noise
-/// (sigma_w,i = density_w / sqrt(T_i) per axis) on directions at the angle between the earth
-/// axis and the vertical, so they are correlated with rho = sin(lat); they are whitened:
-/// z1 = r1 / sigma, z2 = (r2 - rho r1) / (sigma sqrt(1 - rho^2)). Above |lat| = 87 deg, where
-/// the vertical adds nothing, kJoint falls back to magnitudes.
-/// Gyro (kPaper): z = r1 / sigma only (Eq. 7).
+/// the normal-gravity plumb line, which above the ellipsoid tilts by ~1e-7 rad). Both are
+/// projections of the same noise (sigma_w,i = density_w / sqrt(T_i) per axis) on directions at the
+/// angle between the earth axis and the vertical, so they are correlated with rho = sin(lat); they
+/// are whitened: z1 = r1 / sigma, z2 = (r2 - rho r1) / (sigma sqrt(1 - rho^2)). Above |lat| = 87
+/// deg, where the vertical adds nothing, kJoint falls back to magnitudes. Gyro (kPaper): z = r1 /
+/// sigma only (Eq. 7).
 ///
 /// Each fit is a Levenberg-Marquardt solve (Eigen unsupported NonLinearOptimization, MINPACK
 /// lmder with analytic Jacobians) from zero biases (M = I), inside an IRLS loop for the Huber

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/estimator/calibration/bias_calibration.hpp"
 #include "gyrocompass/estimator/calibration/static_detector.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator {
 

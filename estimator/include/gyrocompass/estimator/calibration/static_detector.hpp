@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "gyrocompass/estimator/alignment/block_accumulator.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/estimator/calibration/static_pose.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator {
 
@@ -18,8 +18,9 @@ namespace gyrocompass::estimator {
 /// the white-noise densities (in the spirit of Tedaldi et al., ICRA 2014, who threshold a
 /// windowed variance against the variance of a still interval).
 struct StaticDetectorConfig {
-  double block_s = 1.0;      ///< analysis block [s], [0.01, 10]
-  double min_pose_s = 10.0;  ///< shortest still interval kept as a pose, after trimming [s], [1, 1e5]
+  double block_s = 1.0;  ///< analysis block [s], [0.01, 10]
+  double min_pose_s =
+      10.0;             ///< shortest still interval kept as a pose, after trimming [s], [1, 1e5]
   double trim_s = 1.0;  ///< dropped at both ends of every still interval [s], [0, 60]; rounded up
                         ///< to whole blocks (the hand leaving or touching the IMU)
   /// A block is still when every axis's sample variance is below variance_factor times the
@@ -30,8 +31,8 @@ struct StaticDetectorConfig {
   /// max(k * density * sqrt(1/T_block + 1/T_run), floor) on any axis (a slow re-orientation or
   /// a bump too gentle for the variance test). [3, 100]
   double mean_k_sigma = 8.0;
-  double step_gyro_floor_rad_s = 2.0e-5;   ///< smallest gyro step that splits a run [rad/s], >= 0
-  double step_accel_floor_m_s2 = 5.0e-3;   ///< smallest accel step that splits a run [m/s^2], >= 0
+  double step_gyro_floor_rad_s = 2.0e-5;  ///< smallest gyro step that splits a run [rad/s], >= 0
+  double step_accel_floor_m_s2 = 5.0e-3;  ///< smallest accel step that splits a run [m/s^2], >= 0
   /// A still IMU reads the earth rate plus its bias: a block whose | |mean gyro| - Omega_e |
   /// exceeds this (plus mean_k_sigma * ARW / sqrt(T_block)) is turning. [rad/s], [0, 0.1];
   /// default 1e-4 rad/s = 20.6 deg/h, above any FOG bias, far below a hand-turned rate.
@@ -131,12 +132,12 @@ class StaticDetector {
   Accumulator acc_;          // the sums of the open block
   BlockAccumulator blocks_;  // its timing, shared with StaticAligner
   std::vector<Block> run_;
-  Eigen::Vector3d run_gyro_sum_ = Eigen::Vector3d::Zero();   // sum of mean * duration
+  Eigen::Vector3d run_gyro_sum_ = Eigen::Vector3d::Zero();  // sum of mean * duration
   Eigen::Vector3d run_accel_sum_ = Eigen::Vector3d::Zero();
   double run_duration_s_ = 0.0;
   std::vector<StaticPose> poses_;
   std::vector<DetectorInterval> intervals_;
-  std::vector<float> gyro_ratios_;   // per still block: max-axis variance / model variance
+  std::vector<float> gyro_ratios_;  // per still block: max-axis variance / model variance
   std::vector<float> accel_ratios_;
   std::uint64_t samples_ = 0;
   std::uint64_t invalid_samples_ = 0;

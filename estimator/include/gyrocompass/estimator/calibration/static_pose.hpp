@@ -12,8 +12,8 @@ struct StaticPose {
   std::int64_t t_end_ns = 0;    ///< device time of the last sample used [ns]
   double duration_s = 0.0;      ///< averaging time: samples x mean sample period [s], > 0
   std::uint64_t samples = 0;    ///< samples averaged
-  Eigen::Vector3d gyro_mean_rad_s = Eigen::Vector3d::Zero();   ///< mean angular rate [rad/s]
-  Eigen::Vector3d accel_mean_m_s2 = Eigen::Vector3d::Zero();   ///< mean specific force [m/s^2]
+  Eigen::Vector3d gyro_mean_rad_s = Eigen::Vector3d::Zero();  ///< mean angular rate [rad/s]
+  Eigen::Vector3d accel_mean_m_s2 = Eigen::Vector3d::Zero();  ///< mean specific force [m/s^2]
   /// White-noise densities measured from the scatter of the pose's block means, per axis:
   /// gyro [rad/sqrt(s)] (= rad/s/sqrt(Hz)), accelerometer [m/s/sqrt(s)] (= m/s^2/sqrt(Hz)).
   /// Meaningful when noise_dof > 0.
