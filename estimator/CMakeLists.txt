@@ -1,11 +1,15 @@
-# estimator: calibration and north seeking; links only Eigen (PUBLIC, it is in the API) and
-# GeographicLib (PRIVATE, an implementation detail of EarthModel). No I/O, no DDS, no logging.
+# estimator: calibration and north seeking, one sub-folder per job (include/gyrocompass/estimator/
+# and src/): alignment/ (static aligner, block accumulator, TRIAD, uncertainty), calibration/,
+# allan/, bearing/; earth_model, noise_model, ros_frames and measurement at the top. It links only Eigen (PUBLIC, it is in the API), gyrocompass::common
+# (header-only) and GeographicLib (PRIVATE, an implementation detail of EarthModel). No I/O, no DDS, no logging.
 add_library(gyrocompass_estimator STATIC
   src/earth_model.cpp
   src/noise_model.cpp
-  src/triad.cpp
-  src/heading_uncertainty.cpp
-  src/static_aligner.cpp
+  src/alignment/alignment_state.cpp
+  src/alignment/block_accumulator.cpp
+  src/alignment/heading_uncertainty.cpp
+  src/alignment/static_aligner.cpp
+  src/alignment/triad.cpp
   src/alignment/strapdown.cpp
   src/alignment/inertial_coarse.cpp
   src/alignment/error_state_filter.cpp
@@ -26,13 +30,15 @@ target_include_directories(gyrocompass_estimator
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(gyrocompass_estimator
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen gyrocompass::common
   PRIVATE GeographicLib::GeographicLib)
 target_compile_features(gyrocompass_estimator PUBLIC cxx_std_20)
 set_target_properties(gyrocompass_estimator PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME estimator)
 gyrocompass_warnings(gyrocompass_estimator)
+gyrocompass_check_links(gyrocompass_estimator Eigen3::Eigen gyrocompass::common
+  GeographicLib::GeographicLib)
 
 include(GNUInstallDirs)
 install(TARGETS gyrocompass_estimator

@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
-#include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/increments_csv.hpp"
+#include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/trajectory_model.hpp"
 #include "gyrocompass/hal/sim/trajectory_options.hpp"
@@ -107,11 +107,13 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
   command_->add_flag("--increments", increments_,
                      "with --format csv: write increments t_s,dthx,dthy,dthz,dvx,dvy,dvz "
                      "[s, rad, m/s] (play back with ?rotfmt=delta) instead of rates");
-  command_->add_option("--gyro-quantum-rad", gyro_quantum_rad_,
-                       "delta-angle quantum [rad], [0, 0.01]; 0 = not quantised")
+  command_
+      ->add_option("--gyro-quantum-rad", gyro_quantum_rad_,
+                   "delta-angle quantum [rad], [0, 0.01]; 0 = not quantised")
       ->capture_default_str();
-  command_->add_option("--accel-quantum-m-s", accel_quantum_m_s_,
-                       "delta-velocity quantum [m/s], [0, 1]; 0 = not quantised")
+  command_
+      ->add_option("--accel-quantum-m-s", accel_quantum_m_s_,
+                   "delta-velocity quantum [m/s], [0, 1]; 0 = not quantised")
       ->capture_default_str();
 }
 

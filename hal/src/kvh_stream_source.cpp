@@ -5,12 +5,13 @@
 #include <limits>
 #include <utility>
 
+#include "gyrocompass/common/units.hpp"
 #include "text_util.hpp"
 
 namespace gyrocompass::hal {
 namespace {
 
-constexpr double kMaxRate_hz = 10000.0;
+constexpr double kMaxRate_hz = common::kMaxImuRate_hz;
 constexpr double kMinTemperatureLimit_c = -100.0;
 constexpr double kMaxTemperatureLimit_c = 200.0;
 constexpr double kNanosecondsPerSecond = 1e9;

@@ -14,6 +14,7 @@
 #include "gyrocompass/hal/imu_source.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_sample_source.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 
 namespace gyrocompass::caltest {
 
@@ -21,14 +22,7 @@ inline constexpr double kDeg = std::numbers::pi / 180.0;
 inline constexpr double kRadSPerDegH = kDeg / 3600.0;
 inline constexpr double kM_S2PerMg = 9.80665e-3;  // the unit mg (standard gravity), not local g
 
-inline estimator::ImuMeasurement to_measurement(const hal::ImuSample& s) {
-  estimator::ImuMeasurement m;
-  m.t_ns = s.t_ns;
-  m.gyro_rad_s = Eigen::Vector3d(s.gyro_rad_s[0], s.gyro_rad_s[1], s.gyro_rad_s[2]);
-  m.accel_m_s2 = Eigen::Vector3d(s.accel_m_s2[0], s.accel_m_s2[1], s.accel_m_s2[2]);
-  m.valid = s.all_valid();
-  return m;
-}
+using runtime::to_measurement;
 
 /// Feeds every sample of `source` to `detector`, then finish().
 inline void run_detector(hal::ImuSource& source, estimator::StaticDetector& detector) {
@@ -40,8 +34,9 @@ inline void run_detector(hal::ImuSource& source, estimator::StaticDetector& dete
 }
 
 /// Simulates `config` without the byte path and returns the detector after the whole stream.
-inline estimator::StaticDetector detect(const hal::sim::SimConfig& config,
-                                        const estimator::StaticDetectorConfig& detector_config = {}) {
+inline estimator::StaticDetector detect(
+    const hal::sim::SimConfig& config,
+    const estimator::StaticDetectorConfig& detector_config = {}) {
   hal::sim::SimSampleSource source(config);
   estimator::StaticDetector detector(detector_config,
                                      estimator::EarthModel(config.lat_deg, config.height_m));

@@ -18,8 +18,8 @@
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
-#include "gyrocompass/estimator/triad.hpp"
 #include "support/dds_test_config.hpp"
 
 namespace gyrocompass::component {
@@ -94,7 +94,8 @@ class ScriptedSource : public hal::ImuSource {
     h.frames_ok = delivered_;
     h.crc_errors = 3;
     // a live link that dropped once while stalled and came back
-    const bool in_stall = script_.stall_after != 0 && delivered_ == script_.stall_after && !stalled_;
+    const bool in_stall =
+        script_.stall_after != 0 && delivered_ == script_.stall_after && !stalled_;
     h.device_state = in_stall ? hal::DeviceState::kStalled : hal::DeviceState::kConnected;
     h.stalls = script_.stall_after != 0 && delivered_ >= script_.stall_after ? 1 : 0;
     h.measured_rate_hz = 962.4;
@@ -169,7 +170,7 @@ class ComponentTest : public ::testing::Test {
 
   RunSummary run(const config::Config& config, ScriptedSource::Script script) {
     Component component(config, std::make_unique<ScriptedSource>(script),
-                        std::make_unique<ConsoleStatus>(false));
+                        std::make_unique<runtime::ConsoleStatus>(false));
     return component.run();
   }
 };
@@ -294,7 +295,7 @@ TEST_F(ComponentTest, StopEndsTheRunWithoutTheEndOfTheStream) {
   script.samples = 100;
   script.endless_timeouts = true;
   Component component(test_config(kStopDomain, id), std::make_unique<ScriptedSource>(script),
-                      std::make_unique<ConsoleStatus>(false));
+                      std::make_unique<runtime::ConsoleStatus>(false));
   std::thread stopper([&] {
     std::this_thread::sleep_for(300ms);
     component.stop();

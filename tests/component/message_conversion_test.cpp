@@ -13,7 +13,8 @@
 #include "gyrocompass/component/heading_message.hpp"
 #include "gyrocompass/component/health_message.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/runtime/imu_measurement.hpp"
 
 namespace gyrocompass::component {
 namespace {
@@ -247,10 +248,8 @@ TEST(HealthConversion, DeviceStatesMapOneToOne) {
             gyrocompass_DEVICE_NOT_APPLICABLE);
   EXPECT_EQ(to_idl_device_state(hal::DeviceState::kConnected), gyrocompass_DEVICE_CONNECTED);
   EXPECT_EQ(to_idl_device_state(hal::DeviceState::kStalled), gyrocompass_DEVICE_STALLED);
-  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kDisconnected),
-            gyrocompass_DEVICE_DISCONNECTED);
-  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kReconnecting),
-            gyrocompass_DEVICE_RECONNECTING);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kDisconnected), gyrocompass_DEVICE_DISCONNECTED);
+  EXPECT_EQ(to_idl_device_state(hal::DeviceState::kReconnecting), gyrocompass_DEVICE_RECONNECTING);
 }
 
 TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {
@@ -260,13 +259,13 @@ TEST(ImuConversion, MeasurementKeepsTimeAxesAndValidity) {
   sample.accel_m_s2 = {0.1, -0.2, -7.5};
   sample.temperature_c = 41.0;
   sample.sequence = 99;
-  const estimator::ImuMeasurement m = to_measurement(sample);
+  const estimator::ImuMeasurement m = runtime::to_measurement(sample);
   EXPECT_EQ(m.t_ns, 123'000'000);
   EXPECT_EQ(m.gyro_rad_s, Eigen::Vector3d(1e-5, -2e-5, 3e-5));
   EXPECT_EQ(m.accel_m_s2, Eigen::Vector3d(0.1, -0.2, -7.5));
   EXPECT_TRUE(m.valid);
   sample.status = 0x73;  // accel z invalid
-  EXPECT_FALSE(to_measurement(sample).valid);
+  EXPECT_FALSE(runtime::to_measurement(sample).valid);
 
   const std::string id = "imu-1";
   const gyrocompass_ImuSample raw = make_imu_sample(sample, id, kStamp);

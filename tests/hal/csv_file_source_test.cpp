@@ -133,8 +133,8 @@ TEST(CsvFileSource, DeltaColumnsAreDividedByTheInterval) {
                    "t_s,dthx,dthy,dthz,dvx,dvy,dvz\n"
                    "0.01,1e-5,0,0,0,0,-0.098\n"
                    "0.03,4e-5,0,0,0,0,-0.196\n");
-  CsvFileSource source(dir / "inc.csv", CsvSourceOptions{100.0, PlaybackSpeed::max(),
-                                                         RotationFormat::kDelta});
+  CsvFileSource source(dir / "inc.csv",
+                       CsvSourceOptions{100.0, PlaybackSpeed::max(), RotationFormat::kDelta});
   const auto samples = read_all(source);
   ASSERT_EQ(samples.size(), 2u);
   EXPECT_DOUBLE_EQ(samples[0].gyro_rad_s[0], 1e-3);  // first line: 1 / rate

@@ -172,8 +172,8 @@ TEST(IncrementGenerator, QuantisedIncrementsAreCountsAndTrackTheSum) {
   ImuErrorModel exact_errors;  // default noise
   exact_errors.gyro_bias_deg_h = {1.0, -1.0, 0.5};
   ImuErrorModel quantised = exact_errors;
-  quantised.gyro_quantum_rad = 0.1 / 3600.0 * kDeg;        // 0.1 arcsec
-  quantised.accel_quantum_m_s = 125e-6 * 9.80665;          // 125 ug.s (ug of g0)
+  quantised.gyro_quantum_rad = 0.1 / 3600.0 * kDeg;  // 0.1 arcsec
+  quantised.accel_quantum_m_s = 125e-6 * 9.80665;    // 125 ug.s (ug of g0)
   IncrementGenerator plain(t, kLat, 0.0, 100.0, exact_errors);
   IncrementGenerator counted(t, kLat, 0.0, 100.0, quantised);
   Eigen::Vector3d sum_plain_theta = Eigen::Vector3d::Zero();

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "gyrocompass/estimator/alignment/filter_aligner.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/hal/sim/increment_generator.hpp"
 
 namespace gyrocompass::moving_base {

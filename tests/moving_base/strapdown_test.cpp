@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "gyrocompass/estimator/alignment/inertial_coarse.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 #include "scenarios.hpp"
 
 namespace gyrocompass::moving_base {

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "gyrocompass/estimator/heading_uncertainty.hpp"
-#include "gyrocompass/estimator/triad.hpp"
+#include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
 
 namespace gyrocompass::estimator {
 namespace {

@@ -33,8 +33,7 @@ void check(const char* field, double value, const NumberRange& range) {
 }  // namespace
 
 IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_deg,
-                                       double height_m, double rate_hz,
-                                       const ImuErrorModel& errors)
+                                       double height_m, double rate_hz, const ImuErrorModel& errors)
     : model_(trajectory), rate_hz_(rate_hz) {
   check("lat_deg", lat_deg, kLatitudeRange);
   check("height_m", height_m, kHeightRange);
@@ -84,8 +83,8 @@ void IncrementGenerator::body_rates(double t_s, Eigen::Vector3d& omega_ib_b_rad_
                                     Eigen::Vector3d& f_b_m_s2) const noexcept {
   const TrajectoryModel::State s = model_.at(t_s);
   omega_ib_b_rad_s = s.omega_nb_b_rad_s + s.R_nb.transpose() * omega_ie_n_;
-  f_b_m_s2 = s.R_nb.transpose() *
-             (s.accel_n_m_s2 - g_n_ + 2.0 * omega_ie_n_.cross(s.velocity_n_m_s));
+  f_b_m_s2 =
+      s.R_nb.transpose() * (s.accel_n_m_s2 - g_n_ + 2.0 * omega_ie_n_.cross(s.velocity_n_m_s));
 }
 
 ImuIncrement IncrementGenerator::exact(std::uint64_t index) const noexcept {

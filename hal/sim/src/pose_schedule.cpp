@@ -23,7 +23,8 @@ Eigen::Matrix3d attitude_from_euler_deg(double heading_deg, double pitch_deg, do
 PoseSchedule::PoseSchedule(const SimConfig& config) {
   if (config.poses.empty()) {
     Segment hold;
-    hold.R_nb_start = attitude_from_euler_deg(config.heading_deg, config.pitch_deg, config.roll_deg);
+    hold.R_nb_start =
+        attitude_from_euler_deg(config.heading_deg, config.pitch_deg, config.roll_deg);
     hold.t_end_s =
         config.duration_s > 0.0 ? config.duration_s : std::numeric_limits<double>::infinity();
     segments_.push_back(hold);
@@ -35,7 +36,8 @@ PoseSchedule::PoseSchedule(const SimConfig& config) {
   double t_s = 0.0;
   for (std::size_t i = 0; i < config.poses.size(); ++i) {
     const SimPose& pose = config.poses[i];
-    const Eigen::Matrix3d R_nb = attitude_from_euler_deg(pose.heading_deg, pose.pitch_deg, pose.roll_deg);
+    const Eigen::Matrix3d R_nb =
+        attitude_from_euler_deg(pose.heading_deg, pose.pitch_deg, pose.roll_deg);
     if (i > 0 && pose.transition_s > 0.0) {
       Segment turn;
       turn.moving = true;

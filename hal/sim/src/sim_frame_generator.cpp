@@ -17,8 +17,7 @@ constexpr std::uint64_t kSequenceModulus = 128;
 
 }  // namespace
 
-SimFrameGenerator::SimFrameGenerator(const SimConfig& config)
-    : config_(config), schedule_(config) {
+SimFrameGenerator::SimFrameGenerator(const SimConfig& config) : config_(config), schedule_(config) {
   validate(config_);
   const SimTruth truth = sim_truth(config_);
   const double rate_hz = config_.rate_hz;
@@ -67,8 +66,8 @@ SimFrameGenerator::SimFrameGenerator(const SimConfig& config)
     errors.gyro_quantum_rad = config_.gyro_quantum_rad;
     errors.accel_quantum_m_s = config_.accel_quantum_m_s;
     errors.seed = config_.seed;
-    increments_.emplace(effective_trajectory(config_), config_.lat_deg, config_.height_m,
-                        rate_hz, errors);
+    increments_.emplace(effective_trajectory(config_), config_.lat_deg, config_.height_m, rate_hz,
+                        errors);
   }
 }
 
@@ -82,8 +81,8 @@ void SimFrameGenerator::schedule_means(std::uint64_t index, std::array<double, 3
     accel_g = pose_accel_mean_g_[state.pose];
     return;
   }
-  const Eigen::Vector3d w = state.R_nb.transpose() * omega_ie_n_rad_s_ + state.omega_nb_b_rad_s +
-                            gyro_bias_rad_s_;
+  const Eigen::Vector3d w =
+      state.R_nb.transpose() * omega_ie_n_rad_s_ + state.omega_nb_b_rad_s + gyro_bias_rad_s_;
   const Eigen::Vector3d f = -(state.R_nb.transpose() * g_n_m_s2_) + accel_bias_m_s2_;
   for (int axis = 0; axis < 3; ++axis) {
     gyro[static_cast<std::size_t>(axis)] = w[axis] * gyro_scale_;

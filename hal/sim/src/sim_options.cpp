@@ -12,9 +12,8 @@ namespace gyrocompass::hal::sim {
 namespace {
 
 constexpr std::array<std::string_view, 16> kStaticKeys{
-    "heading",   "pitch",      "roll", "lat",      "height", "arw",    "accel_noise",
-    "gyro_bias", "accel_bias", "seed", "duration", "rate",   "rotfmt", "speed",
-    "gyro_quantum", "accel_quantum"};
+    "heading",    "pitch", "roll",     "lat",  "height", "arw",   "accel_noise",  "gyro_bias",
+    "accel_bias", "seed",  "duration", "rate", "rotfmt", "speed", "gyro_quantum", "accel_quantum"};
 
 const std::vector<std::string_view>& all_keys() {
   static const std::vector<std::string_view> keys = [] {

@@ -23,18 +23,15 @@ std::vector<SimPose> calibration_poses_12(double hold_s, double transition_s) {
     double heading, pitch, roll;
   };
   constexpr Euler kPoses[] = {
-      {0.0, 0.0, 0.0},        // -z up (level, z down)
-      {100.0, 0.0, 180.0},    // +z up (upside down)
-      {200.0, 0.0, 90.0},     // -y up (right side down)
-      {300.0, 0.0, -90.0},    // +y up
-      {45.0, 90.0, 0.0},      // +x up (nose up)
-      {135.0, -90.0, 0.0},    // -x up
-      {30.0, 45.0, 45.0},     // oblique tilts
-      {160.0, -45.0, 45.0},
-      {230.0, 40.0, -135.0},
-      {330.0, -30.0, 120.0},
-      {75.0, 20.0, -60.0},
-      {265.0, -60.0, 150.0},
+      {0.0, 0.0, 0.0},      // -z up (level, z down)
+      {100.0, 0.0, 180.0},  // +z up (upside down)
+      {200.0, 0.0, 90.0},   // -y up (right side down)
+      {300.0, 0.0, -90.0},  // +y up
+      {45.0, 90.0, 0.0},    // +x up (nose up)
+      {135.0, -90.0, 0.0},  // -x up
+      {30.0, 45.0, 45.0},   // oblique tilts
+      {160.0, -45.0, 45.0}, {230.0, 40.0, -135.0}, {330.0, -30.0, 120.0},
+      {75.0, 20.0, -60.0},  {265.0, -60.0, 150.0},
   };
   std::vector<SimPose> poses;
   for (const Euler& e : kPoses) poses.push_back({e.heading, e.pitch, e.roll, hold_s, transition_s});
@@ -55,8 +52,10 @@ std::vector<SimPose> named_poses(std::string_view name, double hold_s, double tr
 
 std::vector<SimPose> parse_pose_list(std::string_view text, double hold_s, double transition_s) {
   const std::string_view whole = trim(text);
-  if (whole.empty()) throw SourceError("empty pose list: give a set name (cal12, level4) or "
-                                       "'heading,pitch,roll[,hold_s[,transition_s]];...'");
+  if (whole.empty())
+    throw SourceError(
+        "empty pose list: give a set name (cal12, level4) or "
+        "'heading,pitch,roll[,hold_s[,transition_s]];...'");
   if (whole.find(',') == std::string_view::npos) return named_poses(whole, hold_s, transition_s);
   std::vector<SimPose> poses;
   std::string_view rest = whole;

@@ -16,7 +16,8 @@ constexpr std::uint64_t kSequenceModulus = 128;
 
 SimSampleSource::SimSampleSource(const SimConfig& config) : generator_(config) {}
 
-ReadStatus SimSampleSource::read(ImuSample& sample, std::chrono::milliseconds /*timeout*/) noexcept {
+ReadStatus SimSampleSource::read(ImuSample& sample,
+                                 std::chrono::milliseconds /*timeout*/) noexcept {
   if (generator_.finished()) return ReadStatus::kEndOfStream;
   const std::uint64_t index = generator_.frames();
   const KvhFrame frame = generator_.next();
@@ -44,9 +45,8 @@ std::string describe_simulation(const SimConfig& c) {
     std::snprintf(attitude, sizeof attitude, "heading %g deg, pitch %g deg, roll %g deg",
                   c.heading_deg, c.pitch_deg, c.roll_deg);
   } else {
-    std::snprintf(attitude, sizeof attitude,
-                  "%zu poses (first: %g s hold), %g s", c.poses.size(), c.poses.front().hold_s,
-                  schedule_duration_s(c));
+    std::snprintf(attitude, sizeof attitude, "%zu poses (first: %g s hold), %g s", c.poses.size(),
+                  c.poses.front().hold_s, schedule_duration_s(c));
   }
   char text[512];
   std::snprintf(text, sizeof text,

@@ -85,12 +85,11 @@ TrajectoryModel::State TrajectoryModel::at(double t_s) const noexcept {
   state.omega_nb_b_rad_s = {dph - dpsi * sth,                //
                             dth * cph + dpsi * cth * sph,    //
                             -dth * sph + dpsi * cth * cph};  //
-  state.alpha_nb_b_rad_s2 = {
-      phi.accel - psi.accel * sth - dpsi * dth * cth,
-      theta.accel * cph - dth * dph * sph + psi.accel * cth * sph - dpsi * dth * sth * sph +
-          dpsi * dph * cth * cph,
-      -theta.accel * sph - dth * dph * cph + psi.accel * cth * cph - dpsi * dth * sth * cph -
-          dpsi * dph * cth * sph};
+  state.alpha_nb_b_rad_s2 = {phi.accel - psi.accel * sth - dpsi * dth * cth,
+                             theta.accel * cph - dth * dph * sph + psi.accel * cth * sph -
+                                 dpsi * dth * sth * sph + dpsi * dph * cth * cph,
+                             -theta.accel * sph - dth * dph * cph + psi.accel * cth * cph -
+                                 dpsi * dth * sth * cph - dpsi * dph * cth * sph};
 
   // Centre of rotation, then the IMU point r = centre + R_nb l. The derivative of the
   // body-to-NED rotation is R_nb [omega_nb_b x], and d/dt (R_nb omega_nb_b) = R_nb alpha_nb_b.

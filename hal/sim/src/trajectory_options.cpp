@@ -46,14 +46,14 @@ std::array<double, 3> sinusoid(std::string_view key, std::string_view value,
 }
 
 SwayAxis sway(std::string_view key, std::string_view value) {
-  const auto v = sinusoid(key, value, kSwayAmplitudeRange,
-                          "amplitude,period[,phase] [deg, s, deg]");
+  const auto v =
+      sinusoid(key, value, kSwayAmplitudeRange, "amplitude,period[,phase] [deg, s, deg]");
   return {v[0], v[1], v[2]};
 }
 
 Oscillation oscillation(std::string_view key, std::string_view value) {
-  const auto v = sinusoid(key, value, kOscillationAmplitudeRange,
-                          "amplitude,period[,phase] [m, s, deg]");
+  const auto v =
+      sinusoid(key, value, kOscillationAmplitudeRange, "amplitude,period[,phase] [m, s, deg]");
   return {v[0], v[1], v[2]};
 }
 
@@ -61,8 +61,8 @@ Oscillation oscillation(std::string_view key, std::string_view value) {
 
 std::span<const std::string_view> trajectory_option_keys() noexcept { return kKeys; }
 
-void apply_trajectory_options(const std::map<std::string, std::string>& options,
-                              double heading_deg, Trajectory& trajectory) {
+void apply_trajectory_options(const std::map<std::string, std::string>& options, double heading_deg,
+                              Trajectory& trajectory) {
   const auto find = [&](const char* key) -> const std::string* {
     const auto it = options.find(key);
     return it == options.end() ? nullptr : &it->second;

@@ -21,8 +21,8 @@ class Reader {
 
   void check_keys(const YAML::Node& node, const std::string& at,
                   std::initializer_list<const char*> allowed) const {
-    if (!node.IsMap()) fail((at.empty() ? std::string("the document") : "'" + at + "'") +
-                            " must be a mapping");
+    if (!node.IsMap())
+      fail((at.empty() ? std::string("the document") : "'" + at + "'") + " must be a mapping");
     for (const auto& entry : node) {
       const std::string key = entry.first.as<std::string>();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
@@ -33,8 +33,7 @@ class Reader {
     }
   }
 
-  void number(const YAML::Node& node, const char* key, const std::string& at,
-              double& out) const {
+  void number(const YAML::Node& node, const char* key, const std::string& at, double& out) const {
     const YAML::Node value = node[key];
     if (!value) return;
     try {
@@ -62,16 +61,16 @@ Trajectory load_trajectory_yaml(const std::string& path) {
   }
   Trajectory t;
   if (!root || root.IsNull()) return t;
-  reader.check_keys(root, "",
-                    {"heading_deg", "pitch_deg", "roll_deg", "sway", "maneuvers", "translation",
-                     "lever_arm_m"});
+  reader.check_keys(
+      root, "",
+      {"heading_deg", "pitch_deg", "roll_deg", "sway", "maneuvers", "translation", "lever_arm_m"});
   reader.number(root, "heading_deg", "", t.heading_deg);
   reader.number(root, "pitch_deg", "", t.pitch_deg);
   reader.number(root, "roll_deg", "", t.roll_deg);
   if (const YAML::Node sway = root["sway"]) {
     reader.check_keys(sway, "sway", {"roll", "pitch", "yaw"});
-    for (auto [name, axis] : {std::pair{"roll", &t.roll}, std::pair{"pitch", &t.pitch},
-                              std::pair{"yaw", &t.yaw}}) {
+    for (auto [name, axis] :
+         {std::pair{"roll", &t.roll}, std::pair{"pitch", &t.pitch}, std::pair{"yaw", &t.yaw}}) {
       if (const YAML::Node n = sway[name]) {
         const std::string at = std::string("sway.") + name;
         reader.check_keys(n, at, {"amplitude_deg", "period_s", "phase_deg"});
@@ -98,8 +97,8 @@ Trajectory load_trajectory_yaml(const std::string& path) {
   }
   if (const YAML::Node tr = root["translation"]) {
     reader.check_keys(tr, "translation", {"north", "east", "down"});
-    for (auto [name, axis] : {std::pair{"north", &t.north}, std::pair{"east", &t.east},
-                              std::pair{"down", &t.down}}) {
+    for (auto [name, axis] :
+         {std::pair{"north", &t.north}, std::pair{"east", &t.east}, std::pair{"down", &t.down}}) {
       if (const YAML::Node n = tr[name]) {
         const std::string at = std::string("translation.") + name;
         reader.check_keys(n, at, {"amplitude_m", "period_s", "phase_deg"});

@@ -28,7 +28,8 @@ void write_truth_csv(const std::string& path, const TrajectoryModel& model, doub
     std::fprintf(file.get(), "%.6f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f\n", t_s, heading, s.pitch_deg,
                  s.roll_deg, s.position_n_m.x(), s.position_n_m.y(), s.position_n_m.z());
   }
-  if (std::ferror(file.get()) != 0) throw SourceError("error writing the truth file '" + path + "'");
+  if (std::ferror(file.get()) != 0)
+    throw SourceError("error writing the truth file '" + path + "'");
 }
 
 }  // namespace gyrocompass::hal::sim

@@ -6,7 +6,7 @@
 #include <variant>
 
 #include "gyrocompass/estimator/alignment/filter_aligner.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
 namespace gyrocompass::estimator {
 

@@ -7,10 +7,10 @@
 
 #include "gyrocompass/estimator/alignment/error_state_filter.hpp"
 #include "gyrocompass/estimator/alignment/inertial_coarse.hpp"
+#include "gyrocompass/estimator/alignment/static_aligner.hpp"
 #include "gyrocompass/estimator/alignment/strapdown.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
-#include "gyrocompass/estimator/static_aligner.hpp"
 
 namespace gyrocompass::estimator {
 

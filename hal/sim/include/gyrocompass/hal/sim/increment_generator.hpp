@@ -16,8 +16,8 @@ inline constexpr NumberRange kIncrementRateRange{0.0, 10000.0, true, false, "Hz"
 
 /// Sensor errors added to the exact increments.
 struct ImuErrorModel {
-  double arw_deg_sqrt_h = 0.012;         ///< gyro angle random walk [deg/sqrt(h)], [0, 10]
-  double accel_noise_mg_sqrt_hz = 0.12;  ///< accel white-noise density [mg/sqrt(Hz)], [0, 100]
+  double arw_deg_sqrt_h = 0.012;            ///< gyro angle random walk [deg/sqrt(h)], [0, 10]
+  double accel_noise_mg_sqrt_hz = 0.12;     ///< accel white-noise density [mg/sqrt(Hz)], [0, 100]
   std::array<double, 3> gyro_bias_deg_h{};  ///< constant, body X/Y/Z [deg/h]
   std::array<double, 3> accel_bias_mg{};    ///< constant, body X/Y/Z [mg] (1 mg = 1e-3 g0)
   double gyro_quantum_rad = 0.0;   ///< delta-angle count [rad], [0, 0.01]; 0 = not quantised
@@ -27,7 +27,7 @@ struct ImuErrorModel {
 
 /// One IMU output interval [t_s - 1/rate, t_s].
 struct ImuIncrement {
-  double t_s = 0.0;                                    ///< end of the interval [s]
+  double t_s = 0.0;                                      ///< end of the interval [s]
   Eigen::Vector3d dtheta_rad = Eigen::Vector3d::Zero();  ///< integral of omega_ib_b [rad]
   Eigen::Vector3d dv_m_s = Eigen::Vector3d::Zero();      ///< integral of f_b [m/s]
 };
@@ -49,8 +49,8 @@ struct ImuIncrement {
 class IncrementGenerator {
  public:
   /// Throws SourceError naming the field and its allowed range.
-  IncrementGenerator(const Trajectory& trajectory, double lat_deg, double height_m,
-                     double rate_hz, const ImuErrorModel& errors);
+  IncrementGenerator(const Trajectory& trajectory, double lat_deg, double height_m, double rate_hz,
+                     const ImuErrorModel& errors);
 
   /// The next increment with errors. Never throws.
   [[nodiscard]] ImuIncrement next() noexcept;
@@ -87,8 +87,8 @@ class IncrementGenerator {
   double accel_sigma_m_s_ = 0.0;
   double gyro_quantum_rad_ = 0.0;
   double accel_quantum_m_s_ = 0.0;
-  std::array<double, 6> sum_{};              // running unquantised sums
-  std::array<std::int64_t, 6> counts_{};     // quantised sums in counts
+  std::array<double, 6> sum_{};           // running unquantised sums
+  std::array<std::int64_t, 6> counts_{};  // quantised sums in counts
   std::uint64_t count_ = 0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

@@ -23,16 +23,16 @@ class PoseSchedule {
   /// One interval of the schedule.
   struct Segment {
     double t_start_s = 0.0;
-    double t_end_s = 0.0;    ///< t_start_s + length (infinity for an unlimited single pose)
-    bool moving = false;     ///< a transition (true) or a hold (false)
-    std::size_t pose = 0;    ///< index of the pose held, or of the pose rotated into
+    double t_end_s = 0.0;  ///< t_start_s + length (infinity for an unlimited single pose)
+    bool moving = false;   ///< a transition (true) or a hold (false)
+    std::size_t pose = 0;  ///< index of the pose held, or of the pose rotated into
     Eigen::Matrix3d R_nb_start = Eigen::Matrix3d::Identity();  ///< attitude at t_start_s
     Eigen::Vector3d phi_b = Eigen::Vector3d::Zero();  ///< rotation of a transition [rad], body
   };
 
   /// Kinematic state at one instant.
   struct State {
-    Eigen::Matrix3d R_nb = Eigen::Matrix3d::Identity();  ///< body -> NED
+    Eigen::Matrix3d R_nb = Eigen::Matrix3d::Identity();          ///< body -> NED
     Eigen::Vector3d omega_nb_b_rad_s = Eigen::Vector3d::Zero();  ///< body rate w.r.t. NED, body
     bool moving = false;
     std::size_t pose = 0;
@@ -51,7 +51,9 @@ class PoseSchedule {
     return pose_attitudes_.at(i);
   }
   /// The hold segment of pose `i`.
-  [[nodiscard]] const Segment& hold_of(std::size_t i) const { return segments_.at(hold_index_.at(i)); }
+  [[nodiscard]] const Segment& hold_of(std::size_t i) const {
+    return segments_.at(hold_index_.at(i));
+  }
 
   /// State at time t_s >= 0. `hint` is a segment index to start the search from (keep one per
   /// reader, initialised to 0, for O(1) sequential access); it is updated.

@@ -49,7 +49,7 @@ class SimFrameGenerator {
 
   SimConfig config_;
   std::optional<IncrementGenerator> increments_;  // moving base only
-  std::array<double, 3> gyro_mean_{};  // output units (rad per frame or rad/s)
+  std::array<double, 3> gyro_mean_{};             // output units (rad per frame or rad/s)
   std::array<double, 3> accel_mean_g_{};
   // Multi-pose: the schedule, the error-free earth rate and gravity in NED, the constant
   // error terms (biases) and per-pose hold means, all in output units.

@@ -39,12 +39,12 @@ struct Maneuver {
 /// Ry(pitch) Rx(roll) maps body (= IMU case) vectors to NED. The body rotates about a centre
 /// that translates by the NED oscillations; the IMU sits at lever_arm_b_m from that centre.
 struct Trajectory {
-  double heading_deg = 0.0;  ///< base heading at t = 0 [deg], [-360, 360]
-  double pitch_deg = 0.0;    ///< base pitch [deg], [-90, 90]
-  double roll_deg = 0.0;     ///< base roll [deg], [-180, 180]
-  SwayAxis roll;             ///< roll sway
-  SwayAxis pitch;            ///< pitch sway
-  SwayAxis yaw;              ///< heading sway
+  double heading_deg = 0.0;         ///< base heading at t = 0 [deg], [-360, 360]
+  double pitch_deg = 0.0;           ///< base pitch [deg], [-90, 90]
+  double roll_deg = 0.0;            ///< base roll [deg], [-180, 180]
+  SwayAxis roll;                    ///< roll sway
+  SwayAxis pitch;                   ///< pitch sway
+  SwayAxis yaw;                     ///< heading sway
   std::vector<Maneuver> maneuvers;  ///< turns and tilt changes, any order, may overlap
   Oscillation north;                ///< translation of the centre, north [m]
   Oscillation east;                 ///< east [m]

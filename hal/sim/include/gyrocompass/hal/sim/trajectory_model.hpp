@@ -13,10 +13,10 @@ namespace gyrocompass::hal::sim {
 class TrajectoryModel {
  public:
   struct State {
-    Eigen::Matrix3d R_nb = Eigen::Matrix3d::Identity();  ///< body -> NED
+    Eigen::Matrix3d R_nb = Eigen::Matrix3d::Identity();           ///< body -> NED
     Eigen::Vector3d omega_nb_b_rad_s = Eigen::Vector3d::Zero();   ///< body rate w.r.t. NED
     Eigen::Vector3d alpha_nb_b_rad_s2 = Eigen::Vector3d::Zero();  ///< its time derivative
-    Eigen::Vector3d position_n_m = Eigen::Vector3d::Zero();  ///< IMU point, NED [m]
+    Eigen::Vector3d position_n_m = Eigen::Vector3d::Zero();       ///< IMU point, NED [m]
     Eigen::Vector3d velocity_n_m_s = Eigen::Vector3d::Zero();
     Eigen::Vector3d accel_n_m_s2 = Eigen::Vector3d::Zero();
     double heading_deg = 0.0;  ///< unwrapped (turns may take it past 360)

@@ -22,8 +22,8 @@ namespace gyrocompass::hal::sim {
 /// Applies the keys of trajectory_option_keys() found in `options` to `trajectory` (sway,
 /// heave, surge and lever_arm replace, turn and tilt append). `heading_deg` is the base heading
 /// that surge follows. Throws SourceError naming the key, the value and the allowed range.
-void apply_trajectory_options(const std::map<std::string, std::string>& options,
-                              double heading_deg, Trajectory& trajectory);
+void apply_trajectory_options(const std::map<std::string, std::string>& options, double heading_deg,
+                              Trajectory& trajectory);
 
 /// Reads a trajectory from a YAML file whose keys mirror Trajectory:
 ///   heading_deg, pitch_deg, roll_deg,
