@@ -30,12 +30,15 @@ AlignmentMethod Aligner::method() const noexcept {
                                                       : AlignmentMethod::kTriad;
 }
 
+// std::get_if instead of std::visit: no bad_variant_access path in noexcept functions.
 AlignmentState Aligner::add(const ImuMeasurement& m) noexcept {
-  return std::visit([&](auto& a) { return a.add(m); }, impl_);
+  if (auto* f = std::get_if<FilterAligner>(&impl_)) return f->add(m);
+  return std::get_if<StaticAligner>(&impl_)->add(m);
 }
 
 const AlignmentSolution& Aligner::solution() const noexcept {
-  return std::visit([](const auto& a) -> const AlignmentSolution& { return a.solution(); }, impl_);
+  if (const auto* f = std::get_if<FilterAligner>(&impl_)) return f->solution();
+  return std::get_if<StaticAligner>(&impl_)->solution();
 }
 
 const FilterStatus* Aligner::filter_status() const noexcept {
@@ -44,15 +47,24 @@ const FilterStatus* Aligner::filter_status() const noexcept {
 }
 
 void Aligner::restart() noexcept {
-  std::visit([](auto& a) { a.restart(); }, impl_);
+  if (auto* f = std::get_if<FilterAligner>(&impl_)) {
+    f->restart();
+  } else {
+    std::get_if<StaticAligner>(&impl_)->restart();
+  }
 }
 
 void Aligner::set_earth(const EarthModel& earth) noexcept {
-  std::visit([&](auto& a) { a.set_earth(earth); }, impl_);
+  if (auto* f = std::get_if<FilterAligner>(&impl_)) {
+    f->set_earth(earth);
+  } else {
+    std::get_if<StaticAligner>(&impl_)->set_earth(earth);
+  }
 }
 
 const EarthModel& Aligner::earth() const noexcept {
-  return std::visit([](const auto& a) -> const EarthModel& { return a.earth(); }, impl_);
+  if (const auto* f = std::get_if<FilterAligner>(&impl_)) return f->earth();
+  return std::get_if<StaticAligner>(&impl_)->earth();
 }
 
 }  // namespace gyrocompass::estimator

@@ -6,21 +6,21 @@
 namespace gyrocompass::estimator {
 
 void ErrorStateFilter::reset(const StateMatrix& P0) noexcept {
-  P_ = P0;
+  p_ = P0;
   x_.setZero();
   last_nis_ = 0.0;
 }
 
 void ErrorStateFilter::propagate(const StateMatrix& Phi, const StateMatrix& Qd) noexcept {
   x_ = Phi * x_;
-  P_ = Phi * P_ * Phi.transpose() + Qd;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  p_ = Phi * p_ * Phi.transpose() + Qd;
+  p_ = 0.5 * (p_ + p_.transpose()).eval();
 }
 
 bool ErrorStateFilter::update(const Eigen::Vector3d& z, const Matrix3x15& H,
                               const Eigen::Matrix3d& R, double gate) noexcept {
   const Eigen::Vector3d innovation = z - H * x_;
-  const Eigen::Matrix<double, ErrorState::kSize, 3> PHt = P_ * H.transpose();
+  const Eigen::Matrix<double, ErrorState::kSize, 3> PHt = p_ * H.transpose();
   const Eigen::Matrix3d S = H * PHt + R;
   const Eigen::LLT<Eigen::Matrix3d> llt(S);
   if (llt.info() != Eigen::Success) return false;
@@ -29,8 +29,8 @@ bool ErrorStateFilter::update(const Eigen::Vector3d& z, const Matrix3x15& H,
   const Eigen::Matrix<double, ErrorState::kSize, 3> K = llt.solve(PHt.transpose()).transpose();
   x_ += K * innovation;
   const StateMatrix I_KH = StateMatrix::Identity() - K * H;
-  P_ = I_KH * P_ * I_KH.transpose() + K * R * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  p_ = I_KH * p_ * I_KH.transpose() + K * R * K.transpose();
+  p_ = 0.5 * (p_ + p_.transpose()).eval();
   return true;
 }
 

@@ -656,14 +656,14 @@ void FilterAligner::position_update() noexcept {
   // z = p_est - (C_est - C_anchor) l_est = dp - (C - C_a) dl - [((C - C_a) l) x] phi + the
   // centre's own motion (heave, drift). Only the change of C_nb since the anchor enters, which
   // keeps the product of a heading error and a lever-arm error small.
-  const Eigen::Matrix3d dC = nav_.q_nb.toRotationMatrix() - C_anchor_;
-  const Eigen::Vector3d lever_n = dC * lever_arm_b_m_;
+  const Eigen::Matrix3d C_change = nav_.q_nb.toRotationMatrix() - anchor_attitude_;
+  const Eigen::Vector3d lever_n = C_change * lever_arm_b_m_;
   const Eigen::Vector3d z = nav_.p_n_m - lever_n;
   const double a = std::min(1.0, config_.position_interval_s / kPositionStatsTau_s);
   pos_z2_ += a * (z.cwiseAbs2() - pos_z2_);
   Matrix3x15 H = Matrix3x15::Zero();
   H.block<3, 3>(0, S::kPos).setIdentity();
-  H.block<3, 3>(0, S::kLever) = -dC;
+  H.block<3, 3>(0, S::kLever) = -C_change;
   H.block<3, 3>(0, S::kPhi) = -skew(lever_n);
   // The centre's own motion (and what the filter does not explain), from the residuals' mean
   // square, never below the floor.
@@ -683,7 +683,7 @@ void FilterAligner::feed_back() noexcept {
   nav_.q_nb = correction * nav_.q_nb;
   nav_.q_nb.normalize();
   // The anchor attitude carries the same (slowly varying) attitude error: correct it alike.
-  C_anchor_ = correction.toRotationMatrix() * C_anchor_;
+  anchor_attitude_ = correction.toRotationMatrix() * anchor_attitude_;
   nav_.v_n_m_s -= x.segment<3>(S::kVel);
   nav_.p_n_m -= x.segment<3>(S::kPos);
   gyro_bias_rad_s_ += x.segment<3>(S::kGyroBias);
@@ -696,7 +696,7 @@ void FilterAligner::anchor_position(double sigma_m) noexcept {
   // The anchor is where the IMU is now; the centre of rotation is held from here on, so the IMU
   // moves by (C_nb - C_anchor) l as the base turns about it.
   nav_.p_n_m.setZero();
-  C_anchor_ = nav_.q_nb.toRotationMatrix();
+  anchor_attitude_ = nav_.q_nb.toRotationMatrix();
   reset_group(kf_.covariance(), S::kPos, sigma_m);
 }
 

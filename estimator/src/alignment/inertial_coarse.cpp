@@ -10,7 +10,7 @@ constexpr int kMinTerms = 20;
 
 }  // namespace
 
-Eigen::Matrix3d InertialCoarseAligner::C_n0n(double t_s) const noexcept {
+Eigen::Matrix3d InertialCoarseAligner::earth_turn(double t_s) const noexcept {
   // NED at time t, seen from the NED of t = 0 frozen in inertial space: turned by the earth rate.
   return quaternion_from_rotation_vector(earth_.omega_ie_n_rad_s() * t_s).toRotationMatrix();
 }
@@ -26,7 +26,7 @@ void InertialCoarseAligner::add(const StepIncrement& step, const Eigen::Vector3d
   v_b0_ += dv_b;
   p_b0_ += 0.5 * (v_b0_old + v_b0_) * dt;
   // A body at rest on the earth feels -g in NED; in n0 that turns with the earth.
-  const Eigen::Vector3d f_n0 = C_n0n(t_s_ + 0.5 * dt) * (-earth_.gravity_n_m_s2());
+  const Eigen::Vector3d f_n0 = earth_turn(t_s_ + 0.5 * dt) * (-earth_.gravity_n_m_s2());
   const Eigen::Vector3d v_n0_old = v_n0_;
   v_n0_ += f_n0 * dt;
   p_n0_ += 0.5 * (v_n0_old + v_n0_) * dt;
@@ -52,8 +52,8 @@ std::optional<Eigen::Matrix3d> InertialCoarseAligner::initial_attitude() const n
   Bt << sum_b_, sum_bt_;
   const Eigen::Matrix3d B = sum_nb_ - N * G.inverse() * Bt.transpose();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Matrix3d U = svd.matrixU();
-  const Eigen::Matrix3d V = svd.matrixV();
+  const Eigen::Matrix3d& U = svd.matrixU();
+  const Eigen::Matrix3d& V = svd.matrixV();
   Eigen::Vector3d d(1.0, 1.0, (U * V.transpose()).determinant() < 0.0 ? -1.0 : 1.0);
   const Eigen::Matrix3d C = U * d.asDiagonal() * V.transpose();
   if (!C.allFinite()) return std::nullopt;
@@ -63,7 +63,7 @@ std::optional<Eigen::Matrix3d> InertialCoarseAligner::initial_attitude() const n
 std::optional<Eigen::Matrix3d> InertialCoarseAligner::current_attitude() const noexcept {
   const auto C0 = initial_attitude();
   if (!C0) return std::nullopt;
-  return C_n0n(t_s_).transpose() * (*C0) * q_b0b_.toRotationMatrix();
+  return earth_turn(t_s_).transpose() * (*C0) * q_b0b_.toRotationMatrix();
 }
 
 void InertialCoarseAligner::reset() noexcept { *this = InertialCoarseAligner(earth_); }

@@ -32,9 +32,9 @@ void StepAccumulator::add(const Eigen::Vector3d& dtheta_rad, const Eigen::Vector
     alpha += prev_dtheta_.cross(dtheta_rad) / 12.0;
     dv += (prev_dtheta_.cross(dv_m_s) + prev_dv_.cross(dtheta_rad)) / 12.0;
   }
-  step_.dv_m_s += R_start_body_ * dv;
+  step_.dv_m_s += start_from_body_ * dv;
   step_.dq = step_.dq * quaternion_from_rotation_vector(alpha);
-  R_start_body_ = step_.dq.toRotationMatrix();
+  start_from_body_ = step_.dq.toRotationMatrix();
   step_.gyro_sum_rad += dtheta_rad;
   step_.accel_sum_m_s += dv_m_s;
   step_.dt_s += dt_s;
@@ -49,13 +49,13 @@ StepIncrement StepAccumulator::take() noexcept {
   StepIncrement out = step_;
   out.dq.normalize();
   step_ = StepIncrement{};
-  R_start_body_.setIdentity();
+  start_from_body_.setIdentity();
   return out;
 }
 
 void StepAccumulator::reset() noexcept {
   step_ = StepIncrement{};
-  R_start_body_.setIdentity();
+  start_from_body_.setIdentity();
   have_prev_ = false;
 }
 

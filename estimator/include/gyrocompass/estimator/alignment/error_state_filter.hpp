@@ -38,15 +38,15 @@ class ErrorStateFilter {
   bool update(const Eigen::Vector3d& z, const Matrix3x15& H, const Eigen::Matrix3d& R,
               double gate) noexcept;
   [[nodiscard]] const StateVector& estimate() const noexcept { return x_; }
-  [[nodiscard]] const StateMatrix& covariance() const noexcept { return P_; }
-  StateMatrix& covariance() noexcept { return P_; }
+  [[nodiscard]] const StateMatrix& covariance() const noexcept { return p_; }
+  StateMatrix& covariance() noexcept { return p_; }
   void clear_estimate() noexcept { x_.setZero(); }
   /// Normalised innovation squared of the last update attempt.
   [[nodiscard]] double last_nis() const noexcept { return last_nis_; }
 
  private:
   StateVector x_ = StateVector::Zero();
-  StateMatrix P_ = StateMatrix::Identity();
+  StateMatrix p_ = StateMatrix::Identity();
   double last_nis_ = 0.0;
 };
 

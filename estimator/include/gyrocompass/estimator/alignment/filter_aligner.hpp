@@ -159,11 +159,11 @@ class FilterAligner {
   InertialCoarseAligner coarse_;
   ErrorStateFilter kf_;
   StrapdownState nav_;
-  Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();  // total estimate
-  Eigen::Vector3d accel_bias_m_s2_ = Eigen::Vector3d::Zero();  // total estimate
-  Eigen::Vector3d lever_arm_b_m_ = Eigen::Vector3d::Zero();    // estimate
-  Eigen::Matrix3d C_anchor_ = Eigen::Matrix3d::Identity();     // attitude at the anchor
-  bool lever_released_ = false;                                // the lever arm states are estimated
+  Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();      // total estimate
+  Eigen::Vector3d accel_bias_m_s2_ = Eigen::Vector3d::Zero();      // total estimate
+  Eigen::Vector3d lever_arm_b_m_ = Eigen::Vector3d::Zero();        // estimate
+  Eigen::Matrix3d anchor_attitude_ = Eigen::Matrix3d::Identity();  // attitude at the anchor
+  bool lever_released_ = false;  // the lever arm states are estimated
 
   // Coarse stage: the steps so far (replayed into the filter) and whether all were still.
   std::vector<StepIncrement> replay_;
@@ -205,7 +205,6 @@ class FilterAligner {
   std::int64_t last_t_ns_ = 0;
   std::uint32_t samples_per_step_ = 1;
   double elapsed_s_ = 0.0;  // data time since the (re)start [s]
-  std::int64_t last_block_t_ns_ = 0;
 
   AlignmentSolution solution_;
   FilterStatus status_;

@@ -13,7 +13,7 @@ namespace gyrocompass::estimator {
 /// space (frame b0); the specific force is integrated twice in b0. At a fixed place the same
 /// integrals in the start NED frame frozen in inertial space (n0) follow from gravity and the
 /// earth's rotation alone. Fitting one to the other (Wahba, SVD) gives C_n0b0, and the attitude
-/// at any time is C_nb(t) = C_n0n(t)^T C_n0b0 C_b0b(t).
+/// at any time is C_nb(t) = earth_turn(t)^T C_n0b0 C_b0b(t).
 /// The IMU's velocity and position at the start are unknown (a heaving base moves), so the fit
 /// is made to the position integrals with a constant and a linear term in t removed from both
 /// (least squares on [1, t], then Kabsch/Wahba by SVD). Sway, heave and a lever arm then add
@@ -34,7 +34,7 @@ class InertialCoarseAligner {
   void reset() noexcept;
 
  private:
-  [[nodiscard]] Eigen::Matrix3d C_n0n(double t_s) const noexcept;
+  [[nodiscard]] Eigen::Matrix3d earth_turn(double t_s) const noexcept;
 
   EarthModel earth_;
   Eigen::Quaterniond q_b0b_ = Eigen::Quaterniond::Identity();

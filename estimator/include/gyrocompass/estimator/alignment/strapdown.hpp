@@ -46,7 +46,7 @@ class StepAccumulator {
 
  private:
   StepIncrement step_;
-  Eigen::Matrix3d R_start_body_ = Eigen::Matrix3d::Identity();  // current body -> step start
+  Eigen::Matrix3d start_from_body_ = Eigen::Matrix3d::Identity();  // current body -> step start
   Eigen::Vector3d prev_dtheta_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d prev_dv_ = Eigen::Vector3d::Zero();
   bool have_prev_ = false;
