@@ -60,5 +60,57 @@ TEST(Crc32Mpeg2, MatchesBitwiseReferenceOnRandomBuffersOfEveryLength) {
   }
 }
 
+/// The slicing-by-4 implementation this file tested before the slicing-by-16 rewrite, kept as a
+/// second, differently structured reference.
+std::uint32_t slicing_by_4_crc(std::span<const std::uint8_t> bytes) {
+  static const auto tables = [] {
+    std::array<std::array<std::uint32_t, 256>, 4> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t crc = i << 24;
+      for (int bit = 0; bit < 8; ++bit) {
+        crc = (crc & 0x80000000u) ? (crc << 1) ^ 0x04C11DB7u : crc << 1;
+      }
+      t[0][i] = crc;
+    }
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      for (std::size_t i = 0; i < 256; ++i) t[k][i] = (t[k - 1][i] << 8) ^ t[0][t[k - 1][i] >> 24];
+    }
+    return t;
+  }();
+  const std::uint8_t* data = bytes.data();
+  std::size_t size = bytes.size();
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (; size >= 4; data += 4, size -= 4) {
+    crc ^= (std::uint32_t{data[0]} << 24) | (std::uint32_t{data[1]} << 16) |
+           (std::uint32_t{data[2]} << 8) | std::uint32_t{data[3]};
+    crc = tables[3][crc >> 24] ^ tables[2][(crc >> 16) & 0xFFu] ^ tables[1][(crc >> 8) & 0xFFu] ^
+          tables[0][crc & 0xFFu];
+  }
+  for (; size > 0; ++data, --size) crc = (crc << 8) ^ tables[0][((crc >> 24) ^ *data) & 0xFFu];
+  return crc;
+}
+
+TEST(Crc32Mpeg2, MatchesTheSlicingBy4ImplementationOnRandomInputsOfLength0To64) {
+  // GIVEN 200 random buffers for every length 0..64, at every alignment 0..7 of the start
+  std::mt19937 rng(1750);
+  std::vector<std::uint8_t> storage(64 + 8);
+  for (std::size_t length = 0; length <= 64; ++length) {
+    for (int trial = 0; trial < 200; ++trial) {
+      for (auto& b : storage) b = static_cast<std::uint8_t>(rng());
+      const auto bytes = std::span(storage).subspan(static_cast<std::size_t>(trial) % 8, length);
+      // THEN the new CRC equals the old one and the bit-at-a-time one
+      const std::uint32_t expected = slicing_by_4_crc(bytes);
+      ASSERT_EQ(crc32_mpeg2(bytes), expected) << "length " << length << " trial " << trial;
+      ASSERT_EQ(bitwise_crc(bytes), expected) << "length " << length << " trial " << trial;
+    }
+  }
+}
+
+TEST(Crc32Mpeg2, VendorPacketMatchesBothReferences) {
+  const auto body = std::span(test::kVendorPacket).first(32);
+  EXPECT_EQ(slicing_by_4_crc(body), 0x4BFA34D8u);
+  EXPECT_EQ(bitwise_crc(body), 0x4BFA34D8u);
+}
+
 }  // namespace
 }  // namespace gyrocompass::hal
