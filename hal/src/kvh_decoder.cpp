@@ -1,6 +1,7 @@
 #include "gyrocompass/hal/kvh_decoder.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -17,6 +18,31 @@ constexpr double kMaxRate_hz = 10000.0;
 // A hint never adds more than this many counter periods (about 3 years at 10 kHz): keeps the
 // arithmetic far from overflow whatever the caller passes.
 constexpr double kMaxHintPeriods = 1e10;
+
+// Format A field offsets (see kvh_format_a.hpp).
+constexpr std::size_t kGyroOffset = 4;
+constexpr std::size_t kAccelOffset = 16;
+constexpr std::size_t kStatusOffset = 28;
+constexpr std::size_t kSequenceOffset = 29;
+constexpr std::size_t kTemperatureOffset = 30;
+constexpr std::size_t kCrcOffset = 32;
+
+std::uint32_t load_be32(const std::uint8_t* p) noexcept {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+
+bool has_header(const std::uint8_t* p) noexcept {
+  constexpr std::uint32_t kHeader =
+      (std::uint32_t{kFormatAHeader[0]} << 24) | (std::uint32_t{kFormatAHeader[1]} << 16) |
+      (std::uint32_t{kFormatAHeader[2]} << 8) | std::uint32_t{kFormatAHeader[3]};
+  return load_be32(p) == kHeader;
+}
+
+bool crc_matches(const std::uint8_t* frame) noexcept {
+  return crc32_mpeg2(std::span<const std::uint8_t>(frame, kCrcOffset)) ==
+         load_be32(frame + kCrcOffset);
+}
 
 }  // namespace
 
@@ -97,32 +123,44 @@ void KvhDecoder::discard(std::size_t bytes) noexcept {
 
 bool KvhDecoder::next(ImuSample& sample) noexcept {
   while (end_ > begin_) {
+    const std::uint8_t* const head = buffer_.data() + begin_;
+    // In sync, the buffer starts with a whole frame: one 4-byte compare and the CRC, without the
+    // header search (which would stop at offset 0 and end in the same place).
+    if (end_ - begin_ >= kFormatASize && has_header(head)) {
+      if (!crc_matches(head)) {
+        ++counters_.crc_errors;
+        discard(1);  // resume one byte past the header start: a good frame inside is kept
+        continue;
+      }
+      begin_ += kFormatASize;
+      hunting_ = false;
+      decode(head, sample);  // the bytes stay in place until the next write_area()
+      return true;
+    }
     const std::size_t skip = find_header_candidate();
     if (skip > 0) {
       discard(skip);
       continue;
     }
-    if (end_ - begin_ < kFormatASize) return false;  // header (or its prefix) waits for the rest
-    const auto frame = parse_format_a(
-        std::span<const std::uint8_t, kFormatASize>(buffer_.data() + begin_, kFormatASize));
-    if (!frame) {
-      ++counters_.crc_errors;
-      discard(1);  // resume one byte past the header start: a good frame inside is kept
-      continue;
-    }
-    begin_ += kFormatASize;
-    hunting_ = false;
-    decode(*frame, sample);
-    return true;
+    // A whole header at offset 0 with a whole frame behind it was taken above: what is left is a
+    // header (or its prefix) waiting for the rest of the frame.
+    return false;
   }
   return false;
 }
 
-void KvhDecoder::decode(const KvhFrame& frame, ImuSample& sample) noexcept {
+std::size_t KvhDecoder::next_batch(std::span<ImuSample> samples) noexcept {
+  std::size_t count = 0;
+  while (count < samples.size() && next(samples[count])) ++count;
+  return count;
+}
+
+void KvhDecoder::decode(const std::uint8_t* bytes, ImuSample& sample) noexcept {
+  const std::uint8_t sequence = bytes[kSequenceOffset];
+  const std::uint8_t status = bytes[kStatusOffset];
   if (have_sequence_) {
-    std::int64_t missing =
-        ((int{frame.sequence} - int{last_sequence_} - 1) % kSequenceModulus + kSequenceModulus) %
-        kSequenceModulus;
+    // (seq - last - 1) mod 128 in [0, 127]: the low 7 bits of the two's complement difference.
+    std::int64_t missing = (int{sequence} - int{last_sequence_} - 1) & (kSequenceModulus - 1);
     if (elapsed_hint_frames_ > 0.0) {
       const double periods =
           std::min((elapsed_hint_frames_ - 1.0 - static_cast<double>(missing)) / kSequenceModulus,
@@ -137,21 +175,26 @@ void KvhDecoder::decode(const KvhFrame& frame, ImuSample& sample) noexcept {
     have_sequence_ = true;
   }
   elapsed_hint_frames_ = 0.0;
-  last_sequence_ = frame.sequence;
+  last_sequence_ = sequence;
   ++counters_.frames_ok;
 
   sample.t_ns = std::llround(anchor_t_ns_ + static_cast<double>(frame_index_ - anchor_index_) *
                                                 kNanosecondsPerSecond / config_.rate_hz);
   for (std::size_t axis = 0; axis < 3; ++axis) {
-    sample.gyro_rad_s[axis] = static_cast<double>(frame.gyro[axis]) * gyro_scale_;
-    sample.accel_m_s2[axis] = static_cast<double>(frame.accel_g[axis]) * kStandardGravity_m_s2;
-    if ((frame.status & (1u << axis)) == 0) ++counters_.axis_invalid[axis];
-    if ((frame.status & (1u << (axis + 4))) == 0) ++counters_.axis_invalid[axis + 3];
+    const auto gyro = std::bit_cast<float>(load_be32(bytes + kGyroOffset + 4 * axis));
+    const auto accel = std::bit_cast<float>(load_be32(bytes + kAccelOffset + 4 * axis));
+    sample.gyro_rad_s[axis] = static_cast<double>(gyro) * gyro_scale_;
+    sample.accel_m_s2[axis] = static_cast<double>(accel) * kStandardGravity_m_s2;
+    // A clear status bit counts one invalid frame for its axis (branch-free: 1 - bit).
+    counters_.axis_invalid[axis] += ((status >> axis) & 1u) ^ 1u;
+    counters_.axis_invalid[axis + 3] += ((status >> (axis + 4)) & 1u) ^ 1u;
   }
+  const auto temperature = std::bit_cast<std::int16_t>(static_cast<std::uint16_t>(
+      (std::uint16_t{bytes[kTemperatureOffset]} << 8) | bytes[kTemperatureOffset + 1]));
   sample.temperature_c =
-      static_cast<double>(frame.temperature) * temperature_.scale + temperature_.offset;
-  sample.status = frame.status;
-  sample.sequence = frame.sequence;
+      static_cast<double>(temperature) * temperature_.scale + temperature_.offset;
+  sample.status = status;
+  sample.sequence = sequence;
 }
 
 void KvhDecoder::finish() noexcept {

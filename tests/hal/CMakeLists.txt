@@ -12,6 +12,7 @@ gyrocompass_add_gtest(gyrocompass_hal_tests
     frame_rate_estimator_test.cpp
     kvh_bit_test.cpp
     kvh_decoder_allocation_test.cpp
+    kvh_decoder_differential_test.cpp
     kvh_decoder_test.cpp
     kvh_decoder_timing_test.cpp
     kvh_format_a_test.cpp

@@ -62,6 +62,9 @@ class KvhDecoder {
 
   /// Decodes the next sample from buffered bytes; false when more bytes are needed.
   [[nodiscard]] bool next(ImuSample& sample) noexcept;
+  /// next() into `samples` until it is full or more bytes are needed; returns how many were
+  /// written. The same samples and counters as that many next() calls.
+  [[nodiscard]] std::size_t next_batch(std::span<ImuSample> samples) noexcept;
   /// End of stream: bytes left over are counted as truncated and dropped. Feeding may resume
   /// afterwards (the sequence/time line continues).
   void finish() noexcept;
@@ -95,7 +98,8 @@ class KvhDecoder {
   /// buffer, a prefix of it; the buffered size if there is none.
   [[nodiscard]] std::size_t find_header_candidate() const noexcept;
   void discard(std::size_t bytes) noexcept;
-  void decode(const KvhFrame& frame, ImuSample& sample) noexcept;
+  /// Sequence, time line and unit conversion of the CRC-checked frame at `bytes`.
+  void decode(const std::uint8_t* bytes, ImuSample& sample) noexcept;
   void update_scales() noexcept;
 
   KvhDecoderConfig config_;
