@@ -76,7 +76,7 @@ void KvhStreamSource::hint_next_frame() noexcept {
                                period_ns);
 }
 
-void KvhStreamSource::time_decoded_frame() noexcept {
+void KvhStreamSource::time_decoded_frame(const ImuSample& sample) noexcept {
   const double arrival_ns = arrival_estimate_ns(decoder_.buffered_bytes() / kFormatASize);
   last_frame_arrival_ns_ = arrival_ns;
   have_last_frame_arrival_ = true;
@@ -89,7 +89,7 @@ void KvhStreamSource::time_decoded_frame() noexcept {
       decoder_.set_rate_hz(measured);
     }
   }
-  const double offset = arrival_ns - static_cast<double>(pending_.t_ns);
+  const double offset = arrival_ns - static_cast<double>(sample.t_ns);
   if (!have_host_offset_) {
     host_offset_ns_ = offset;
     have_host_offset_ = true;
@@ -99,83 +99,97 @@ void KvhStreamSource::time_decoded_frame() noexcept {
   }
 }
 
-void KvhStreamSource::check_temperature() noexcept {
-  temperature_c_ = pending_.temperature_c;
+void KvhStreamSource::check_temperature(const ImuSample& sample) noexcept {
+  temperature_c_ = sample.temperature_c;
   over_temperature_ = temperature_c_ > options_.over_temperature_limit_c;
   if (over_temperature_) ++over_temperature_frames_;
+}
+
+bool KvhStreamSource::decode_one(ImuSample& sample) noexcept {
+  if (live_) hint_next_frame();
+  if (!decoder_.next(sample)) return false;
+  if (live_) time_decoded_frame(sample);
+  check_temperature(sample);
+  return true;
+}
+
+bool KvhStreamSource::pull_bytes(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept {
+  const auto area = decoder_.write_area();
+  const auto call_start = Pacer::Clock::now();
+  const ChannelRead got = channel_->read_some(area, remaining(deadline));
+  switch (got.status) {
+    case ChannelStatus::kData: {
+      const std::lock_guard lock(mutex_);
+      const double waited_s =
+          std::chrono::duration<double>(Pacer::Clock::now() - call_start).count();
+      if (waited_s * decoder_.config().rate_hz >= kQuietPeriods) line_quiet_ = true;
+      const bool backlog =
+          static_cast<double>(got.bytes) > kQuietPeriods * static_cast<double>(kFormatASize);
+      if (line_quiet_) {
+        chunk_after_quiet_ = !backlog;  // holds until a frame decodes
+      } else if (backlog) {
+        chunk_after_quiet_ = false;
+      }
+      line_quiet_ = false;
+      decoder_.commit(got.bytes);
+      if (got.host_time_ns != 0 && options_.measure_rate) {
+        live_ = true;
+        read_arrival_ns_ = got.host_time_ns;
+      }
+      return true;
+    }
+    case ChannelStatus::kTimeout: {
+      const std::lock_guard lock(mutex_);
+      line_quiet_ = true;
+      status = ReadStatus::kTimeout;
+      return false;
+    }
+    case ChannelStatus::kEnd: {
+      const std::lock_guard lock(mutex_);
+      decoder_.finish();
+      ended_ = true;
+      status = ReadStatus::kEndOfStream;
+      return false;
+    }
+    case ChannelStatus::kError: {
+      std::string text;
+      try {
+        text = channel_->last_error();
+      } catch (...) {
+      }
+      const std::lock_guard lock(mutex_);
+      ++io_errors_;
+      last_error_ = std::move(text);
+      line_quiet_ = true;
+      rate_estimator_.new_segment();
+      status = ReadStatus::kError;
+      return false;
+    }
+  }
+  return false;
 }
 
 bool KvhStreamSource::fill_pending(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept {
   for (;;) {
     {
       const std::lock_guard lock(mutex_);
-      if (live_) hint_next_frame();
-      if (decoder_.next(pending_)) {
-        if (live_) time_decoded_frame();
-        check_temperature();
-        return true;
-      }
+      if (decode_one(pending_)) return true;
     }
     if (ended_) {
       status = ReadStatus::kEndOfStream;
       return false;
     }
-    const auto area = decoder_.write_area();
-    const auto call_start = Pacer::Clock::now();
-    const ChannelRead got = channel_->read_some(area, remaining(deadline));
-    switch (got.status) {
-      case ChannelStatus::kData: {
-        const std::lock_guard lock(mutex_);
-        const double waited_s =
-            std::chrono::duration<double>(Pacer::Clock::now() - call_start).count();
-        if (waited_s * decoder_.config().rate_hz >= kQuietPeriods) line_quiet_ = true;
-        const bool backlog =
-            static_cast<double>(got.bytes) > kQuietPeriods * static_cast<double>(kFormatASize);
-        if (line_quiet_) {
-          chunk_after_quiet_ = !backlog;  // holds until a frame decodes
-        } else if (backlog) {
-          chunk_after_quiet_ = false;
-        }
-        line_quiet_ = false;
-        decoder_.commit(got.bytes);
-        if (got.host_time_ns != 0 && options_.measure_rate) {
-          live_ = true;
-          read_arrival_ns_ = got.host_time_ns;
-        }
-        break;
-      }
-      case ChannelStatus::kTimeout: {
-        const std::lock_guard lock(mutex_);
-        line_quiet_ = true;
-        status = ReadStatus::kTimeout;
-        return false;
-      }
-      case ChannelStatus::kEnd: {
-        const std::lock_guard lock(mutex_);
-        decoder_.finish();
-        ended_ = true;
-        status = ReadStatus::kEndOfStream;
-        return false;
-      }
-      case ChannelStatus::kError: {
-        std::string text;
-        try {
-          text = channel_->last_error();
-        } catch (...) {
-        }
-        const std::lock_guard lock(mutex_);
-        ++io_errors_;
-        last_error_ = std::move(text);
-        line_quiet_ = true;
-        rate_estimator_.new_segment();
-        status = ReadStatus::kError;
-        return false;
-      }
-    }
+    if (!pull_bytes(deadline, status)) return false;
   }
 }
 
 ReadStatus KvhStreamSource::read(ImuSample& sample, std::chrono::milliseconds timeout) noexcept {
+  if (!have_pending_ && !pacer_.speed().paced) {
+    // Played at max speed, a frame already buffered is returned at once: no deadline to compute
+    // (a clock read) and no pending_ copy; the decode is the same as in fill_pending().
+    const std::lock_guard lock(mutex_);
+    if (decode_one(sample)) return ReadStatus::kSample;
+  }
   const auto deadline = Pacer::deadline_after(timeout);
   if (!have_pending_) {
     ReadStatus status = ReadStatus::kTimeout;
@@ -186,6 +200,42 @@ ReadStatus KvhStreamSource::read(ImuSample& sample, std::chrono::milliseconds ti
   sample = pending_;
   have_pending_ = false;
   return ReadStatus::kSample;
+}
+
+BatchRead KvhStreamSource::read_batch(std::span<ImuSample> samples,
+                                      std::chrono::milliseconds timeout) noexcept {
+  if (pacer_.speed().paced) return ImuSource::read_batch(samples, timeout);
+  BatchRead result;
+  if (samples.empty()) return result;
+  const auto deadline = Pacer::deadline_after(timeout);
+  std::size_t count = 0;
+  if (have_pending_) {  // only a paced read() leaves one behind; kept for completeness
+    samples[count++] = pending_;
+    have_pending_ = false;
+  }
+  ReadStatus status = ReadStatus::kSample;
+  for (;;) {
+    {
+      const std::lock_guard lock(mutex_);
+      while (count < samples.size() && decode_one(samples[count])) ++count;
+    }
+    if (count == samples.size()) break;
+    if (ended_) {
+      status = ReadStatus::kEndOfStream;
+      break;
+    }
+    // Once a sample is in hand, a live line is not read again: a read that finds nothing would
+    // mark the line quiet for the gap recovery. Files and the simulator are read on (a zero
+    // timeout: only bytes that are already there).
+    if (count > 0 && live_) {
+      status = ReadStatus::kTimeout;  // nothing more ready
+      break;
+    }
+    if (!pull_bytes(count > 0 ? Pacer::Clock::now() : deadline, status)) break;
+  }
+  result.count = count;
+  result.status = status;
+  return result;
 }
 
 SourceHealth KvhStreamSource::health() const {

@@ -22,6 +22,7 @@ gyrocompass_add_gtest(gyrocompass_hal_tests
     playback_speed_test.cpp
     reconnect_backoff_test.cpp
     reconnecting_channel_test.cpp
+    read_batch_test.cpp
     recording_writers_test.cpp
     serial_options_test.cpp
     source_uri_test.cpp

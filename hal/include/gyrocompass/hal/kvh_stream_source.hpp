@@ -55,6 +55,12 @@ class KvhStreamSource final : public ImuSource {
   /// kError (channel fault: io_errors++, last_error set).
   [[nodiscard]] ReadStatus read(ImuSample& sample,
                                 std::chrono::milliseconds timeout) noexcept override;
+  /// Unpaced (speed max): decodes every frame already buffered into `samples` under one lock,
+  /// refilling from the channel (without waiting once a sample is in hand; a live channel is
+  /// not read again once a sample is in hand) until the span is full. Paced: one read() per sample
+  /// (each sample waits for its due time).
+  [[nodiscard]] BatchRead read_batch(std::span<ImuSample> samples,
+                                     std::chrono::milliseconds timeout) noexcept override;
   /// Decoder counters, io_errors and the channel's last error, timing (rate used, measured rate,
   /// jitter, host time offset), temperature, and what the channel reports (link state, ...).
   [[nodiscard]] SourceHealth health() const override;
@@ -66,13 +72,19 @@ class KvhStreamSource final : public ImuSource {
  private:
   /// Pulls bytes until a frame decodes into pending_; false with `status` set otherwise.
   bool fill_pending(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept;
+  /// Under mutex_: decodes the next buffered frame into `sample` with its live timing and
+  /// temperature check; false when more bytes are needed.
+  bool decode_one(ImuSample& sample) noexcept;
+  /// One channel read into the decoder (not under mutex_); true when bytes were committed,
+  /// false with `status` set (timeout, end, error).
+  bool pull_bytes(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept;
   /// Live timing, under mutex_: before a decode attempt / after a decoded frame.
   void hint_next_frame() noexcept;
-  void time_decoded_frame() noexcept;
+  void time_decoded_frame(const ImuSample& sample) noexcept;
   /// Arrival estimate [ns] of the frame at the head of the buffer (or just decoded) with
   /// `frames_behind` complete frames buffered after it.
   [[nodiscard]] double arrival_estimate_ns(std::size_t frames_behind) const noexcept;
-  void check_temperature() noexcept;
+  void check_temperature(const ImuSample& sample) noexcept;
 
   std::unique_ptr<ByteChannel> channel_;
   KvhDecoder decoder_;
@@ -95,9 +107,9 @@ class KvhStreamSource final : public ImuSource {
   // Whole counter periods are recovered from arrival times only across a quiet line: a read
   // that timed out or failed, or one that waited a while for its bytes, since the last data.
   // Bytes that were already waiting (a reader that fell behind) say nothing about lost frames.
-  bool line_quiet_ = false;        // seen since the last chunk
+  bool line_quiet_ = false;         // seen since the last chunk
   bool chunk_after_quiet_ = false;  // the next decoded frame is the first after a quiet line
-  double host_offset_ns_ = 0.0;  // smoothed arrival - t_ns
+  double host_offset_ns_ = 0.0;     // smoothed arrival - t_ns
   bool have_host_offset_ = false;
   // temperature
   double temperature_c_;
