@@ -32,6 +32,22 @@ std::uint32_t load_be32(const std::uint8_t* p) noexcept {
          std::uint32_t{p[3]};
 }
 
+// std::llround (half away from zero) without the libm call for |x| < 2^52, the range of every
+// time stamp: i = trunc(x) by the truncating conversion, and x - i is exact there (both are
+// doubles with the same exponent range), so the comparison with 0.5 decides exactly as llround.
+std::int64_t round_half_away(double x) noexcept {
+  constexpr double kExactBelow = 4503599627370496.0;  // 2^52
+  if (!(std::abs(x) < kExactBelow)) return std::llround(x);
+  auto i = static_cast<std::int64_t>(x);
+  const double fraction = x - static_cast<double>(i);
+  if (fraction >= 0.5) {
+    ++i;
+  } else if (fraction <= -0.5) {
+    --i;
+  }
+  return i;
+}
+
 bool has_header(const std::uint8_t* p) noexcept {
   constexpr std::uint32_t kHeader =
       (std::uint32_t{kFormatAHeader[0]} << 24) | (std::uint32_t{kFormatAHeader[1]} << 16) |
@@ -178,8 +194,8 @@ void KvhDecoder::decode(const std::uint8_t* bytes, ImuSample& sample) noexcept {
   last_sequence_ = sequence;
   ++counters_.frames_ok;
 
-  sample.t_ns = std::llround(anchor_t_ns_ + static_cast<double>(frame_index_ - anchor_index_) *
-                                                kNanosecondsPerSecond / config_.rate_hz);
+  sample.t_ns = round_half_away(anchor_t_ns_ + static_cast<double>(frame_index_ - anchor_index_) *
+                                                   kNanosecondsPerSecond / config_.rate_hz);
   for (std::size_t axis = 0; axis < 3; ++axis) {
     const auto gyro = std::bit_cast<float>(load_be32(bytes + kGyroOffset + 4 * axis));
     const auto accel = std::bit_cast<float>(load_be32(bytes + kAccelOffset + 4 * axis));
