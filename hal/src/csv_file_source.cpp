@@ -18,6 +18,8 @@ constexpr std::size_t kColumns = 7;  // t_s, gx, gy, gz, ax, ay, az
 constexpr std::string_view kColumnNames = "t_s,gx,gy,gz,ax,ay,az";
 constexpr double kNanosecondsPerSecond = 1e9;
 constexpr int kSequenceModulus = 128;
+// |t_ns| bound: 2^62 ns (146 years), far inside int64 and exactly representable.
+constexpr double kMaxTimeNs = 4611686018427387904.0;
 
 bool is_letter(char c) noexcept { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
@@ -107,23 +109,52 @@ bool CsvFileSource::fill_pending(ReadStatus& status) noexcept {
         error = "time " + detail::format_number(values[0]) +
                 " s is not after the previous sample's " + detail::format_number(last_t_s_) + " s";
       }
+      // t_ns must be representable and strictly increasing too: two times closer than 0.5 ns
+      // round to the same t_ns, a time ~292 years after the first does not fit in int64.
+      const double t_ns = have_first_time_ ? (values[0] - first_t_s_) * kNanosecondsPerSecond : 0.0;
+      std::int64_t rounded_t_ns = 0;
+      if (error.empty()) {
+        if (!(std::abs(t_ns) < kMaxTimeNs)) {
+          error = "time " + detail::format_number(values[0]) +
+                  " s is too far from the first sample's " + detail::format_number(first_t_s_) +
+                  " s";
+        } else {
+          rounded_t_ns = std::llround(t_ns);
+          if (have_first_time_ && rounded_t_ns <= last_t_ns_) {
+            error = "time " + detail::format_number(values[0]) +
+                    " s is less than 1 ns after the previous sample's " +
+                    detail::format_number(last_t_s_) + " s";
+          }
+        }
+      }
+      // Increments become rates over the interval since the previous line.
+      const double scale =
+          options_.rotation == RotationFormat::kDelta
+              ? 1.0 / (have_first_time_ ? values[0] - last_t_s_ : 1.0 / options_.nominal_rate_hz)
+              : 1.0;
+      if (error.empty()) {
+        for (std::size_t column = 1; column < kColumns; ++column) {
+          if (!std::isfinite(values[column] * scale)) {
+            error = "field " + std::to_string(column + 1) + " '" +
+                    detail::format_number(values[column]) + "' over " +
+                    detail::format_number(1.0 / scale) + " s is not a finite rate";
+            break;
+          }
+        }
+      }
       if (!error.empty()) {
         const std::lock_guard lock(mutex_);
         ++health_.parse_errors;
         health_.last_error = "line " + std::to_string(line_number_) + ": " + error;
         continue;
       }
-      // Increments become rates over the interval since the previous line.
-      const double scale = options_.rotation == RotationFormat::kDelta
-                               ? 1.0 / (have_first_time_ ? values[0] - last_t_s_
-                                                         : 1.0 / options_.nominal_rate_hz)
-                               : 1.0;
       if (!have_first_time_) {
         have_first_time_ = true;
         first_t_s_ = values[0];
       }
       last_t_s_ = values[0];
-      pending_.t_ns = std::llround((values[0] - first_t_s_) * kNanosecondsPerSecond);
+      last_t_ns_ = rounded_t_ns;
+      pending_.t_ns = rounded_t_ns;
       for (std::size_t axis = 0; axis < 3; ++axis) {
         pending_.gyro_rad_s[axis] = values[1 + axis] * scale;
         pending_.accel_m_s2[axis] = values[4 + axis] * scale;

@@ -73,6 +73,40 @@ TEST(CsvFileSource, BadLinesAreCountedAndSkipped) {
             "line 6: expected 7 comma-separated numbers (t_s,gx,gy,gz,ax,ay,az), got 8 fields");
 }
 
+TEST(CsvFileSource, TimesThatWouldNotGiveIncreasingTNsAreBadLines) {
+  // GIVEN times closer than 0.5 ns (the same t_ns) and one too far from the first to fit t_ns
+  test::TempDir dir;
+  test::write_text(dir / "close.csv",
+                   "1,0,0,0,0,0,0\n"
+                   "1.0000000000001,0,0,0,0,0,0\n"  // 0.1 ns later: same t_ns
+                   "1e12,0,0,0,0,0,0\n"             // 1e21 ns: beyond int64
+                   "1.000000001,0,0,0,0,0,0\n");    // 1 ns later: good
+  CsvFileSource source(dir / "close.csv");
+  const auto samples = read_all(source);
+  // THEN those lines are skipped and counted, t_ns stays strictly increasing
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_EQ(samples[0].t_ns, 0);
+  EXPECT_EQ(samples[1].t_ns, 1);
+  EXPECT_EQ(source.health().parse_errors, 2u);
+}
+
+TEST(CsvFileSource, DeltaIncrementOverATinyIntervalThatOverflowsIsABadLine) {
+  test::TempDir dir;
+  test::write_text(dir / "delta.csv",
+                   "0,0,0,0,0,0,0\n"
+                   "1e-9,1e300,0,0,0,0,0\n"  // 1e300 rad over 1 ns: not a finite rate
+                   "0.001,1e-6,0,0,0,0,0\n");
+  CsvSourceOptions options;
+  options.rotation = RotationFormat::kDelta;
+  CsvFileSource source(dir / "delta.csv", options);
+  const auto samples = read_all(source);
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_NEAR(samples[1].gyro_rad_s[0], 1e-3, 1e-12);
+  EXPECT_EQ(source.health().parse_errors, 1u);
+  EXPECT_NE(source.health().last_error.find("line 2: field 2"), std::string::npos)
+      << source.health().last_error;
+}
+
 TEST(CsvFileSource, ErrorTextsNameTheLine) {
   test::TempDir dir;
   const auto last_error_for = [&](const std::string& text) {
@@ -133,8 +167,8 @@ TEST(CsvFileSource, DeltaColumnsAreDividedByTheInterval) {
                    "t_s,dthx,dthy,dthz,dvx,dvy,dvz\n"
                    "0.01,1e-5,0,0,0,0,-0.098\n"
                    "0.03,4e-5,0,0,0,0,-0.196\n");
-  CsvFileSource source(dir / "inc.csv", CsvSourceOptions{100.0, PlaybackSpeed::max(),
-                                                         RotationFormat::kDelta});
+  CsvFileSource source(dir / "inc.csv",
+                       CsvSourceOptions{100.0, PlaybackSpeed::max(), RotationFormat::kDelta});
   const auto samples = read_all(source);
   ASSERT_EQ(samples.size(), 2u);
   EXPECT_DOUBLE_EQ(samples[0].gyro_rad_s[0], 1e-3);  // first line: 1 / rate

@@ -31,7 +31,9 @@ struct CsvSourceOptions {
 /// (time [s], angular rate [rad/s], specific force [m/s^2], body axes).
 /// - an optional header line (first non-comment line starting with a letter) is skipped, as are
 ///   lines starting with '#' and blank lines; CR LF line ends are accepted;
-/// - t_ns = round((t_s - t_s of the first sample) * 1e9); t_s must increase strictly;
+/// - t_ns = round((t_s - t_s of the first sample) * 1e9); t_s and t_ns must increase strictly
+///   (a line less than 1 ns after the previous one, or more than 2^62 ns from the first, is a
+///   bad line), and with kDelta every increment over its interval must be a finite rate;
 /// - status is all valid, sequence counts 0..127, temperature_c is NaN (not recorded);
 /// - a bad line is skipped: parse_errors++, last_error = "line N: <what is wrong>".
 /// read() is called from one thread; health() may be called from another.
@@ -78,6 +80,7 @@ class CsvFileSource final : public ImuSource {
   bool have_first_time_ = false;
   double first_t_s_ = 0.0;
   double last_t_s_ = 0.0;
+  std::int64_t last_t_ns_ = 0;
   std::uint64_t samples_ = 0;
   Pacer pacer_;
   ImuSample pending_{};
