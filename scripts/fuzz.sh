@@ -10,7 +10,7 @@ bash scripts/setup.sh
 
 seconds=${1:-${GYROCOMPASS_FUZZ_SECONDS:-20}}
 build_dir=${GYROCOMPASS_FUZZ_DIR:-build-fuzz}
-targets=(kvh_decoder can_reassembly source_uri)
+targets=(kvh_decoder can_reassembly source_uri csv_source)
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
