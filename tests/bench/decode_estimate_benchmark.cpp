@@ -6,6 +6,8 @@
 //   decoder_memory    KvhDecoder on bytes already in memory: the pure decode cost
 //   decode_file       open_source("file://...") -> ImuSample, everything the HAL does
 //   decode_estimate   the same plus StaticAligner::add: the whole per-sample path of `run`
+//   decode_file_batch      decode_file through ImuSource::read_batch (1024 samples a call)
+//   decode_estimate_batch  decode_estimate through read_batch
 
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -63,7 +65,8 @@ void raw_read(benchmark::State& state) {
     const int fd = ::open(capture_path().c_str(), O_RDONLY | O_CLOEXEC);
     std::uint64_t total = 0;
     ssize_t n = 0;
-    while ((n = ::read(fd, buffer.data(), buffer.size())) > 0) total += static_cast<std::uint64_t>(n);
+    while ((n = ::read(fd, buffer.data(), buffer.size())) > 0)
+      total += static_cast<std::uint64_t>(n);
     ::close(fd);
     benchmark::DoNotOptimize(total);
   }
@@ -121,10 +124,54 @@ void decode_estimate(benchmark::State& state) {
   set_counters(state, frames_in_capture());
 }
 
+constexpr std::size_t kBatchSamples = 1024;
+
+void decode_file_batch(benchmark::State& state) {
+  const std::string uri = "file://" + capture_path().string();
+  std::vector<hal::ImuSample> batch(kBatchSamples);
+  for (auto _ : state) {
+    auto source = hal::open_source(uri);
+    double sum = 0.0;
+    for (;;) {
+      const hal::BatchRead got = source->read_batch(batch, std::chrono::milliseconds(100));
+      for (std::size_t i = 0; i < got.count; ++i) sum += batch[i].gyro_rad_s[0];
+      if (got.status != hal::ReadStatus::kSample && got.status != hal::ReadStatus::kTimeout) break;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  set_counters(state, frames_in_capture());
+}
+
+void decode_estimate_batch(benchmark::State& state) {
+  const std::string uri = "file://" + capture_path().string();
+  std::vector<hal::ImuSample> batch(kBatchSamples);
+  for (auto _ : state) {
+    auto source = hal::open_source(uri);
+    est::StaticAligner aligner(est::AlignerConfig{}, est::EarthModel(49.0, 0.0));
+    est::ImuMeasurement m;
+    for (;;) {
+      const hal::BatchRead got = source->read_batch(batch, std::chrono::milliseconds(100));
+      for (std::size_t i = 0; i < got.count; ++i) {
+        const hal::ImuSample& sample = batch[i];
+        m.t_ns = sample.t_ns;
+        m.gyro_rad_s = Eigen::Vector3d(sample.gyro_rad_s.data());
+        m.accel_m_s2 = Eigen::Vector3d(sample.accel_m_s2.data());
+        m.valid = sample.all_valid();
+        aligner.add(m);
+      }
+      if (got.status != hal::ReadStatus::kSample && got.status != hal::ReadStatus::kTimeout) break;
+    }
+    benchmark::DoNotOptimize(aligner.solution().attitude.heading_rad);
+  }
+  set_counters(state, frames_in_capture());
+}
+
 BENCHMARK(raw_read)->Unit(benchmark::kMillisecond);
 BENCHMARK(decoder_memory)->Unit(benchmark::kMillisecond);
 BENCHMARK(decode_file)->Unit(benchmark::kMillisecond);
 BENCHMARK(decode_estimate)->Unit(benchmark::kMillisecond);
+BENCHMARK(decode_file_batch)->Unit(benchmark::kMillisecond);
+BENCHMARK(decode_estimate_batch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
