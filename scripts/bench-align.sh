@@ -31,7 +31,8 @@ fi
 work=$(mktemp -d "${TMPDIR:-/tmp}/gyrocompass-bench-align.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 recording="$work/recording.kvh"
-"${binaries[0]}" simulate --out "$recording" --heading 123.4 --duration "$duration_s" >/dev/null
+"${binaries[0]}" simulate --out "$recording" --heading 123.4 --duration "$duration_s" \
+  >"$work/simulate.log" 2>&1 || { cat "$work/simulate.log" >&2; exit 1; }
 bytes=$(stat -c %s "$recording")
 frames=$((bytes / 36))
 cat "$recording" >/dev/null  # into the page cache

@@ -101,12 +101,35 @@ TEST(Crc32Mpeg2, MatchesTheSlicingBy4ImplementationOnRandomInputsOfLength0To64) 
       // THEN the new CRC equals the old one and the bit-at-a-time one
       const std::uint32_t expected = slicing_by_4_crc(bytes);
       ASSERT_EQ(crc32_mpeg2(bytes), expected) << "length " << length << " trial " << trial;
+      ASSERT_EQ(crc32_mpeg2_portable(bytes), expected) << "length " << length << " trial " << trial;
+      ASSERT_EQ(crc32_mpeg2_clmul(bytes), expected) << "length " << length << " trial " << trial;
       ASSERT_EQ(bitwise_crc(bytes), expected) << "length " << length << " trial " << trial;
     }
   }
 }
 
-TEST(Crc32Mpeg2, VendorPacketMatchesBothReferences) {
+TEST(Crc32Mpeg2, CarryLessMultiplyPathMatchesThePortableOneOnLongInputs) {
+  if (!crc32_mpeg2_clmul_available()) GTEST_SKIP() << "no PCLMULQDQ on this CPU or build";
+  // GIVEN random buffers of 0..300 bytes (several 32-byte blocks plus every tail length)
+  std::mt19937 rng(32);
+  std::vector<std::uint8_t> buffer(300);
+  for (int trial = 0; trial < 20; ++trial) {
+    for (auto& b : buffer) b = static_cast<std::uint8_t>(rng());
+    for (std::size_t length = 0; length <= buffer.size(); ++length) {
+      const auto bytes = std::span(buffer).first(length);
+      ASSERT_EQ(crc32_mpeg2_clmul(bytes), crc32_mpeg2_portable(bytes)) << "length " << length;
+    }
+  }
+  // AND the all-ones and all-zero frames, whose products carry the most and the least
+  const std::vector<std::uint8_t> ones(32, 0xFF);
+  const std::vector<std::uint8_t> zeros(32, 0x00);
+  EXPECT_EQ(crc32_mpeg2_clmul(ones), bitwise_crc(ones));
+  EXPECT_EQ(crc32_mpeg2_clmul(zeros), bitwise_crc(zeros));
+}
+
+TEST(Crc32Mpeg2, VendorPacketMatchesEveryImplementation) {
+  EXPECT_EQ(crc32_mpeg2_portable(std::span(test::kVendorPacket).first(32)), 0x4BFA34D8u);
+  EXPECT_EQ(crc32_mpeg2_clmul(std::span(test::kVendorPacket).first(32)), 0x4BFA34D8u);
   const auto body = std::span(test::kVendorPacket).first(32);
   EXPECT_EQ(slicing_by_4_crc(body), 0x4BFA34D8u);
   EXPECT_EQ(bitwise_crc(body), 0x4BFA34D8u);

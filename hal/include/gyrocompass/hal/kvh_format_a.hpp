@@ -24,7 +24,15 @@ struct KvhFrame {
 };
 
 /// CRC-32/MPEG-2 (poly 0x04C11DB7, init 0xFFFFFFFF, no reflection, xorout 0).
+/// Uses carry-less multiplication (PCLMULQDQ) where the CPU has it (checked once at run time),
+/// else the portable slicing-by-16 tables; both give the same value.
 [[nodiscard]] std::uint32_t crc32_mpeg2(std::span<const std::uint8_t> bytes) noexcept;
+/// The portable (table) implementation alone, on every CPU: for tests and benchmarks.
+[[nodiscard]] std::uint32_t crc32_mpeg2_portable(std::span<const std::uint8_t> bytes) noexcept;
+/// Whether this build and CPU have the carry-less multiply path.
+[[nodiscard]] bool crc32_mpeg2_clmul_available() noexcept;
+/// The carry-less multiply path (the portable one where it is not available).
+[[nodiscard]] std::uint32_t crc32_mpeg2_clmul(std::span<const std::uint8_t> bytes) noexcept;
 
 /// Serialises a frame, CRC included.
 [[nodiscard]] std::array<std::uint8_t, kFormatASize> encode_format_a(
