@@ -22,13 +22,6 @@ using estimator::EarthModel;
 using estimator::FilterAligner;
 using estimator::FilterConfig;
 
-// The white-noise floor of one static position: ARW / (sqrt(T) Omega_e cos(lat)) [deg].
-double floor_deg(double T_s, double lat_deg = 49.0) {
-  const EarthModel earth(lat_deg, 0.0);
-  const double arw = estimator::NoiseModel::kvh1750().gyro_arw_rad_sqrt_s;
-  return arw / (std::sqrt(T_s) * earth.earth_rate_rad_s() * std::cos(lat_deg * kDeg)) / kDeg;
-}
-
 struct Stats {
   double rms_deg = 0.0;
   double worst_ratio = 0.0;  // max |error| / sigma

@@ -17,13 +17,6 @@ namespace est = gyrocompass::estimator;
 
 namespace {
 
-// ARW-only floor of one static position of T seconds at 49 deg (the floors) [deg].
-double floor_deg(double T_s) {
-  const est::EarthModel earth(49.0, 0.0);
-  const double arw = est::NoiseModel::kvh1750().gyro_arw_rad_sqrt_s;
-  return arw / (std::sqrt(T_s) * earth.earth_rate_rad_s() * std::cos(49.0 * mb::kDeg)) / mb::kDeg;
-}
-
 struct Row {
   double sum_e2 = 0.0;
   double sum_s2 = 0.0;
@@ -158,7 +151,7 @@ bool wanted(const std::vector<std::string>& names, const std::string& name) {
 // <= 2.5 / 1.5 / 1.2 x the still floor at 30 / 120 / 300 s; sigma / RMS in [0.7, 1.3].
 Limit sway_limit(double t_s, const Row& r) {
   const double k = t_s < 60.0 ? 2.5 : (t_s < 200.0 ? 1.5 : 1.2);
-  const double floor_limit = k * floor_deg(t_s);
+  const double floor_limit = k * mb::floor_deg(t_s);
   const double bound_limit = 1.2 * r.sigma();
   Limit l;
   l.rms_deg = std::min(floor_limit, bound_limit);
@@ -184,7 +177,7 @@ int main(int argc, char** argv) {
     campaign(
         "still", 4 * seeds, {30.0}, [](std::uint64_t seed) { return mb::still(seed, 30.0); },
         [](double, const Row&) {
-          return Limit{1.1 * floor_deg(30.0), "", 0.8, 1.2};
+          return Limit{1.1 * mb::floor_deg(30.0), "", 0.8, 1.2};
         },
         true);
     campaign(
@@ -217,7 +210,7 @@ int main(int argc, char** argv) {
         "two-position", seeds, {150.0, 320.0},
         [](std::uint64_t seed) { return mb::two_position(seed); },
         [](double t, const Row&) {
-          return t > 300.0 ? Limit{1.3 * floor_deg(300.0), "1.3 x floor(300 s)", 0.0, 0.0}
+          return t > 300.0 ? Limit{1.3 * mb::floor_deg(300.0), "1.3 x floor(300 s)", 0.0, 0.0}
                            : Limit{};
         },
         false);
@@ -227,7 +220,7 @@ int main(int argc, char** argv) {
         "four-position", seeds, {150.0, 660.0},
         [](std::uint64_t seed) { return mb::four_position(seed); },
         [](double t, const Row&) {
-          return t > 600.0 ? Limit{1.3 * floor_deg(600.0), "1.3 x floor(600 s still)", 0.0, 0.0}
+          return t > 600.0 ? Limit{1.3 * mb::floor_deg(600.0), "1.3 x floor(600 s still)", 0.0, 0.0}
                            : Limit{};
         },
         false);
@@ -236,7 +229,7 @@ int main(int argc, char** argv) {
     campaign(
         "maytag", seeds, {60.0, 540.0}, [](std::uint64_t seed) { return mb::maytag(seed); },
         [](double t, const Row&) {
-          return t > 500.0 ? Limit{1.3 * floor_deg(420.0), "1.3 x floor(420 s still)", 0.0, 0.0}
+          return t > 500.0 ? Limit{1.3 * mb::floor_deg(420.0), "1.3 x floor(420 s still)", 0.0, 0.0}
                            : Limit{};
         },
         false);

@@ -10,6 +10,14 @@ namespace gyrocompass::moving_base {
 
 inline constexpr double kRadPerDegH = kDeg / 3600.0;  // deg/h -> rad/s
 
+/// The ARW-only floor of one static position of T seconds (the floors) [deg]:
+/// ARW / (sqrt(T) Omega_e cos(lat)), KVH 1750.
+inline double floor_deg(double T_s, double lat_deg = 49.0) {
+  const estimator::EarthModel earth(lat_deg, 0.0);
+  const double arw = estimator::NoiseModel::kvh1750().gyro_arw_rad_sqrt_s;
+  return arw / (std::sqrt(T_s) * earth.earth_rate_rad_s() * std::cos(lat_deg * kDeg)) / kDeg;
+}
+
 /// Random heading in [0, 360), pitch and roll in [-15, 15] deg.
 inline void random_attitude(std::mt19937_64& rng, hal::sim::Trajectory& t) {
   std::uniform_real_distribution<double> heading(0.0, 360.0);

@@ -1,7 +1,8 @@
 #include "gyrocompass/estimator/alignment/aligner.hpp"
 
-#include <cctype>
 #include <string>
+
+#include "gyrocompass/common/text.hpp"
 
 namespace gyrocompass::estimator {
 
@@ -10,9 +11,12 @@ const char* to_string(AlignmentMethod method) noexcept {
 }
 
 std::optional<AlignmentMethod> parse_alignment_method(std::string_view text) noexcept {
-  std::string lower(text.size(), '\0');
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    lower[i] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
+  // Never throws in practice (a few bytes); a failed allocation reads as "no such name".
+  std::string lower;
+  try {
+    lower = common::lower_case(text);
+  } catch (...) {
+    return std::nullopt;
   }
   if (lower == "triad") return AlignmentMethod::kTriad;
   if (lower == "filter") return AlignmentMethod::kFilter;

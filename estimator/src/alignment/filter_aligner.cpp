@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gyrocompass/common/range.hpp"
 #include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
 
@@ -51,11 +52,7 @@ constexpr double kMaxHeadingStdRad = std::numbers::pi;
 constexpr double kMaxTiltStdRad = std::numbers::pi / 2.0;
 
 void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    char text[200];
-    std::snprintf(text, sizeof text, "FilterConfig: %s = %.10g is outside %s", field, value, range);
-    throw std::invalid_argument(text);
-  }
+  common::require_in_range(ok, "FilterConfig", field, value, range);
 }
 
 void validate(const FilterConfig& c) {
@@ -149,9 +146,7 @@ void FilterAligner::restart() noexcept {
   coarse_.reset();
   nav_ = StrapdownState{};
   kf_.reset(StateMatrix::Identity());
-  gyro_bias_rad_s_ = config_.gyro_bias_rad_s;
-  accel_bias_m_s2_ = config_.accel_bias_m_s2;
-  lever_arm_b_m_ = config_.lever_arm_b_m;
+  reset_fine_state();
   replay_.clear();
   coarse_done_ = false;
   next_relinearize_s_ = 0.0;
@@ -163,19 +158,7 @@ void FilterAligner::restart() noexcept {
   coarse_block_gyro_.setZero();
   coarse_block_accel_.setZero();
   coarse_have_prev_ = false;
-  block_.clear();
-  block_t_s_ = 0.0;
-  prev_block_still_ = false;
-  in_static_mode_ = false;
-  have_prev_accel_ = false;
-  since_maneuver_s_ = 1e9;
   anchored_ = false;
-  since_position_update_s_ = 0.0;
-  pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
-  gyro_nis_ewma_ = 3.0;
-  accel_nis_ewma_ = 3.0;
-  gravity_check_s_ = 0.0;
-  gravity_check_sum_.setZero();
   gravity_fault_ = false;
   have_last_sample_ = false;
   have_pending_first_ = false;
@@ -351,11 +334,7 @@ bool FilterAligner::try_coarse() noexcept {
   return true;
 }
 
-void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
-  const bool still = status_.coarse_from_still;
-  nav_ = StrapdownState{};
-  nav_.q_nb = Eigen::Quaterniond(C0);
-  nav_.q_nb.normalize();
+void FilterAligner::reset_fine_state() noexcept {
   gyro_bias_rad_s_ = config_.gyro_bias_rad_s;
   accel_bias_m_s2_ = config_.accel_bias_m_s2;
   lever_arm_b_m_ = config_.lever_arm_b_m;
@@ -371,6 +350,14 @@ void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
   accel_nis_ewma_ = 3.0;
   gravity_check_s_ = 0.0;
   gravity_check_sum_.setZero();
+}
+
+void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
+  const bool still = status_.coarse_from_still;
+  nav_ = StrapdownState{};
+  nav_.q_nb = Eigen::Quaterniond(C0);
+  nav_.q_nb.normalize();
+  reset_fine_state();
   status_.still_s = 0.0;
   status_.moving_s = 0.0;
 

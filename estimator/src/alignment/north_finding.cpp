@@ -1,11 +1,12 @@
 #include "gyrocompass/estimator/alignment/north_finding.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
+
+#include "gyrocompass/common/text.hpp"
 
 namespace gyrocompass::estimator {
 namespace {
@@ -35,9 +36,12 @@ const char* to_string(NorthFindingProcedure p) noexcept {
 }
 
 std::optional<NorthFindingProcedure> parse_north_finding_procedure(std::string_view text) noexcept {
-  std::string lower(text.size(), '\0');
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    lower[i] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
+  // Never throws in practice (a few bytes); a failed allocation reads as "no such name".
+  std::string lower;
+  try {
+    lower = common::lower_case(text);
+  } catch (...) {
+    return std::nullopt;
   }
   for (auto p : {NorthFindingProcedure::kTwoPosition, NorthFindingProcedure::kFourPosition,
                  NorthFindingProcedure::kMaytag}) {

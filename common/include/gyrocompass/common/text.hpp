@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cctype>
 #include <cstdarg>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace gyrocompass::common {
 
@@ -22,6 +24,13 @@ __attribute__((format(printf, 1, 2))) inline std::string format(const char* fmt,
   }
   va_end(args);
   return text;
+}
+
+/// ASCII lower case of `text` (for case-insensitive names on the command line and in files).
+inline std::string lower_case(std::string_view text) {
+  std::string lower(text);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower;
 }
 
 }  // namespace gyrocompass::common

@@ -137,6 +137,8 @@ class FilterAligner {
   void coarse_step(const StepIncrement& step) noexcept;
   bool try_coarse() noexcept;
   void start_fine(const Eigen::Matrix3d& C0) noexcept;
+  /// The fine filter's bookkeeping and the estimates back to their configured start.
+  void reset_fine_state() noexcept;
   void relinearize() noexcept;
   void fine_step(const StepIncrement& step) noexcept;
   void process_block() noexcept;
