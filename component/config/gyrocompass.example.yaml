@@ -15,7 +15,7 @@ position:
   # height above the WGS84 ellipsoid; [-12000, 20000] m
   height_m: 0.0
 
-# static alignment: averaging window and motion check
+# north seeking: method, averaging window, motion check, filter priors
 alignment:
   # averaging time until ALIGNED, then the length of the sliding window; [1, 3600] s
   window_s: 30.0
@@ -29,6 +29,16 @@ alignment:
   motion_accel_floor_m_s2: 0.005
   # allowed relative difference of |mean accel| from normal gravity; (0, 1]
   gravity_tolerance: 0.05
+  # triad: static TRIAD over the window (still base only); filter: bias-estimating Kalman filter, still or moving base, north finding; one of triad, filter
+  method: "triad"
+  # filter: 1-sigma gyro bias left after calibration (per axis); [0, 36000] deg/h
+  gyro_bias_prior_deg_h: 0.05
+  # filter: 1-sigma accelerometer bias left after calibration (per axis); [0, 1000] mg
+  accel_bias_prior_mg: 0.5
+  # filter: lever arm (x, y, z) from the centre of rotation to the IMU, body axes; each in [-100, 100] m
+  lever_arm_m: [0.0, 0.0, 0.0]
+  # filter: 1-sigma uncertainty of the lever arm per axis; 0 = known; [0, 100] m
+  lever_arm_sigma_m: 2.0
 
 # IMU white noise, in datasheet units (KVH 1750 defaults)
 noise:

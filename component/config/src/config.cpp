@@ -15,6 +15,7 @@
 #include <system_error>
 #include <vector>
 
+#include "gyrocompass/common/units.hpp"
 #include "schema_table.hpp"
 
 namespace gyrocompass::config {
@@ -509,6 +510,29 @@ void apply_override(Config& config, const std::string& assignment, const std::st
   set_key(config, key, assignment.substr(eq + 1), origin);
 }
 
+estimator::FilterConfig filter_config(const Config& config) {
+  estimator::FilterConfig f;
+  f.window_s = config.alignment.window_s;
+  f.gravity_tolerance = config.alignment.gravity_tolerance;
+  f.noise = config.alignment.noise;
+  f.gyro_bias_rad_s = config.alignment.gyro_bias_rad_s;
+  f.accel_bias_m_s2 = config.alignment.accel_bias_m_s2;
+  constexpr double kRadSPerDegH = common::kRadPerDeg / 3600.0;
+  constexpr double kMs2PerMg = common::kStandardGravity_m_s2 * 1.0e-3;
+  f.gyro_bias_prior_rad_s = config.filter.gyro_bias_prior_deg_h * kRadSPerDegH;
+  f.accel_bias_prior_m_s2 = config.filter.accel_bias_prior_mg * kMs2PerMg;
+  f.lever_arm_b_m = config.filter.lever_arm_m;
+  f.lever_arm_prior_m = config.filter.lever_arm_sigma_m;
+  return f;
+}
+
+estimator::Aligner make_aligner(const Config& config, const estimator::EarthModel& earth) {
+  if (config.alignment_method == estimator::AlignmentMethod::kFilter) {
+    return estimator::Aligner(filter_config(config), earth);
+  }
+  return estimator::Aligner(config.alignment, earth);
+}
+
 bool operator==(const Config& a, const Config& b) noexcept {
   const estimator::AlignerConfig& x = a.alignment;
   const estimator::AlignerConfig& y = b.alignment;
@@ -521,6 +545,11 @@ bool operator==(const Config& a, const Config& b) noexcept {
          x.noise.gyro_arw_rad_sqrt_s == y.noise.gyro_arw_rad_sqrt_s &&
          x.noise.accel_vrw_m_s_sqrt_s == y.noise.accel_vrw_m_s_sqrt_s &&
          x.gyro_bias_rad_s == y.gyro_bias_rad_s && x.accel_bias_m_s2 == y.accel_bias_m_s2 &&
+         a.alignment_method == b.alignment_method &&
+         a.filter.gyro_bias_prior_deg_h == b.filter.gyro_bias_prior_deg_h &&
+         a.filter.accel_bias_prior_mg == b.filter.accel_bias_prior_mg &&
+         a.filter.lever_arm_m == b.filter.lever_arm_m &&
+         a.filter.lever_arm_sigma_m == b.filter.lever_arm_sigma_m &&
          a.calibration_file == b.calibration_file && a.heading_rate_hz == b.heading_rate_hz &&
          a.health_rate_hz == b.health_rate_hz && a.domain_id == b.domain_id &&
          a.dds_profile == b.dds_profile && a.ownership == b.ownership &&

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 
 namespace gyrocompass::config::detail {
@@ -55,6 +56,7 @@ constexpr std::array<std::string_view, 2> kDdsProfiles = {"default", "tether"};
 constexpr std::array<std::string_view, 2> kBooleans = {"false", "true"};
 constexpr std::array<std::string_view, 2> kNmeaNotAligned = {"invalid", "silent"};
 constexpr std::array<std::string_view, 2> kOwnershipKinds = {"shared", "exclusive"};
+constexpr std::array<std::string_view, 2> kAlignmentMethods = {"triad", "filter"};
 
 // THE schema. Order = order in files and docs; keep the keys of a section together.
 const std::array kEntries = {
@@ -111,6 +113,43 @@ const std::array kEntries = {
           .bounds = left_open(0, 1),
           .description = "allowed relative difference of |mean accel| from normal gravity",
           GC_NUMBER(c.alignment.gravity_tolerance)},
+    Entry{.key = "alignment.method",
+          .kind = Kind::kString,
+          .bounds = closed(1, 16),
+          .description = "triad: static TRIAD over the window (still base only); filter: "
+                         "bias-estimating Kalman filter, still or moving base, north finding",
+          .choices = kAlignmentMethods,
+          .get_string = [](const Config& c) -> std::string {
+            return estimator::to_string(c.alignment_method);
+          },
+          .set_string =
+              [](Config& c, const std::string& v) {
+                // The choices were checked before; parse cannot fail here.
+                c.alignment_method =
+                    estimator::parse_alignment_method(v).value_or(c.alignment_method);
+              }},
+    Entry{.key = "alignment.gyro_bias_prior_deg_h",
+          .bounds = closed(0, 36000),
+          .unit = "deg/h",
+          .description = "filter: 1-sigma gyro bias left after calibration (per axis)",
+          GC_NUMBER(c.filter.gyro_bias_prior_deg_h)},
+    Entry{.key = "alignment.accel_bias_prior_mg",
+          .bounds = closed(0, 1000),
+          .unit = "mg",
+          .description = "filter: 1-sigma accelerometer bias left after calibration (per axis)",
+          GC_NUMBER(c.filter.accel_bias_prior_mg)},
+    Entry{.key = "alignment.lever_arm_m",
+          .kind = Kind::kVector3,
+          .bounds = closed(-100, 100),
+          .unit = "m",
+          .description = "filter: lever arm (x, y, z) from the centre of rotation to the IMU, "
+                         "body axes",
+          GC_VECTOR(c.filter.lever_arm_m)},
+    Entry{.key = "alignment.lever_arm_sigma_m",
+          .bounds = closed(0, 100),
+          .unit = "m",
+          .description = "filter: 1-sigma uncertainty of the lever arm per axis; 0 = known",
+          GC_NUMBER(c.filter.lever_arm_sigma_m)},
     Entry{.key = "noise.gyro_arw_deg_sqrt_h",
           .bounds = left_open(0, 10),
           .unit = "deg/sqrt(h)",
@@ -297,7 +336,7 @@ const std::array kEntries = {
 
 const std::array kSections = {
     Section{"position", "where the IMU is"},
-    Section{"alignment", "static alignment: averaging window and motion check"},
+    Section{"alignment", "north seeking: method, averaging window, motion check, filter priors"},
     Section{"noise", "IMU white noise, in datasheet units (KVH 1750 defaults)"},
     Section{"bias", "sensor biases, e.g. captured at start-up and persisted"},
     Section{"publish", "DDS publish rates"},

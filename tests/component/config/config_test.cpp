@@ -205,12 +205,56 @@ TEST_F(ConfigFileTest, GivenAnOutOfRangeValueThenTheKeyValueAndRangeAreNamed) {
               HasSubstr("position.height_m = 1e999: out of range, allowed [-12000, 20000] m"));
 }
 
+TEST_F(ConfigFileTest, GivenTheFilterKeysThenTheyMapToTheFilterConfigInSiUnits) {
+  const Config c = load_config(write(R"(alignment:
+  window_s: 60
+  method: filter
+  gyro_bias_prior_deg_h: 1
+  accel_bias_prior_mg: 2
+  lever_arm_m: [0.4, 0.3, -0.98]
+  lever_arm_sigma_m: 0
+noise:
+  gyro_arw_deg_sqrt_h: 0.02
+bias:
+  gyro_rad_s: [1.0e-6, -2.0e-6, 3.0e-6]
+)"));
+  EXPECT_EQ(c.alignment_method, estimator::AlignmentMethod::kFilter);
+  const estimator::FilterConfig f = filter_config(c);
+  EXPECT_EQ(f.window_s, 60.0);
+  expect_rel_near(f.gyro_bias_prior_rad_s, std::numbers::pi / 180.0 / 3600.0);
+  expect_rel_near(f.accel_bias_prior_m_s2, 2e-3 * 9.80665);
+  EXPECT_EQ(f.lever_arm_b_m, Eigen::Vector3d(0.4, 0.3, -0.98));
+  EXPECT_EQ(f.lever_arm_prior_m, 0.0);
+  expect_rel_near(f.noise.gyro_arw_rad_sqrt_s, arw_rad_sqrt_s(0.02));
+  EXPECT_EQ(f.gyro_bias_rad_s, Eigen::Vector3d(1.0e-6, -2.0e-6, 3.0e-6));
+  EXPECT_EQ(make_aligner(c, estimator::EarthModel(49.0, 0.0)).method(),
+            estimator::AlignmentMethod::kFilter);
+  EXPECT_EQ(make_aligner(Config{}, estimator::EarthModel(49.0, 0.0)).method(),
+            estimator::AlignmentMethod::kTriad);
+  EXPECT_EQ(Config{}.filter.lever_arm_sigma_m, 2.0);
+  EXPECT_EQ(Config{}.filter.gyro_bias_prior_deg_h, 0.05);
+}
+
+TEST_F(ConfigFileTest, GivenABadFilterKeyThenTheKeyValueAndRangeAreNamed) {
+  EXPECT_THAT(load_error("alignment:\n  method: kalman\n"),
+              AllOf(HasSubstr("alignment.method"), HasSubstr("kalman"), HasSubstr("triad"),
+                    HasSubstr("filter")));
+  EXPECT_THAT(load_error("alignment:\n  gyro_bias_prior_deg_h: 40000\n"),
+              HasSubstr("alignment.gyro_bias_prior_deg_h = 40000: out of range, allowed "
+                        "[0, 36000] deg/h"));
+  EXPECT_THAT(load_error("alignment:\n  lever_arm_sigma_m: -1\n"),
+              HasSubstr("alignment.lever_arm_sigma_m = -1: out of range, allowed [0, 100] m"));
+  EXPECT_THAT(load_error("alignment:\n  lever_arm_m: [0, 0, 101]\n"),
+              AllOf(HasSubstr("alignment.lever_arm_m"), HasSubstr("101")));
+}
+
 TEST_F(ConfigFileTest, GivenAMisspeltKeyThenTheNearestKeyAndTheSiblingsAreSuggested) {
   EXPECT_THAT(load_error("alignment:\n  windw_s: 30\n"),
               AllOf(HasSubstr("site.yaml: unknown key 'alignment.windw_s' (did you mean "
                               "'alignment.window_s'? known keys in alignment: window_s, block_s, "
                               "motion_k_sigma, motion_gyro_floor_rad_s, motion_accel_floor_m_s2, "
-                              "gravity_tolerance)"),
+                              "gravity_tolerance, method, gyro_bias_prior_deg_h, "
+                              "accel_bias_prior_mg, lever_arm_m, lever_arm_sigma_m)"),
                     HasSubstr("(line 2, column 3)")));
   // Wrong unit suffix.
   EXPECT_THAT(load_error("position:\n  latitude_rad: 0.8\n"),
@@ -539,7 +583,7 @@ TEST(ConfigGenerated, GivenTheConfigurationDocThenItHoldsTheSchemaTable) {
 
 TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   const std::vector<KeyInfo> keys = schema();
-  ASSERT_EQ(keys.size(), 36U);
+  ASSERT_EQ(keys.size(), 41U);
   std::set<std::string> seen;
   for (const KeyInfo& k : keys) {
     EXPECT_TRUE(seen.insert(k.key).second) << "duplicate " << k.key;

@@ -1,10 +1,14 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 
+#include "gyrocompass/estimator/alignment/aligner.hpp"
+#include "gyrocompass/estimator/alignment/filter_aligner.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 
 namespace gyrocompass::config {
 
@@ -44,6 +48,16 @@ struct SecurityConfig {
   std::string permissions;           ///< permissions document signed by the permissions CA
 };
 
+/// The moving-base filter's own keys (alignment.method: filter), in the units of the YAML keys;
+/// window, noise model and calibration biases are shared with the triad settings (alignment).
+struct FilterSettings {
+  double gyro_bias_prior_deg_h = 0.05;  ///< 1-sigma gyro bias left after calibration, [0, 36000]
+  double accel_bias_prior_mg = 0.5;     ///< 1-sigma accelerometer bias left, [0, 1000]
+  /// Lever arm from the base's centre of rotation to the IMU, body axes [m], each [-100, 100].
+  Eigen::Vector3d lever_arm_m = Eigen::Vector3d::Zero();
+  double lever_arm_sigma_m = 2.0;  ///< 1-sigma of the lever arm per axis [m], [0, 100]
+};
+
 /// Everything `gyrocompass run` and `align` need. Defaults are the embedded defaults.
 struct Config {
   /// Key of every published sample; 1..64 chars of [A-Za-z0-9_.-].
@@ -53,6 +67,9 @@ struct Config {
   double height_m = 0.0;          ///< height above WGS84 ellipsoid [m], [-12000, 20000]
   /// Averaging window, motion check and noise model. Noise in SI units (NoiseModel).
   estimator::AlignerConfig alignment;
+  /// alignment.method: triad (StaticAligner) or filter (FilterAligner).
+  estimator::AlignmentMethod alignment_method = estimator::AlignmentMethod::kTriad;
+  FilterSettings filter;  ///< the filter's keys (alignment.*_prior_*, alignment.lever_arm_*)
   /// Calibration YAML (`gyrocompass calibrate --out`, tools/calibration_file.hpp); when set,
   /// its biases replace alignment.gyro_bias_rad_s / accel_bias_m_s2 (applied by the executable,
   /// which reads the file). "" = none; 0..4096 chars.
@@ -107,6 +124,15 @@ void apply_override(Config& config, const std::string& assignment,
 /// what component/config/gyrocompass.example.yaml holds and docs/configuration.md lists).
 /// parse_config(default_config_yaml(), ...) == Config{}.
 [[nodiscard]] std::string default_config_yaml();
+
+/// The FilterAligner settings of `config`: window_s, noise and calibration biases from
+/// config.alignment, priors and lever arm from config.filter (converted to SI units).
+[[nodiscard]] estimator::FilterConfig filter_config(const Config& config);
+
+/// The aligner that config.alignment_method selects, built from the config.
+/// @throws std::invalid_argument like the aligners' constructors.
+[[nodiscard]] estimator::Aligner make_aligner(const Config& config,
+                                              const estimator::EarthModel& earth);
 
 /// Field-by-field exact comparison (doubles compared with ==).
 [[nodiscard]] bool operator==(const Config& a, const Config& b) noexcept;
