@@ -38,6 +38,10 @@ class AlignCommand {
   CLI::App* command_;
   ConfigOverrides overrides_;
   bool json_ = false;
+  double every_s_ = 0.0;     // --every: one JSON line per S seconds of device time
+  std::string plot_;         // --plot FILE.png
+  std::string truth_;        // --truth FILE (the simulator's truth CSV)
+  double duration_s_ = 0.0;  // --duration: a live source stops after S seconds
 };
 
 /// `gyrocompass echo`: prints the samples of one topic as JSON lines.

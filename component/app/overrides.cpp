@@ -1,11 +1,24 @@
 #include "overrides.hpp"
 
 #include "gyrocompass/config/config.hpp"
+#include "gyrocompass/estimator/alignment/aligner.hpp"
 
 namespace gyrocompass::app {
 
 namespace {
 bool given(const CLI::Option* option) { return option != nullptr && option->count() > 0; }
+
+// --method: triad or filter, any case; an error names the value and the allowed set.
+CLI::Validator method_validator() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const auto method = estimator::parse_alignment_method(value);
+        if (!method) return "'" + value + "' is not an alignment method; allowed: triad, filter";
+        value = estimator::to_string(*method);
+        return {};
+      },
+      "triad|filter", "alignment method");
+}
 }  // namespace
 
 void ConfigOverrides::add_to(CLI::App& command, Flags flags) {
@@ -30,6 +43,11 @@ void ConfigOverrides::add_to(CLI::App& command, Flags flags) {
       "--calibration", calibration_file_,
       "calibration YAML from `gyrocompass calibrate --out`: its biases are subtracted from every "
       "sample (overrides the config's bias.calibration_file and bias.* values)");
+  method_opt_ = command
+                    .add_option("--method", method_,
+                                "alignment method: triad (still base) or filter (still or "
+                                "moving base, bias states); overrides alignment.method")
+                    ->transform(method_validator());
   command.add_option("--set", assignments_,
                      "override any config key, e.g. --set alignment.block_s=0.2 (repeatable; "
                      "keys as in docs/configuration.md)");
@@ -53,6 +71,10 @@ config::Config ConfigOverrides::build() const {
   if (given(domain_opt_)) config.domain_id = domain_id_;
   if (given(sensor_id_opt_)) config.sensor_id = sensor_id_;
   if (given(calibration_opt_)) config.calibration_file = calibration_file_;
+  if (given(method_opt_)) {
+    config.alignment_method =
+        estimator::parse_alignment_method(method_).value_or(config.alignment_method);
+  }
   config::validate(config,
                    from_file ? config_file_ + " with command-line overrides" : "command line");
   return config;

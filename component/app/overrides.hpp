@@ -36,6 +36,7 @@ class ConfigOverrides {
   CLI::Option* domain_opt_ = nullptr;
   CLI::Option* sensor_id_opt_ = nullptr;
   CLI::Option* calibration_opt_ = nullptr;
+  CLI::Option* method_opt_ = nullptr;
   std::vector<std::string> assignments_;  // --set KEY=VALUE
   std::string config_file_;
   std::string source_;
@@ -45,6 +46,7 @@ class ConfigOverrides {
   std::uint32_t domain_id_ = 0;
   std::string sensor_id_;
   std::string calibration_file_;
+  std::string method_;  // --method, lower-case after the check
 };
 
 }  // namespace gyrocompass::app

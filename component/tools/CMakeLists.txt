@@ -4,6 +4,7 @@
 # Allan deviation with its plot, the landmark-bearing campaign; the YAML calibration file that
 # `align` and `run` read.
 add_library(gyrocompass_tools STATIC
+  src/alignment_plot.cpp
   src/alignment_report.cpp
   src/allan_run.cpp
   src/bearing_campaign.cpp

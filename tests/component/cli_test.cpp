@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -274,6 +276,162 @@ TEST_F(CliTest, AlignOfAShortRecordingSaysItIsNotAligned) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("state"), "COLLECTING");
   EXPECT_NEAR(j.at("progress").get<double>(), 0.1, 0.01);
+}
+
+// --- alignment method, time series, plot (issue 11) ---------------------------------------
+
+TEST(CliUsage, UnknownMethodNamesTheValueAndTheAllowedSet) {
+  for (const char* command : {"align", "run"}) {
+    const ProcessResult r = gyrocompass({command, "--source", "sim://", "--method", "kalman"});
+    expect_one_line_error(r, 2, "'kalman' is not an alignment method; allowed: triad, filter");
+  }
+}
+
+TEST_F(CliTest, AlignMethodIsCaseInsensitiveAndReported) {
+  const std::string recording = path("still.kvh");
+  ASSERT_EQ(gyrocompass({"simulate", "--out", recording, "--format", "kvh", "--duration", "10"})
+                .exit_code,
+            0);
+  const ProcessResult r = gyrocompass({"align", "--source", "file://" + recording, "--method",
+                                       "FILTER", "--window", "5", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("method"), "filter");
+  EXPECT_EQ(j.at("gyro_bias_deg_h").size(), 3U);
+  EXPECT_EQ(j.at("gyro_bias_std_deg_h").size(), 3U);
+  EXPECT_EQ(j.at("accel_bias_mg").size(), 3U);
+  EXPECT_EQ(j.at("motion"), "still");
+  const ProcessResult triad = gyrocompass(
+      {"align", "--source", "file://" + recording, "--method", "Triad", "--window", "5", "--json"});
+  ASSERT_EQ(triad.exit_code, 0) << triad.err;
+  const nlohmann::json t = nlohmann::json::parse(triad.out);
+  EXPECT_EQ(t.at("method"), "triad");
+  EXPECT_FALSE(t.contains("gyro_bias_deg_h"));
+  const ProcessResult text = gyrocompass({"align", "--source", "file://" + recording, "--set",
+                                          "alignment.method=filter", "--window", "5"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("method     filter"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("gyro bias"), std::string::npos) << text.out;
+}
+
+/// The sway of issue 11 on a recording written at test time, with its truth CSV.
+class CliSwayTest : public CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    recording_ = path("sway.kvh");
+    truth_ = path("truth.csv");
+    const ProcessResult sim = gyrocompass({"simulate",     "--out",       recording_,
+                                           "--format",     "kvh",         "--heading",
+                                           "63",           "--lat",       "49",
+                                           "--seed",       "7",           "--duration",
+                                           "90",           "--sway-roll", "2,7",
+                                           "--sway-pitch", "1,9",         "--heave",
+                                           "0.3,6",        "--lever-arm", "0.4,0.3,-0.98",
+                                           "--truth",      truth_});
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  }
+  std::string recording_;
+  std::string truth_;
+};
+
+TEST_F(CliSwayTest, FilterAlignsWithin3SigmaOfTheTruthWhileTriadDoesNot) {
+  const ProcessResult f = gyrocompass(
+      {"align", "--source", "file://" + recording_, "--lat", "49", "--method", "filter", "--json"});
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  const nlohmann::json j = nlohmann::json::parse(f.out);
+  ASSERT_EQ(j.at("state"), "ALIGNED") << f.out;
+  const double sigma_deg = j.at("heading_std_deg").get<double>();
+  EXPECT_LT(heading_error_deg(j.at("heading_deg").get<double>(), 63.0), 3.0 * sigma_deg) << f.out;
+  EXPECT_EQ(j.at("motion"), "swaying");
+
+  const ProcessResult t = gyrocompass(
+      {"align", "--source", "file://" + recording_, "--lat", "49", "--method", "triad", "--json"});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(nlohmann::json::parse(t.out).at("state"), "ALIGNED") << t.out;
+}
+
+TEST_F(CliSwayTest, EveryPrintsOneLinePerPeriodThenTheResult) {
+  const ProcessResult r = gyrocompass(
+      {"align", "--source", "file://" + recording_, "--method", "filter", "--every", "10"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // t = 10, 20, ..., 80 s of device time (the last sample is at 89.999 s), then the result.
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 9U) << r.out;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    const nlohmann::json& l = lines[i];
+    EXPECT_DOUBLE_EQ(l.at("t_s").get<double>(), 10.0 * static_cast<double>(i + 1));
+    for (const char* key : {"state", "heading_deg", "heading_std_deg", "pitch_deg", "roll_deg",
+                            "gyro_bias_deg_h", "gyro_bias_std_deg_h", "motion"}) {
+      EXPECT_TRUE(l.contains(key)) << key << " in " << l.dump();
+    }
+    EXPECT_EQ(l.at("gyro_bias_deg_h").size(), 3U);
+  }
+  EXPECT_TRUE(lines.back().contains("source_health"));  // the final object as with --json
+  EXPECT_EQ(lines.back().at("method"), "filter");
+}
+
+TEST_F(CliSwayTest, PlotWritesAPngWithTheTruth) {
+  const std::string png = path("heading.png");
+  const ProcessResult r = gyrocompass({"align", "--source", "file://" + recording_, "--method",
+                                       "filter", "--plot", png, "--truth", truth_});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(png));
+  EXPECT_GT(std::filesystem::file_size(png), 1000U);
+  std::ifstream in(png, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+// --- align on a live source (issue 13, item 2) ---------------------------------------------
+
+TEST_F(CliTest, AlignOnALiveSourceReturnsOnceAlignedWithProgressOnStderr) {
+  // GIVEN the simulator in real time, without an end (duration=0)
+  const auto start = std::chrono::steady_clock::now();
+  const ProcessResult r =
+      gyrocompass({"align", "--source", "sim://?speed=realtime&duration=0&heading=10", "--method",
+                   "triad", "--window", "3", "--json"});
+  const auto waited = std::chrono::steady_clock::now() - start;
+  // THEN it prints the result and exits 0 once ALIGNED, long before the 60 s test timeout
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(waited, std::chrono::seconds(40));
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("state"), "ALIGNED");
+  EXPECT_EQ(j.at("end"), "aligned");
+  EXPECT_LT(heading_error_deg(j.at("heading_deg").get<double>(), 10.0),
+            3.0 * j.at("heading_std_deg").get<double>());
+  EXPECT_NE(r.err.find("align: 1 s, COLLECTING"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, AlignOnALiveSourceStopsAfterTheDurationWithTheStateItReached) {
+  const ProcessResult r = gyrocompass({"align", "--source", "sim://?speed=realtime&duration=0",
+                                       "--window", "30", "--duration", "2", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("state"), "COLLECTING");
+  EXPECT_EQ(j.at("end"), "duration");
+  EXPECT_NEAR(j.at("duration_s").get<double>(), 2.0, 0.01);
+}
+
+TEST_F(CliTest, AlignOfAFileStillPlaysToItsEnd) {
+  const std::string recording = path("still10.kvh");
+  ASSERT_EQ(gyrocompass({"simulate", "--out", recording, "--format", "kvh", "--duration", "10"})
+                .exit_code,
+            0);
+  const ProcessResult r = gyrocompass(
+      {"align", "--source", "file://" + recording, "--method", "triad", "--window", "3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("end"), "end of stream");
+  EXPECT_EQ(j.at("samples_read").get<std::uint64_t>(), 10000U);
+}
+
+TEST_F(CliTest, TruthWithoutPlotIsAUsageError) {
+  expect_one_line_error(gyrocompass({"align", "--source", "sim://", "--truth", path("t.csv")}), 2,
+                        "--plot");
 }
 
 }  // namespace

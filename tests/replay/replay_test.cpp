@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -107,6 +108,10 @@ class ReplayTest : public ::testing::Test {
                                      "--lat", "49",       "--height",
                                      "-30",   "--window", "10"};
     args.insert(args.end(), extra.begin(), extra.end());
+    // The triad goldens stay pinned to triad whatever the default method is.
+    if (std::find(extra.begin(), extra.end(), "--method") == extra.end()) {
+      args.insert(args.end(), {"--method", "triad"});
+    }
     const test::ProcessResult r = gyrocompass(args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return without(r.out, dir_.string());
@@ -122,6 +127,21 @@ TEST_F(ReplayTest, AlignTextMatchesTheGoldenFile) {
     GTEST_SKIP() << "wrote " << GYROCOMPASS_REPLAY_EXPECTED_TEXT;
   }
   EXPECT_EQ(actual, read_text(GYROCOMPASS_REPLAY_EXPECTED_TEXT));
+}
+
+TEST_F(ReplayTest, AlignFilterJsonMatchesTheGoldenFile) {
+  const nlohmann::json actual = nlohmann::json::parse(align({"--method", "filter", "--json"}));
+  if (updating()) {
+    std::ofstream(GYROCOMPASS_REPLAY_EXPECTED_FILTER) << actual.dump(2) << '\n';
+    GTEST_SKIP() << "wrote " << GYROCOMPASS_REPLAY_EXPECTED_FILTER;
+  }
+  const nlohmann::json expected =
+      nlohmann::json::parse(read_text(GYROCOMPASS_REPLAY_EXPECTED_FILTER));
+  std::vector<std::string> diffs;
+  compare(actual, expected, "align", diffs);
+  std::string report;
+  for (const std::string& d : diffs) report += d + '\n';
+  EXPECT_TRUE(diffs.empty()) << report << "actual output:\n" << actual.dump(2);
 }
 
 TEST_F(ReplayTest, AlignJsonMatchesTheGoldenFile) {

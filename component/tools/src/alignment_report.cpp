@@ -24,7 +24,37 @@ nlohmann::json counters_json(const hal::SourceHealth& h) {
           {"last_error", h.last_error}};
 }
 
+constexpr double kDegHPerRadS = kDegPerRad * 3600.0;
+constexpr double kMgPerMs2 = 1000.0 / common::kStandardGravity_m_s2;
+
+nlohmann::json xyz(const Eigen::Vector3d& v, double scale) {
+  return nlohmann::json::array({v.x() * scale, v.y() * scale, v.z() * scale});
+}
+
 }  // namespace
+
+nlohmann::json snapshot_json(const AlignmentSnapshot& snapshot) {
+  const estimator::AlignmentSolution& s = snapshot.solution;
+  nlohmann::json j;
+  j["t_s"] = snapshot.t_s;
+  j["state"] = estimator::to_string(s.state);
+  if (s.attitude_valid) {
+    j["heading_deg"] = common::heading_rad_to_deg(s.attitude.heading_rad);
+    j["heading_std_deg"] = s.uncertainty.heading_std_rad * kDegPerRad;
+    j["pitch_deg"] = s.attitude.pitch_rad * kDegPerRad;
+    j["roll_deg"] = s.attitude.roll_rad * kDegPerRad;
+  } else {
+    for (const char* key : {"heading_deg", "heading_std_deg", "pitch_deg", "roll_deg"}) {
+      j[key] = nullptr;
+    }
+  }
+  if (snapshot.has_filter) {
+    j["gyro_bias_deg_h"] = xyz(snapshot.filter.gyro_bias_rad_s, kDegHPerRadS);
+    j["gyro_bias_std_deg_h"] = xyz(snapshot.filter.gyro_bias_std_rad_s, kDegHPerRadS);
+    j["motion"] = estimator::to_string(snapshot.filter.motion);
+  }
+  return j;
+}
 
 nlohmann::json alignment_json(const OfflineAlignment& r) {
   const estimator::AlignmentSolution& s = r.solution;
@@ -56,12 +86,23 @@ nlohmann::json alignment_json(const OfflineAlignment& r) {
   j["stopped"] = r.stopped;
   j["source"] = r.source_description;
   j["source_health"] = counters_json(r.source_health);
+  j["method"] = estimator::to_string(r.method);
+  j["end"] = to_string(r.end);
+  j["duration_s"] = r.duration_s;
+  if (r.has_filter) {
+    j["motion"] = estimator::to_string(r.filter.motion);
+    j["gyro_bias_deg_h"] = xyz(r.filter.gyro_bias_rad_s, kDegHPerRadS);
+    j["gyro_bias_std_deg_h"] = xyz(r.filter.gyro_bias_std_rad_s, kDegHPerRadS);
+    j["accel_bias_mg"] = xyz(r.filter.accel_bias_m_s2, kMgPerMs2);
+    j["accel_bias_std_mg"] = xyz(r.filter.accel_bias_std_m_s2, kMgPerMs2);
+  }
   return j;
 }
 
 std::string alignment_text(const OfflineAlignment& r) {
   const estimator::AlignmentSolution& s = r.solution;
   std::string text = fmt::format("source     {}\n", r.source_description);
+  text += fmt::format("method     {}\n", estimator::to_string(r.method));
   text += fmt::format(
       "state      {}{}\n", estimator::to_string(s.state),
       s.state == estimator::AlignmentState::kAligned
@@ -85,6 +126,21 @@ std::string alignment_text(const OfflineAlignment& r) {
   text += fmt::format("motion     {} restarts", s.motion_restarts);
   if (!s.fault_reason.empty()) text += fmt::format("; {}", s.fault_reason);
   text += "\n";
+  if (r.has_filter) {
+    const estimator::FilterStatus& f = r.filter;
+    const Eigen::Vector3d g = f.gyro_bias_rad_s * kDegHPerRadS;
+    const Eigen::Vector3d gs = f.gyro_bias_std_rad_s * kDegHPerRadS;
+    const Eigen::Vector3d a = f.accel_bias_m_s2 * kMgPerMs2;
+    const Eigen::Vector3d as = f.accel_bias_std_m_s2 * kMgPerMs2;
+    text += fmt::format("base       {} (still {:.1f} s, moving {:.1f} s)\n",
+                        estimator::to_string(f.motion), f.still_s, f.moving_s);
+    text += fmt::format(
+        "gyro bias  x {:.4f} +/- {:.4f}, y {:.4f} +/- {:.4f}, z {:.4f} +/- {:.4f} deg/h\n", g.x(),
+        gs.x(), g.y(), gs.y(), g.z(), gs.z());
+    text +=
+        fmt::format("acc. bias  x {:.4f} +/- {:.4f}, y {:.4f} +/- {:.4f}, z {:.4f} +/- {:.4f} mg\n",
+                    a.x(), as.x(), a.y(), as.y(), a.z(), as.z());
+  }
   text += fmt::format("decoder    {}\n", counters_text(r.source_health));
   return text;
 }
