@@ -3,6 +3,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <cctype>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -67,14 +68,30 @@ SendCommand::SendCommand(CLI::App& parent) {
   command_->add_option("--topic", topic_, "Command or Position")
       ->check(CLI::IsMember({"Command", "Position"}))
       ->capture_default_str();
-  command_->add_option("--kind", kind_,
-                       "Command kind: start_alignment, start_calibration, set_position");
+  command_
+      ->add_option("--kind", kind_,
+                   "Command kind (any case): start_alignment, start_calibration, set_position, "
+                   "start_north_finding")
+      ->transform([](std::string kind) {
+        for (char& c : kind) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return kind;
+      });
   command_->add_option("--sensor-id", sensor_id_, "target gyrocompass, or * for all")
       ->capture_default_str();
   command_->add_option("--lat", latitude_deg_, "latitude [deg] (set_position, Position)");
   command_->add_option("--lon", longitude_deg_, "longitude [deg] (set_position, Position)");
   command_->add_option("--height", height_m_, "height above WGS84 [m] (set_position, Position)");
   command_->add_option("--poses", poses_, "start_calibration: poses, 0 = 12, else [6, 100]");
+  command_
+      ->add_option("--procedure", procedure_,
+                   "start_north_finding: two_position, four_position or maytag (any case)")
+      ->transform([](std::string p) {
+        for (char& c : p) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return p;
+      })
+      ->capture_default_str();
+  command_->add_option("--hold", hold_s_,
+                       "start_north_finding: still time per position [s], [10, 3600], 0 = 150");
   command_->add_option("--source", source_, "Position.source")->capture_default_str();
   command_->add_option("--issuer", issuer_, "Command.issuer")->capture_default_str();
   command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
@@ -110,6 +127,8 @@ int SendCommand::execute() {
   msg.height_m = height_m_;
   msg.poses = poses_;
   msg.issuer = issuer_.data();
+  msg.procedure = procedure_.data();
+  msg.hold_s = hold_s_;
   const auto v = validate_command(msg);
   if (!v.ok) throw std::invalid_argument("Command: " + v.reason);
   return send_one(domain_id_, kCommandTopic, msg, timeout_s_);

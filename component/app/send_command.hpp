@@ -24,6 +24,8 @@ class SendCommand {
   double longitude_deg_ = 0.0;
   double height_m_ = 0.0;
   std::uint32_t poses_ = 0;
+  std::string procedure_ = "two_position";  // start_north_finding
+  double hold_s_ = 0.0;                     // start_north_finding: 0 = default (150 s)
   std::uint32_t domain_id_ = 0;
   double timeout_s_ = 5.0;
   std::string issuer_ = "gyrocompass send";

@@ -54,7 +54,8 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
       source_(std::move(source)),
       source_description_(source_->describe()),
       nominal_rate_hz_(source_->nominal_rate_hz()),
-      aligner_(config_.alignment, estimator::EarthModel(config_.latitude_deg, config_.height_m)),
+      aligner_(config::make_aligner(config_,
+                                    estimator::EarthModel(config_.latitude_deg, config_.height_m))),
       publisher_(publisher_settings(config_)),
       console_(console ? std::move(console)
                        : std::make_unique<runtime::ConsoleStatus>(::isatty(STDERR_FILENO) == 1)),
@@ -62,9 +63,11 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
       attitude_pacer_(config_.attitude_rate_hz > 0.0 ? config_.attitude_rate_hz
                                                      : config_.heading_rate_hz),
       health_pacer_(config_.health_rate_hz) {
-  spdlog::info("source {}; sensor_id {}; latitude {} deg, height {} m; window {} s; DDS domain {}",
-               source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
-               config_.alignment.window_s, config_.domain_id);
+  spdlog::info(
+      "source {}; sensor_id {}; latitude {} deg, height {} m; method {}, window {} s; DDS domain "
+      "{}",
+      source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
+      estimator::to_string(aligner_.method()), config_.alignment.window_s, config_.domain_id);
   nmea_ = runtime::make_nmea_output(config_.nmea);
   if (config_.ros2.enabled) {
     ros2_ = std::make_unique<Ros2Mirror>(publisher_.participant(), config_.ros2.ros_namespace,
@@ -176,8 +179,10 @@ void Component::on_sample(const hal::ImuSample& sample) {
   const estimator::ImuMeasurement measurement = runtime::to_measurement(sample);
   if (ros2_) ros2_->add(measurement);
   // During a calibration campaign the samples go to it, not to the aligner.
+  const bool to_campaign = inputs_->on_measurement(measurement);
   const estimator::AlignmentState after =
-      inputs_->on_measurement(measurement) ? aligner_.solution().state : aligner_.add(measurement);
+      to_campaign ? aligner_.solution().state : aligner_.add(measurement);
+  if (!to_campaign) inputs_->after_alignment();  // north-finding guide, once per block
   // The pacers run on every sample so that their grids never depend on state changes.
   const bool heading_due = heading_pacer_.due(sample.t_ns);
   attitude_due_ =

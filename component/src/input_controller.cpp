@@ -5,6 +5,7 @@
 #include <exception>
 #include <utility>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/runtime/stamp_clock.hpp"
@@ -20,7 +21,7 @@ const char* topic_name(InputEvent::Topic topic) noexcept {
 }  // namespace
 
 InputController::InputController(const dds::Participant& participant, config::Config& config,
-                                 estimator::StaticAligner& aligner)
+                                 estimator::Aligner& aligner)
     : config_(config),
       aligner_(aligner),
       writer_(participant),
@@ -39,7 +40,12 @@ void InputController::use_calibration(const CalibrationRecord& record) {
 
 void InputController::rebuild_aligner() noexcept {
   try {
-    aligner_ = estimator::StaticAligner(config_.alignment, aligner_.earth());
+    const estimator::EarthModel earth = aligner_.earth();
+    aligner_ = config::make_aligner(config_, earth);
+    if (north_finding_ && !north_finding_->prompt().done) {
+      north_finding_->cancel();
+      spdlog::info("north finding cancelled: the aligner was rebuilt with new biases");
+    }
   } catch (const std::exception& e) {
     // The biases were range-checked (config, calibration file, calibrate_biases); keep going
     // with the old aligner rather than stopping the loop.
@@ -120,8 +126,12 @@ void InputController::handle(const InputEvent& event) noexcept {
         campaign_prompt_ = "campaign cancelled by start_alignment";
         spdlog::info("{}", campaign_prompt_);
       }
+      if (north_finding_) north_finding_->cancel();
       aligner_.restart();
       ++commands_accepted_;
+      return;
+    case CommandKind::kStartNorthFinding:
+      start_north_finding(command);
       return;
     case CommandKind::kSetPosition:
       ++commands_accepted_;
@@ -131,6 +141,81 @@ void InputController::handle(const InputEvent& event) noexcept {
       start_campaign(command.poses);
       return;
   }
+}
+
+void InputController::start_north_finding(const CommandRequest& command) noexcept {
+  const auto refuse = [this](const char* why) {
+    try {
+      reject(InputEvent::refused(InputEvent::Topic::kCommand,
+                                 std::string("start_north_finding: ") + why));
+    } catch (...) {
+      ++commands_rejected_;
+    }
+  };
+  if (aligner_.method() != estimator::AlignmentMethod::kFilter) {
+    refuse("needs alignment.method filter (the method in use is triad)");
+    return;
+  }
+  if (campaign_) {
+    refuse("a calibration campaign is running");
+    return;
+  }
+  try {
+    north_finding_.emplace(
+        estimator::NorthFindingPlan{.procedure = command.procedure, .hold_s = command.hold_s});
+  } catch (const std::exception& e) {
+    refuse(e.what());
+    return;
+  }
+  ++commands_accepted_;
+  // Nothing restarts: the guide starts at the current heading of the running filter.
+  north_finding_->start(aligner_.solution().attitude.heading_rad);
+  north_finding_block_t_ns_ = aligner_.solution().t_ns;
+  north_finding_published_ = false;
+  spdlog::info("north finding {} ({} s per position): {}", estimator::to_string(command.procedure),
+               command.hold_s, north_finding_->prompt().text);
+}
+
+void InputController::after_alignment() noexcept {
+  if (!north_finding_ || !north_finding_->prompt().active || north_finding_published_) return;
+  const estimator::AlignmentSolution& solution = aligner_.solution();
+  const estimator::FilterStatus* status = aligner_.filter_status();
+  if (status == nullptr || solution.t_ns == north_finding_block_t_ns_) return;
+  north_finding_block_t_ns_ = solution.t_ns;
+  const std::uint32_t position = north_finding_->prompt().position;
+  const bool was_holding = north_finding_->prompt().turn_deg == 0.0;
+  north_finding_->update(status->motion, solution.attitude.heading_rad,
+                         static_cast<double>(solution.t_ns) / 1.0e9);
+  const estimator::NorthFindingPrompt& prompt = north_finding_->prompt();
+  if (prompt.position != position || (prompt.turn_deg == 0.0) != was_holding) {
+    spdlog::info("north finding: {}", prompt.text);
+  }
+  if (prompt.done) end_north_finding();
+}
+
+void InputController::end_north_finding() noexcept {
+  const estimator::FilterStatus* status = aligner_.filter_status();
+  if (status == nullptr) return;
+  north_finding_published_ = true;
+  CalibrationRecord record;
+  record.gyro_bias_rad_s = status->gyro_bias_rad_s;
+  record.gyro_bias_std_rad_s = status->gyro_bias_std_rad_s;
+  record.accel_bias_m_s2 = status->accel_bias_m_s2;
+  record.accel_bias_std_m_s2 = status->accel_bias_std_m_s2;
+  try {
+    record.method = "north-finding";
+  } catch (...) {
+    record.method.clear();
+  }
+  record.poses = north_finding_->prompt().positions;
+  record.computed_wall_ns = runtime::wall_clock_ns();
+  // The filter keeps its own estimate: the record says what it found, nothing is re-applied.
+  calibration_ = std::move(record);
+  publish_calibration();
+  const Eigen::Vector3d bias_deg_h = status->gyro_bias_rad_s * common::kDegPerRad * 3600.0;
+  spdlog::info("north finding done: heading {:.3f} deg, gyro bias [{:.4f}, {:.4f}, {:.4f}] deg/h",
+               common::heading_rad_to_deg(aligner_.solution().attitude.heading_rad), bias_deg_h.x(),
+               bias_deg_h.y(), bias_deg_h.z());
 }
 
 void InputController::start_campaign(std::uint32_t poses) noexcept {
@@ -150,6 +235,7 @@ void InputController::start_campaign(std::uint32_t poses) noexcept {
     return;
   }
   ++commands_accepted_;
+  if (north_finding_) north_finding_->cancel();
   campaign_state_ = campaign_->progress().state;
   poses_required_ = poses;
   poses_collected_ = 0;
@@ -206,17 +292,21 @@ bool InputController::on_measurement(const estimator::ImuMeasurement& m) noexcep
 }
 
 InputHealth InputController::health() const noexcept {
-  return InputHealth{.commands_accepted = commands_accepted_,
-                     .commands_rejected = commands_rejected_,
-                     .positions_accepted = positions_accepted_,
-                     .positions_rejected = positions_rejected_,
-                     .last_rejection = &last_rejection_,
-                     .latitude_deg = config_.latitude_deg,
-                     .height_m = config_.height_m,
-                     .campaign_state = campaign_state_,
-                     .poses_collected = poses_collected_,
-                     .poses_required = poses_required_,
-                     .campaign_prompt = &campaign_prompt_};
+  return InputHealth{
+      .commands_accepted = commands_accepted_,
+      .commands_rejected = commands_rejected_,
+      .positions_accepted = positions_accepted_,
+      .positions_rejected = positions_rejected_,
+      .last_rejection = &last_rejection_,
+      .latitude_deg = config_.latitude_deg,
+      .height_m = config_.height_m,
+      .campaign_state = campaign_state_,
+      .poses_collected = poses_collected_,
+      .poses_required = poses_required_,
+      .campaign_prompt = &campaign_prompt_,
+      .alignment_method = estimator::to_string(aligner_.method()),
+      .north_finding = north_finding_ ? &north_finding_->prompt().text : &no_north_finding_,
+      .north_finding_progress = north_finding_ ? north_finding_->prompt().progress : 0.0};
 }
 
 }  // namespace gyrocompass::component

@@ -49,6 +49,10 @@ void fill_input_health(gyrocompass_Health& msg, const InputHealth& in) noexcept 
   msg.poses_collected = in.poses_collected;
   msg.poses_required = in.poses_required;
   msg.campaign_prompt = text(in.campaign_prompt);
+  msg.alignment_method =
+      const_cast<char*>(in.alignment_method == nullptr ? "" : in.alignment_method);
+  msg.north_finding = text(in.north_finding);
+  msg.north_finding_progress = in.north_finding_progress;
 }
 
 }  // namespace gyrocompass::component

@@ -16,8 +16,18 @@ constexpr double kMaxHeightM = 20000.0;
 constexpr const char* kStartAlignment = "start_alignment";
 constexpr const char* kStartCalibration = "start_calibration";
 constexpr const char* kSetPosition = "set_position";
+constexpr const char* kStartNorthFinding = "start_north_finding";
 
 std::string text_of(const char* s) { return s == nullptr ? std::string{} : std::string(s); }
+
+// At most 64 characters, control characters as '?': safe to log and to put in Health.
+std::string printable(const std::string& s) {
+  std::string shown = s.substr(0, 64);
+  for (char& c : shown) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return shown;
+}
 
 // "" when x is finite and in [lo, hi], else why not.
 std::string check_range(const char* field, double x, double lo, double hi, const char* unit) {
@@ -36,6 +46,8 @@ const char* to_string(CommandKind kind) noexcept {
       return kStartCalibration;
     case CommandKind::kSetPosition:
       return kSetPosition;
+    case CommandKind::kStartNorthFinding:
+      return kStartNorthFinding;
   }
   return "?";
 }
@@ -98,13 +110,29 @@ Validated<CommandRequest> validate_command(const gyrocompass_Command& msg) {
       return out;
     }
     request.position = fix.value;
-  } else {
-    std::string shown = kind.substr(0, 64);
-    for (char& c : shown) {
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  } else if (kind == kStartNorthFinding) {
+    request.kind = CommandKind::kStartNorthFinding;
+    const std::string procedure = text_of(msg.procedure);
+    const auto parsed = estimator::parse_north_finding_procedure(procedure);
+    if (!parsed) {
+      out.reason = fmt::format(
+          "start_north_finding: procedure = \"{}\": allowed two_position, four_position, maytag",
+          printable(procedure));
+      return out;
     }
-    out.reason = fmt::format("unknown command kind \"{}\", known: {}, {}, {}", shown,
-                             kStartAlignment, kStartCalibration, kSetPosition);
+    request.procedure = *parsed;
+    if (msg.hold_s != 0.0) {
+      const std::string why = check_range("hold_s", msg.hold_s, kMinNorthFindingHoldS,
+                                          kMaxNorthFindingHoldS, "s (0 = default 150 s)");
+      if (!why.empty()) {
+        out.reason = "start_north_finding: " + why;
+        return out;
+      }
+    }
+    request.hold_s = msg.hold_s == 0.0 ? kDefaultNorthFindingHoldS : msg.hold_s;
+  } else {
+    out.reason = fmt::format("unknown command kind \"{}\", known: {}, {}, {}, {}", printable(kind),
+                             kStartAlignment, kStartCalibration, kSetPosition, kStartNorthFinding);
     return out;
   }
   out.ok = true;

@@ -137,7 +137,10 @@ nlohmann::json to_json(const gyrocompass_Health& msg) {
           {"campaign_state", campaign_state_name(msg.campaign_state)},
           {"poses_collected", msg.poses_collected},
           {"poses_required", msg.poses_required},
-          {"campaign_prompt", text(msg.campaign_prompt)}};
+          {"campaign_prompt", text(msg.campaign_prompt)},
+          {"alignment_method", text(msg.alignment_method)},
+          {"north_finding", text(msg.north_finding)},
+          {"north_finding_progress", msg.north_finding_progress}};
 }
 
 }  // namespace gyrocompass::component

@@ -26,7 +26,8 @@ gyrocompass_add_gtest(gyrocompass_component_tests
   LIBS gyrocompass::component gyrocompass_component_test_support
   LABELS component)
 
-# Inputs of the running component (Command, Position, Calibration, the campaign), domains 190-193.
+# Inputs of the running component (Command, Position, Calibration, the campaign, north finding),
+# domains 190-194.
 gyrocompass_add_gtest(gyrocompass_inputs_tests
   SOURCES
     input_health_test.cpp

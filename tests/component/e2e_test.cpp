@@ -41,6 +41,7 @@ const std::string kExe = GYROCOMPASS_EXE;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 constexpr std::uint32_t kRunDomain = 160;
+constexpr std::uint32_t kFilterDomain = 161;
 constexpr std::uint32_t kEchoDomain = 164;
 constexpr std::uint32_t kSignalDomain = 165;
 constexpr std::uint32_t kLateJoinerDomain = 166;
@@ -298,6 +299,42 @@ TEST_F(EndToEnd, ALateJoiningReaderGetsTheLatestHealth) {
   EXPECT_GT(reports.front().frames_ok, 1000U);
   EXPECT_LT(waited, 900ms) << "the stored report, not the next 1 Hz one";
   EXPECT_EQ(run.wait_for(10s).value_or(-1), 0) << run.stderr_text();
+}
+
+TEST_F(EndToEnd, RunWithTheFilterOnASwayingBaseShowsAlignedOnEcho) {
+  // GIVEN run --method filter on the sway, simulated live at 10 x real time
+  const std::string id = test::unique_sensor_id("filter");
+  test::ChildProcess echo({kExe, "echo", "--topic", "Heading", "--timeout", "180", "--domain",
+                           std::to_string(kFilterDomain)});
+  test::ChildProcess run(
+      {kExe, "run", "--method", "filter", "--window", "10", "--lat", "49", "--domain",
+       std::to_string(kFilterDomain), "--sensor-id", id, "--source",
+       "sim://?heading=75&sway_roll=2,7&sway_pitch=1,9&heave=0.3,6&lever_arm=0.4,0.3,-0.98&"
+       "speed=10&duration=0&seed=3"});
+  // WHEN echo prints its Heading samples
+  // THEN one of them says ALIGNED, near the simulated heading (waits on the output, no sleep)
+  std::optional<nlohmann::json> aligned;
+  const auto until = std::chrono::steady_clock::now() + 150s;
+  while (!aligned && std::chrono::steady_clock::now() < until && echo.running()) {
+    std::istringstream lines(echo.stdout_text());
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("ALIGNED") == std::string::npos) continue;
+      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+      if (j.is_object() && j.value("sensor_id", "") == id && j.value("state", "") == "ALIGNED") {
+        aligned = j;
+        break;
+      }
+    }
+    if (!aligned) std::this_thread::sleep_for(200ms);
+  }
+  run.send_signal(SIGTERM);
+  echo.send_signal(SIGTERM);
+  ASSERT_TRUE(aligned.has_value())
+      << "run: " << run.stderr_text() << "\necho: " << echo.stderr_text();
+  const double sigma_deg = aligned->at("heading_std_rad").get<double>() / kRadPerDeg;
+  EXPECT_LT(heading_error_deg(aligned->at("heading_deg").get<double>(), 75.0),
+            std::max(3.0 * sigma_deg, 0.5));
+  EXPECT_EQ(run.wait_for(20s).value_or(-1), 0) << run.stderr_text();
 }
 
 }  // namespace

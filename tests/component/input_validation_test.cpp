@@ -138,6 +138,33 @@ TEST(CommandValidation, GivenSetPositionThenThePositionFieldsAreValidated) {
   EXPECT_EQ(v.reason.rfind("set_position: latitude_deg = nan", 0), 0U) << v.reason;
 }
 
+TEST(CommandValidation, GivenStartNorthFindingThenProcedureAndHoldAreChecked) {
+  gyrocompass_Command msg = command("start_north_finding");
+  msg.procedure = const_cast<char*>("four_position");
+  auto v = validate_command(msg);
+  ASSERT_TRUE(v.ok) << v.reason;
+  EXPECT_EQ(v.value.kind, CommandKind::kStartNorthFinding);
+  EXPECT_EQ(v.value.procedure, estimator::NorthFindingProcedure::kFourPosition);
+  EXPECT_EQ(v.value.hold_s, 150.0);  // 0 = the default
+  msg.hold_s = 10.0;
+  EXPECT_EQ(validate_command(msg).value.hold_s, 10.0);
+  msg.hold_s = 5.0;
+  v = validate_command(msg);
+  EXPECT_FALSE(v.ok);
+  EXPECT_EQ(v.reason,
+            "start_north_finding: hold_s = 5: out of range, allowed [10, 3600] s (0 = default "
+            "150 s)");
+  msg.hold_s = 0.0;
+  msg.procedure = const_cast<char*>("spin");
+  v = validate_command(msg);
+  EXPECT_FALSE(v.ok);
+  EXPECT_EQ(v.reason,
+            "start_north_finding: procedure = \"spin\": allowed two_position, four_position, "
+            "maytag");
+  msg.procedure = nullptr;
+  EXPECT_FALSE(validate_command(msg).ok);
+}
+
 TEST(CommandValidation, GivenPositionFieldsOnOtherKindsThenTheyAreIgnored) {
   gyrocompass_Command msg = command("start_alignment");
   msg.latitude_deg = kNaN;
@@ -149,7 +176,7 @@ TEST(CommandValidation, GivenAnUnknownKindThenTheReasonListsTheKnownOnes) {
   EXPECT_FALSE(v.ok);
   EXPECT_EQ(v.reason,
             "unknown command kind \"self_destruct\", known: start_alignment, start_calibration, "
-            "set_position");
+            "set_position, start_north_finding");
   gyrocompass_Command msg = command("");
   msg.kind = nullptr;
   EXPECT_FALSE(validate_command(msg).ok);

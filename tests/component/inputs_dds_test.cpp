@@ -38,11 +38,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRadSPerDegH = kDeg / 3600.0;
 constexpr double kM_S2PerMg = hal::kStandardGravity_m_s2 * 1e-3;  // the unit mg
 
-// Domain ids of this file: 190..193.
+// Domain ids of this file: 190..194.
 constexpr std::uint32_t kLateJoinerDomain = 190;
 constexpr std::uint32_t kFileCalibrationDomain = 191;
 constexpr std::uint32_t kInputsDomain = 192;
 constexpr std::uint32_t kCampaignDomain = 193;
+constexpr std::uint32_t kNorthFindingDomain = 194;
 
 /// The component on its own thread, stopped and joined at the end of the scope.
 class RunningComponent {
@@ -120,6 +121,9 @@ struct HealthSeen {
   std::uint32_t poses_collected = 0;
   std::uint32_t poses_required = 0;
   std::string campaign_prompt;
+  std::string alignment_method;
+  std::string north_finding;
+  double north_finding_progress = 0.0;
 };
 
 /// A participant of the test with readers and writers of every topic involved.
@@ -168,6 +172,17 @@ struct Peer {
     msg.height_m = height;
     msg.poses = poses;
     msg.issuer = const_cast<char*>("test");
+    ASSERT_GE(command_writer.write(msg), 0);
+  }
+
+  void send_north_finding(const std::string& target, const char* procedure, double hold_s) {
+    gyrocompass_Command msg{};
+    msg.sensor_id = const_cast<char*>(target.c_str());
+    msg.kind = const_cast<char*>("start_north_finding");
+    msg.command_seq = ++seq;
+    msg.issuer = const_cast<char*>("test");
+    msg.procedure = const_cast<char*>(procedure);
+    msg.hold_s = hold_s;
     ASSERT_GE(command_writer.write(msg), 0);
   }
 
@@ -226,7 +241,10 @@ struct Peer {
                      .campaign_state = s.campaign_state,
                      .poses_collected = s.poses_collected,
                      .poses_required = s.poses_required,
-                     .campaign_prompt = s.campaign_prompt};
+                     .campaign_prompt = s.campaign_prompt,
+                     .alignment_method = s.alignment_method,
+                     .north_finding = s.north_finding,
+                     .north_finding_progress = s.north_finding_progress};
         if (prompts != nullptr) prompts->insert(h.campaign_prompt);
         if (last != nullptr) *last = h;
         ok = until_ok(h);
@@ -459,6 +477,84 @@ TEST_F(InputsDds, GivenStartCalibrationThenTheCampaignPromptsSolvesPublishesAndR
   EXPECT_LT(std::abs(error_rad), 3.0 * s.uncertainty.heading_std_rad)
       << "heading " << s.attitude.heading_rad / kDeg << " deg, sigma "
       << s.uncertainty.heading_std_rad / kDeg << " deg";
+}
+
+TEST_F(InputsDds, GivenTriadThenStartNorthFindingIsRejectedWithTheReason) {
+  const std::string id = test::unique_sensor_id("nf-triad");
+  Peer peer(kNorthFindingDomain);
+  RunningComponent running(test_config(kNorthFindingDomain, id), static_sim(60.0, 1.0));
+  ASSERT_TRUE(peer.inputs_matched(10s));
+  peer.send_north_finding(id, "two_position", 0.0);
+  HealthSeen h;
+  ASSERT_TRUE(peer.health_until(
+      id, 20s, [](const HealthSeen& s) { return s.commands_rejected == 1; }, &h));
+  EXPECT_EQ(h.alignment_method, "triad");
+  EXPECT_EQ(h.last_input_rejection,
+            "Command rejected: start_north_finding: needs alignment.method filter (the method in "
+            "use is triad)");
+  EXPECT_EQ(h.north_finding, "");
+}
+
+// Two-position north finding on a simulated IMU with a 1 deg/h bias per axis: still, a 180 deg
+// turn at 150 s, still again, played at 10 x real time; holds of 20 s.
+TEST_F(InputsDds, GivenTheFilterThenNorthFindingPromptsHoldTurnHoldDoneAndPublishesTheBiases) {
+  const std::string id = test::unique_sensor_id("nf");
+  config::Config config = test_config(kNorthFindingDomain, id);
+  config.alignment_method = estimator::AlignmentMethod::kFilter;
+  config.alignment.window_s = 10.0;
+  config.filter.gyro_bias_prior_deg_h = 1.0;  // not calibrated
+  hal::sim::SimConfig sim = static_sim(240.0, 10.0);
+  sim.gyro_bias_deg_h = {1.0, 1.0, 1.0};
+  sim.trajectory.maneuvers.push_back(
+      hal::sim::Maneuver{.start_s = 150.0, .duration_s = 20.0, .heading_deg = 180.0});
+  Peer peer(kNorthFindingDomain);
+  RunningComponent running(config, sim);
+  ASSERT_TRUE(peer.inputs_matched(20s));
+  HealthSeen h;
+  ASSERT_TRUE(peer.health_until(
+      id, 20s, [](const HealthSeen&) { return true; }, &h));
+  EXPECT_EQ(h.alignment_method, "filter");
+  EXPECT_EQ(h.north_finding, "");
+
+  peer.send_north_finding(id, "two_position", 20.0);
+  // The prompts as phases: hold (position 1), turn, hold (position 2), done.
+  std::vector<std::string> phases;
+  const auto phase_of = [](const std::string& text) -> std::string {
+    if (text.rfind("done", 0) == 0) return "done";
+    if (text.rfind("turn", 0) == 0) return "turn";
+    if (text.find("hold still") != std::string::npos) return "hold";
+    return text;
+  };
+  double last_progress = 0.0;
+  bool progress_monotonic = true;
+  ASSERT_TRUE(peer.health_until(
+      id, 120s,
+      [&](const HealthSeen& s) {
+        if (s.north_finding.empty()) return false;
+        const std::string phase = phase_of(s.north_finding);
+        if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+        if (s.north_finding_progress < last_progress) progress_monotonic = false;
+        last_progress = s.north_finding_progress;
+        return phase == "done";
+      },
+      &h))
+      << "last prompt: " << h.north_finding;
+  EXPECT_EQ(phases, (std::vector<std::string>{"hold", "turn", "hold", "done"}));
+  EXPECT_TRUE(progress_monotonic);
+  EXPECT_DOUBLE_EQ(h.north_finding_progress, 1.0);
+  EXPECT_EQ(h.commands_accepted, 1U);
+
+  const auto c = peer.calibration_where(
+      id, 20s, [](const CalibrationSeen& seen) { return seen.method == "north-finding"; });
+  ASSERT_TRUE(c.has_value()) << "no Calibration with method north-finding";
+  EXPECT_EQ(c->poses, 2U);
+  // The horizontal biases are observable after the turn: sigmas below the 1 deg/h prior, the
+  // estimates within 3 sigma of the truth.
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GT(c->gyro_bias_std_rad_s[i], 0.0);
+    EXPECT_LT(c->gyro_bias_std_rad_s[i], 1.0 * kRadSPerDegH);
+    EXPECT_NEAR(c->gyro_bias_rad_s[i], 1.0 * kRadSPerDegH, 3.0 * c->gyro_bias_std_rad_s[i]);
+  }
 }
 
 }  // namespace

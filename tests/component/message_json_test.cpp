@@ -50,7 +50,9 @@ TEST(MessageJson, HealthImuSampleAndCalibrationPrintEveryField) {
   const nlohmann::json h = to_json(health);
   EXPECT_EQ(h.at("source_state"), "SOURCE_STALLED");
   EXPECT_EQ(h.at("axis_invalid")[5], 9);
-  EXPECT_EQ(h.size(), 62U);  // every field of struct Health in idl/gyrocompass.idl
+  EXPECT_EQ(h.size(), 65U);  // every field of struct Health in idl/gyrocompass.idl
+  EXPECT_EQ(h.at("north_finding"), "");
+  EXPECT_EQ(h.at("alignment_method"), "");
 
   gyrocompass_ImuSample imu{};
   imu.status = 0x77;

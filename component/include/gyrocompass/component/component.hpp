@@ -9,7 +9,7 @@
 
 #include "gyrocompass/component/publisher.hpp"
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
 #include "gyrocompass/runtime/console_status.hpp"
 #include "gyrocompass/runtime/device_time_pacer.hpp"
@@ -87,7 +87,7 @@ class Component {
   std::unique_ptr<hal::ImuSource> source_;
   std::string source_description_;
   double nominal_rate_hz_;
-  estimator::StaticAligner aligner_;
+  estimator::Aligner aligner_;  // alignment.method: triad or filter
   Publisher publisher_;
   std::unique_ptr<runtime::ConsoleStatus> console_;
   runtime::StampClock stamp_clock_;

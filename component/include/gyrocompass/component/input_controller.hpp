@@ -13,7 +13,8 @@
 #include "gyrocompass/component/input_health.hpp"
 #include "gyrocompass/component/input_subscriber.hpp"
 #include "gyrocompass/config/config.hpp"
-#include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/estimator/alignment/aligner.hpp"
+#include "gyrocompass/estimator/alignment/north_finding.hpp"
 #include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
 
 namespace gyrocompass::component {
@@ -31,7 +32,7 @@ class InputController {
   /// @param aligner the component's aligner (restarted, re-positioned, rebuilt with new biases)
   /// @throws dds::Error when a DDS entity cannot be created.
   InputController(const dds::Participant& participant, config::Config& config,
-                  estimator::StaticAligner& aligner);
+                  estimator::Aligner& aligner);
 
   /// The calibration in use (e.g. from a calibration file); its biases replace the
   /// configuration's and the aligner is rebuilt. Published by start() or at once after it.
@@ -46,6 +47,11 @@ class InputController {
   /// During a campaign the measurement goes to it (and true is returned: the aligner must not
   /// get it); else false.
   bool on_measurement(const estimator::ImuMeasurement& m) noexcept;
+
+  /// After the aligner took a measurement: feeds a running north-finding guide with the
+  /// filter's motion and heading once per closed block, and publishes the Calibration
+  /// (method "north-finding") when the procedure is done.
+  void after_alignment() noexcept;
 
   [[nodiscard]] InputHealth health() const noexcept;
   [[nodiscard]] std::uint64_t published_count() const noexcept { return writer_.published_count(); }
@@ -62,9 +68,11 @@ class InputController {
   void end_campaign() noexcept;
   void publish_calibration() noexcept;
   void rebuild_aligner() noexcept;
+  void start_north_finding(const CommandRequest& command) noexcept;
+  void end_north_finding() noexcept;
 
   config::Config& config_;
-  estimator::StaticAligner& aligner_;
+  estimator::Aligner& aligner_;
   CalibrationWriter writer_;
   InputSubscriber subscriber_;
   CalibrationRecord calibration_;
@@ -77,6 +85,11 @@ class InputController {
   std::uint32_t poses_required_ = 0;
   std::string campaign_prompt_;
   std::string last_rejection_;
+  // Guided north finding (Command start_north_finding, filter only).
+  std::optional<estimator::NorthFindingGuide> north_finding_;
+  std::int64_t north_finding_block_t_ns_ = 0;  // solution time the guide saw last
+  bool north_finding_published_ = false;       // the result went out on Calibration
+  std::string no_north_finding_;               // "": Health's prompt without a procedure
   std::uint64_t commands_accepted_ = 0;
   std::uint64_t commands_rejected_ = 0;
   std::uint64_t positions_accepted_ = 0;

@@ -22,6 +22,10 @@ struct InputHealth {
   std::uint32_t poses_collected = 0;
   std::uint32_t poses_required = 0;
   const std::string* campaign_prompt = nullptr;  ///< never null once an InputController exists
+  const char* alignment_method = nullptr;        ///< "triad" / "filter"; null becomes ""
+  /// The north-finding prompt ("" when no procedure was started) and its progress [0, 1].
+  const std::string* north_finding = nullptr;
+  double north_finding_progress = 0.0;
 };
 
 /// The IDL value of a campaign state.

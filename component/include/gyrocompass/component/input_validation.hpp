@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "gyrocompass/estimator/alignment/north_finding.hpp"
+
 namespace gyrocompass::component {
 
 // Validation of the input topics (Command, Position) of `gyrocompass run`: pure functions, no
@@ -22,9 +24,10 @@ struct PositionFix {
 
 /// Command.kind values.
 enum class CommandKind : std::uint8_t {
-  kStartAlignment,    ///< "start_alignment": drop the average and seek north again
-  kStartCalibration,  ///< "start_calibration": a multi-position calibration campaign
-  kSetPosition,       ///< "set_position": the command's position fields become the position
+  kStartAlignment,     ///< "start_alignment": drop the average and seek north again
+  kStartCalibration,   ///< "start_calibration": a multi-position calibration campaign
+  kSetPosition,        ///< "set_position": the command's position fields become the position
+  kStartNorthFinding,  ///< "start_north_finding": a guided multi-position procedure (filter)
 };
 [[nodiscard]] const char* to_string(CommandKind kind) noexcept;
 
@@ -35,12 +38,20 @@ struct CommandRequest {
   std::string issuer;
   PositionFix position;     ///< kSetPosition only
   std::uint32_t poses = 0;  ///< kStartCalibration: poses to collect (0 in: the default)
+  /// kStartNorthFinding: the procedure and the still time per position [s] (0 in: the default).
+  estimator::NorthFindingProcedure procedure = estimator::NorthFindingProcedure::kTwoPosition;
+  double hold_s = 0.0;
 };
 
 /// Poses a campaign collects when Command.poses is 0, and the range of an explicit value.
 inline constexpr std::uint32_t kDefaultCampaignPoses = 12;
 inline constexpr std::uint32_t kMinCampaignPoses = 6;
 inline constexpr std::uint32_t kMaxCampaignPoses = 100;
+
+/// Still time per north-finding position when Command.hold_s is 0, and the range of a value [s].
+inline constexpr double kDefaultNorthFindingHoldS = 150.0;
+inline constexpr double kMinNorthFindingHoldS = 10.0;
+inline constexpr double kMaxNorthFindingHoldS = 3600.0;
 
 /// Result of a validation: `ok` with the value, or the reason it was refused.
 template <typename T>
@@ -59,7 +70,8 @@ struct Validated {
 /// A Position sample (its strings may be null).
 [[nodiscard]] Validated<PositionFix> validate_position(const gyrocompass_Position& msg);
 /// A Command sample: a known kind, and for set_position a valid position, for
-/// start_calibration poses 0 or in [6, 100]. The position fields of other kinds are ignored.
+/// start_calibration poses 0 or in [6, 100], for start_north_finding a known procedure and
+/// hold_s 0 or in [10, 3600]. The fields of other kinds are ignored.
 [[nodiscard]] Validated<CommandRequest> validate_command(const gyrocompass_Command& msg);
 
 }  // namespace gyrocompass::component
