@@ -57,3 +57,14 @@ gyrocompass_add_gtest(gyrocompass_e2e_tests
 target_compile_definitions(gyrocompass_e2e_tests PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(gyrocompass_e2e_tests gyrocompass)
+
+# `align` on a live serial device (the fake KVH 1750 of tests/hal behind a pty).
+gyrocompass_add_gtest(gyrocompass_align_live_tests
+  SOURCES align_live_test.cpp
+  LIBS gyrocompass_component_test_support gyrocompass_fake_kvh_device gyrocompass::hal_sim
+       nlohmann_json::nlohmann_json
+  LABELS "cli;io")
+target_include_directories(gyrocompass_align_live_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../hal")
+target_compile_definitions(gyrocompass_align_live_tests PRIVATE
+  GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
+add_dependencies(gyrocompass_align_live_tests gyrocompass)
