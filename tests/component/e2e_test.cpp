@@ -42,6 +42,7 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 constexpr std::uint32_t kRunDomain = 160;
 constexpr std::uint32_t kFilterDomain = 161;
+constexpr std::uint32_t kNorthFindingDomain = 162;
 constexpr std::uint32_t kEchoDomain = 164;
 constexpr std::uint32_t kSignalDomain = 165;
 constexpr std::uint32_t kLateJoinerDomain = 166;
@@ -335,6 +336,59 @@ TEST_F(EndToEnd, RunWithTheFilterOnASwayingBaseShowsAlignedOnEcho) {
   EXPECT_LT(heading_error_deg(aligned->at("heading_deg").get<double>(), 75.0),
             std::max(3.0 * sigma_deg, 0.5));
   EXPECT_EQ(run.wait_for(20s).value_or(-1), 0) << run.stderr_text();
+}
+
+TEST_F(EndToEnd, SendStartNorthFindingInAnyCaseThenEchoShowsThePrompt) {
+  // GIVEN run --method filter on a still simulated IMU at 10 x real time, and echo on Health
+  const std::string id = test::unique_sensor_id("nf-send");
+  const std::string domain = std::to_string(kNorthFindingDomain);
+  test::ChildProcess echo(
+      {kExe, "echo", "--topic", "Health", "--timeout", "120", "--domain", domain});
+  test::ChildProcess run({kExe, "run", "--method", "filter", "--domain", domain, "--sensor-id", id,
+                          "--source", "sim://?speed=10&duration=0&seed=4"});
+  // WHEN the operator sends the command (kind and procedure in any case)
+  const test::ProcessResult sent = test::run_process(
+      {kExe, "send", "--kind", "Start_North_Finding", "--procedure", "TWO_POSITION", "--hold",
+       "150", "--sensor-id", id, "--domain", domain, "--timeout", "30"});
+  EXPECT_EQ(sent.exit_code, 0) << sent.err;
+  // THEN Health carries the method and the first prompt (waits on echo's output)
+  bool prompted = false;
+  const auto until = std::chrono::steady_clock::now() + 90s;
+  while (!prompted && std::chrono::steady_clock::now() < until && echo.running()) {
+    std::istringstream lines(echo.stdout_text());
+    for (std::string line; std::getline(lines, line);) {
+      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+      if (!j.is_object() || j.value("sensor_id", "") != id) continue;
+      EXPECT_EQ(j.value("alignment_method", ""), "filter");
+      const std::string prompt = j.value("north_finding", "");
+      if (prompt.find("position 1 of 2") != std::string::npos) {
+        prompted = true;
+        EXPECT_EQ(j.value("commands_accepted", 0), 1);
+        break;
+      }
+    }
+    if (!prompted) std::this_thread::sleep_for(200ms);
+  }
+  run.send_signal(SIGTERM);
+  echo.send_signal(SIGTERM);
+  EXPECT_TRUE(prompted) << "run: " << run.stderr_text() << "\necho: " << echo.stderr_text();
+  EXPECT_EQ(run.wait_for(20s).value_or(-1), 0) << run.stderr_text();
+}
+
+TEST_F(EndToEnd, SendRefusesABadNorthFindingProcedureOrHoldBeforeSending) {
+  const test::ProcessResult procedure =
+      test::run_process({kExe, "send", "--kind", "start_north_finding", "--procedure", "spin",
+                         "--domain", std::to_string(kNorthFindingDomain), "--timeout", "1"});
+  EXPECT_NE(procedure.exit_code, 0);
+  EXPECT_NE(procedure.err.find("procedure = \"spin\": allowed two_position, four_position, maytag"),
+            std::string::npos)
+      << procedure.err;
+  const test::ProcessResult hold =
+      test::run_process({kExe, "send", "--kind", "start_north_finding", "--hold", "5", "--domain",
+                         std::to_string(kNorthFindingDomain), "--timeout", "1"});
+  EXPECT_NE(hold.exit_code, 0);
+  EXPECT_NE(hold.err.find("hold_s = 5: out of range, allowed [10, 3600] s"), std::string::npos)
+      << hold.err;
 }
 
 }  // namespace
