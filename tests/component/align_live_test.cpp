@@ -43,7 +43,8 @@ TEST(AlignLive, GivenASerialDeviceThenAlignReturnsOnceAlignedWithinTheWindowPlus
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("state"), "ALIGNED");
   EXPECT_EQ(j.at("end"), "aligned");
-  const double error_deg = std::abs(std::remainder(j.at("heading_deg").get<double>() - 123.4, 360.0));
+  const double error_deg =
+      std::abs(std::remainder(j.at("heading_deg").get<double>() - 123.4, 360.0));
   EXPECT_LT(error_deg, 3.0 * j.at("heading_std_deg").get<double>()) << r.out;
   EXPECT_NE(r.err.find("align: "), std::string::npos) << "progress on stderr: " << r.err;
 }
