@@ -185,7 +185,7 @@ void InputController::after_alignment() noexcept {
   const std::uint32_t position = north_finding_->prompt().position;
   const bool was_holding = north_finding_->prompt().turn_deg == 0.0;
   north_finding_->update(status->motion, solution.attitude.heading_rad,
-                         static_cast<double>(solution.t_ns) / 1.0e9);
+                         static_cast<double>(solution.t_ns) / common::kNsPerS);
   const estimator::NorthFindingPrompt& prompt = north_finding_->prompt();
   if (prompt.position != position || (prompt.turn_deg == 0.0) != was_holding) {
     spdlog::info("north finding: {}", prompt.text);
