@@ -12,13 +12,15 @@ build_packages=(
   libeigen3-dev libgeographiclib-dev
   libcli11-dev libyaml-cpp-dev libspdlog-dev nlohmann-json3-dev
 )
-# Everything else: tests, benchmarks, fuzzing, plots, network test tools.
+# Everything else: tests, benchmarks, fuzzing, plots, network test tools, the real NMEA
+# clients of the client tests (gpsd, gpspipe, pynmea2) and tmux (the monitor test).
 packages=(
   "${build_packages[@]}"
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev iproute2
   gnuplot-nox
   libfastrtps-dev fastddsgen default-jre-headless openssl
+  gpsd gpsd-clients python3-nmea2 tmux
 )
 if [ "${1:-}" = "--build-only" ]; then
   packages=("${build_packages[@]}")

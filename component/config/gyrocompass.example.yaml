@@ -70,7 +70,7 @@ dds:
 
 # NMEA 0183 output to a serial port or UDP (docs/nmea.md)
 nmea:
-  # send NMEA 0183 sentences (HDT, PHTRO, PGYRO) to nmea.destination; one of false, true
+  # send NMEA 0183 sentences (nmea.sentences) to nmea.destination; one of false, true
   enabled: "false"
   # udp://HOST:PORT (one datagram per sentence) or serial:///dev/ttyX?baud=4800 (4800..115200 baud, 8N1); 1..1024 chars
   destination: "udp://127.0.0.1:10110"
@@ -78,6 +78,10 @@ nmea:
   rate_hz: 1.0
   # before ALIGNED: invalid sends HDT with an empty heading, silent leaves HDT (and PHTRO without attitude) out; one of invalid, silent
   when_not_aligned: "invalid"
+  # talker id of HDT and THS (HE gyro, IN integrated navigation, HC, GP, ...); gpsd 3.22 drops HE, reads IN and HC (docs/nmea.md); 2..2 chars of [A-Z]
+  talker: "HE"
+  # the sentences of one group, in the order sent: hdt (true heading), ths (true heading and mode), phtro (pitch, roll), pgyro (status); 1..4 of hdt, ths, phtro, pgyro, no repeats
+  sentences: [hdt, phtro, pgyro]
 
 # ROS 2 mirror topics (docs/interop.md)
 ros2:

@@ -65,7 +65,8 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
   spdlog::info("source {}; sensor_id {}; latitude {} deg, height {} m; window {} s; DDS domain {}",
                source_description_, config_.sensor_id, config_.latitude_deg, config_.height_m,
                config_.alignment.window_s, config_.domain_id);
-  nmea_ = runtime::make_nmea_output(config_.nmea);
+  // THS says S (simulator) instead of A for a heading that comes from the simulated IMU.
+  nmea_ = runtime::make_nmea_output(config_.nmea, config_.source.rfind("sim:", 0) == 0);
   if (config_.ros2.enabled) {
     ros2_ = std::make_unique<Ros2Mirror>(publisher_.participant(), config_.ros2.ros_namespace,
                                          config_.alignment.gyro_bias_rad_s,

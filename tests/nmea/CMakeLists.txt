@@ -21,3 +21,23 @@ target_include_directories(nmea_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(nmea_e2e_test PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(nmea_e2e_test gyrocompass)
+
+# Real NMEA clients (docs/nmea.md): gpsd + gpspipe read `run`'s UDP output with talker IN (DDS
+# domain 210); pynmea2 parses every sentence (domains 211-212). Each exits 77 (skipped, with
+# the reason) only when its client is missing or gpsd cannot start for a reason it names.
+set(nmea_client_dds_xml "${PROJECT_SOURCE_DIR}/tests/component/cyclonedds-loopback.xml")
+add_test(NAME nmea_client.gpsd
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clients/gpsd_test.sh $<TARGET_FILE:gyrocompass>
+          ${nmea_client_dds_xml} 210)
+set_tests_properties(nmea_client.gpsd PROPERTIES LABELS "nmea;e2e;clients" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
+# pynmea2 is a Debian package: the system interpreter, not one earlier on PATH (pyenv).
+find_program(GYROCOMPASS_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT GYROCOMPASS_SYSTEM_PYTHON3)
+  find_program(GYROCOMPASS_SYSTEM_PYTHON3 python3)
+endif()
+add_test(NAME nmea_client.pynmea2
+  COMMAND ${GYROCOMPASS_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/clients/pynmea2_test.py
+          $<TARGET_FILE:gyrocompass> ${nmea_client_dds_xml} 211)
+set_tests_properties(nmea_client.pynmea2 PROPERTIES LABELS "nmea;e2e;clients" TIMEOUT 300
+  SKIP_RETURN_CODE 77)

@@ -70,6 +70,35 @@ TEST(NmeaPolicy, SilentLeavesHeadingOutBeforeAlignment) {
   EXPECT_EQ(test::parse(lines[2])->fields[1], "A");
 }
 
+TEST(NmeaSentenceSet, OrderTalkerAndThsMode) {
+  Fix aligned = collecting();
+  aligned.aligned = true;
+  aligned.state = "ALIGNED";
+  const OutputOptions options{.talker = "IN",
+                              .sentences = {SentenceKind::kThs, SentenceKind::kHdt}};
+  const auto lines = sentences_for(aligned, options);
+  ASSERT_EQ(addresses(lines), (std::vector<std::string>{"INTHS", "INHDT"}));
+  EXPECT_EQ(test::parse(lines[0])->fields, (std::vector<std::string>{"10.00", "A"}));
+  OutputOptions sim = options;
+  sim.simulator = true;
+  EXPECT_EQ(test::parse(sentences_for(aligned, sim)[0])->fields,
+            (std::vector<std::string>{"10.00", "S"}));
+  // Before ALIGNED: V with an empty heading (invalid), or nothing (silent).
+  EXPECT_EQ(test::parse(sentences_for(collecting(), sim)[0])->fields,
+            (std::vector<std::string>{"", "V"}));
+  sim.when_not_aligned = NotAligned::kSilent;
+  EXPECT_TRUE(sentences_for(collecting(), sim).empty());
+}
+
+TEST(NmeaSentenceSet, ParsesNames) {
+  EXPECT_EQ(parse_sentence_kind("ths"), SentenceKind::kThs);
+  EXPECT_STREQ(to_string(SentenceKind::kPgyro), "pgyro");
+  EXPECT_THROW((void)parse_sentence_kind("vtg"), std::invalid_argument);
+  EXPECT_EQ(
+      default_sentences(),
+      (std::vector<SentenceKind>{SentenceKind::kHdt, SentenceKind::kPhtro, SentenceKind::kPgyro}));
+}
+
 TEST(NmeaPolicy, ParsesItsName) {
   EXPECT_EQ(parse_not_aligned("invalid"), NotAligned::kInvalid);
   EXPECT_EQ(parse_not_aligned("silent"), NotAligned::kSilent);
@@ -92,6 +121,11 @@ TEST(NmeaOutput, RejectsBadOptions) {
   EXPECT_THROW(
       Output(OutputOptions{.rate_hz = 1.0, .talker = "HEX"}, std::make_unique<MemorySink>(&lines)),
       std::invalid_argument);
+  EXPECT_THROW(
+      Output(OutputOptions{.rate_hz = 1.0, .talker = "in"}, std::make_unique<MemorySink>(&lines)),
+      std::invalid_argument);
+  EXPECT_THROW(Output(OutputOptions{.sentences = {}}, std::make_unique<MemorySink>(&lines)),
+               std::invalid_argument);
   EXPECT_THROW(Output(OutputOptions{}, nullptr), std::invalid_argument);
 }
 

@@ -56,6 +56,28 @@ TEST(NmeaHdt, InvalidHeadingIsAnEmptyField) {
   EXPECT_EQ(test::parse(hdt(10.0, "GP"))->address, "GPHDT");
 }
 
+TEST(NmeaThs, HeadingAndModeIndicator) {
+  const auto a = test::parse(ths(123.4, ThsMode::kAutonomous, "IN"));
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->address, "INTHS");
+  EXPECT_EQ(a->fields, (std::vector<std::string>{"123.40", "A"}));
+  EXPECT_EQ(test::parse(ths(359.996, ThsMode::kSimulator))->fields,
+            (std::vector<std::string>{"0.00", "S"}));
+  // No heading is never valid, whatever the caller's mode says.
+  EXPECT_EQ(test::parse(ths(std::nullopt, ThsMode::kAutonomous))->fields,
+            (std::vector<std::string>{"", "V"}));
+  EXPECT_EQ(ths(std::nullopt, ThsMode::kNotValid), "$HETHS,,V*14\r\n");
+}
+
+TEST(NmeaTalker, TwoUpperCaseLetters) {
+  EXPECT_TRUE(valid_talker("HE"));
+  EXPECT_TRUE(valid_talker("IN"));
+  EXPECT_FALSE(valid_talker("he"));
+  EXPECT_FALSE(valid_talker("H"));
+  EXPECT_FALSE(valid_talker("HEX"));
+  EXPECT_FALSE(valid_talker("H1"));
+}
+
 TEST(NmeaPhtro, OctansSignLetters) {
   // pitch + = bow up (M), roll + = starboard down = port up (T)
   const auto up_stbd_down = test::parse(phtro(PitchRoll{.pitch_deg = 5.0, .roll_deg = 3.25}));

@@ -199,6 +199,8 @@ std::string expected(const Entry& e) {
       return "expected a string of " + detail::range_text(e, false);
     case Kind::kVector3:
       return "expected a list of 3 numbers, " + detail::range_text(e, true);
+    case Kind::kStringList:
+      return "expected a list of strings, " + detail::range_text(e, false);
     case Kind::kNumber:
     case Kind::kInteger:
       return "expected " + a_number(e);
@@ -256,6 +258,33 @@ class Parser {
           v[static_cast<Eigen::Index>(i)] = number(e, key + "[" + std::to_string(i) + "]", element);
         }
         e.set_vector(config_, v);
+        return;
+      }
+      case Kind::kStringList: {
+        // A YAML list ([hdt, ths]) or, from the command line, one scalar "hdt,ths".
+        std::vector<std::string> items;
+        if (value.IsScalar()) {
+          items = detail::split_list(value.Scalar());
+        } else if (value.IsSequence()) {
+          for (const YAML::Node& item : value) {
+            if (!item.IsScalar()) {
+              fail(origin_,
+                   key + " = " + render(value) + ": " + expected(e) + ", got an item that is " +
+                       kind_of(item),
+                   loc);
+            }
+            items.push_back(item.Scalar());
+          }
+        } else {
+          fail(origin_,
+               key + " = " + render(value) + ": " + expected(e) + ", got " + kind_of(value), loc);
+        }
+        if (auto why = detail::check_list(e, items)) {
+          fail(origin_, key + " = " + render(value) + ": " + *why, loc);
+        }
+        std::string joined;
+        for (const std::string& item : items) joined += (joined.empty() ? "" : ",") + item;
+        e.set_string(config_, joined);
         return;
       }
     }
@@ -463,6 +492,9 @@ void validate(const Config& config, const std::string& origin) {
         }
         break;
       }
+      case Kind::kStringList:
+        why = detail::check_list(e, detail::split_list(e.get_string(config)));
+        break;
     }
     if (why) fail(origin, key + " = " + detail::value_display(e, config) + ": " + *why);
   }
@@ -527,7 +559,8 @@ bool operator==(const Config& a, const Config& b) noexcept {
          a.ownership_strength == b.ownership_strength && a.imu_rate_hz == b.imu_rate_hz &&
          a.attitude_rate_hz == b.attitude_rate_hz && a.nmea.enabled == b.nmea.enabled &&
          a.nmea.destination == b.nmea.destination && a.nmea.rate_hz == b.nmea.rate_hz &&
-         a.nmea.when_not_aligned == b.nmea.when_not_aligned && a.ros2.enabled == b.ros2.enabled &&
+         a.nmea.when_not_aligned == b.nmea.when_not_aligned && a.nmea.talker == b.nmea.talker &&
+         a.nmea.sentences == b.nmea.sentences && a.ros2.enabled == b.ros2.enabled &&
          a.ros2.ros_namespace == b.ros2.ros_namespace && a.security.enabled == b.security.enabled &&
          a.security.identity_ca == b.security.identity_ca &&
          a.security.identity_certificate == b.security.identity_certificate &&

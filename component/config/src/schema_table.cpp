@@ -19,6 +19,17 @@ bool sensor_id_char(char c) {
 }
 
 // A ROS 2 namespace as one or more "/"-separated tokens of [A-Za-z0-9_] (no leading slash).
+bool upper_case_letter(char c) { return c >= 'A' && c <= 'Z'; }
+
+std::string join_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) {
+    if (!out.empty()) out += ',';
+    out += item;
+  }
+  return out;
+}
+
 bool ros_namespace_char(char c) { return sensor_id_char(c) && c != '.' && c != '-'; }
 bool ros_namespace_or_slash_char(char c) { return ros_namespace_char(c) || c == '/'; }
 
@@ -54,6 +65,7 @@ constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false};
 constexpr std::array<std::string_view, 2> kDdsProfiles = {"default", "tether"};
 constexpr std::array<std::string_view, 2> kBooleans = {"false", "true"};
 constexpr std::array<std::string_view, 2> kNmeaNotAligned = {"invalid", "silent"};
+constexpr std::array<std::string_view, 4> kNmeaSentences = {"hdt", "ths", "phtro", "pgyro"};
 constexpr std::array<std::string_view, 2> kOwnershipKinds = {"shared", "exclusive"};
 
 // THE schema. Order = order in files and docs; keep the keys of a section together.
@@ -196,7 +208,7 @@ const std::array kEntries = {
     Entry{.key = "nmea.enabled",
           .kind = Kind::kString,
           .bounds = closed(4, 5),
-          .description = "send NMEA 0183 sentences (HDT, PHTRO, PGYRO) to nmea.destination",
+          .description = "send NMEA 0183 sentences (nmea.sentences) to nmea.destination",
           .choices = kBooleans,
           .get_string = [](const Config& c) -> std::string {
             return c.nmea.enabled ? "true" : "false";
@@ -222,6 +234,23 @@ const std::array kEntries = {
           .choices = kNmeaNotAligned,
           .get_string = [](const Config& c) { return c.nmea.when_not_aligned; },
           .set_string = [](Config& c, const std::string& v) { c.nmea.when_not_aligned = v; }},
+    Entry{.key = "nmea.talker",
+          .kind = Kind::kString,
+          .bounds = closed(2, 2),
+          .description = "talker id of HDT and THS (HE gyro, IN integrated navigation, HC, GP, "
+                         "...); gpsd 3.22 drops HE, reads IN and HC (docs/nmea.md)",
+          .charset = "A-Z",
+          .char_ok = &upper_case_letter,
+          .get_string = [](const Config& c) { return c.nmea.talker; },
+          .set_string = [](Config& c, const std::string& v) { c.nmea.talker = v; }},
+    Entry{.key = "nmea.sentences",
+          .kind = Kind::kStringList,
+          .bounds = closed(1, 4),
+          .description = "the sentences of one group, in the order sent: hdt (true heading), ths "
+                         "(true heading and mode), phtro (pitch, roll), pgyro (status)",
+          .choices = kNmeaSentences,
+          .get_string = [](const Config& c) { return join_list(c.nmea.sentences); },
+          .set_string = [](Config& c, const std::string& v) { c.nmea.sentences = split_list(v); }},
     Entry{.key = "ros2.enabled",
           .kind = Kind::kString,
           .bounds = closed(4, 5),
@@ -415,6 +444,8 @@ std::string type_name(const Entry& e) {
       return "integer";
     case Kind::kVector3:
       return "list of 3 numbers";
+    case Kind::kStringList:
+      return "list of strings";
   }
   return "?";
 }
@@ -437,6 +468,13 @@ std::string range_text(const Entry& e, bool with_unit) {
     case Kind::kVector3:
       r = "each in " + bounds_text(e.bounds);
       break;
+    case Kind::kStringList:
+      r = format_number(e.bounds.min) + ".." + format_number(e.bounds.max) + " of";
+      for (std::size_t i = 0; i < e.choices.size(); ++i) {
+        r += (i == 0 ? " " : ", ");
+        r += e.choices[i];
+      }
+      return r + ", no repeats";
     case Kind::kNumber:
     case Kind::kInteger:
       r = bounds_text(e.bounds);
@@ -503,6 +541,14 @@ std::string value_yaml(const Entry& e, const Config& config) {
       return "[" + format_yaml_float(v.x()) + ", " + format_yaml_float(v.y()) + ", " +
              format_yaml_float(v.z()) + "]";
     }
+    case Kind::kStringList: {
+      std::string out = "[";
+      for (const std::string& item : split_list(e.get_string(config))) {
+        out += out.size() > 1 ? ", " : "";
+        out += item;
+      }
+      return out + "]";
+    }
   }
   return {};
 }
@@ -518,6 +564,7 @@ std::string value_display(const Entry& e, const Config& config) {
     }
     case Kind::kString:
     case Kind::kInteger:
+    case Kind::kStringList:
       return value_yaml(e, config);
   }
   return {};
@@ -531,6 +578,37 @@ std::optional<std::string> check_number(const Entry& e, double x) {
   std::string allowed = bounds_text(b);
   if (!e.unit.empty()) allowed += " " + std::string(e.unit);
   return "out of range, allowed " + allowed;
+}
+
+std::vector<std::string> split_list(std::string_view joined) {
+  std::vector<std::string> items;
+  while (!joined.empty()) {
+    const std::size_t comma = joined.find(',');
+    std::string_view item = joined.substr(0, comma);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    items.emplace_back(item);
+    if (comma == std::string_view::npos) break;
+    joined.remove_prefix(comma + 1);
+  }
+  return items;
+}
+
+std::optional<std::string> check_list(const Entry& e, const std::vector<std::string>& items) {
+  const std::string allowed = "allowed " + range_text(e, false);
+  const auto count = static_cast<double>(items.size());
+  if (count < e.bounds.min || count > e.bounds.max) {
+    return std::to_string(items.size()) + " items, " + allowed;
+  }
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    bool known = false;
+    for (const std::string_view choice : e.choices) known = known || items[i] == choice;
+    if (!known) return quote(items[i]) + " not allowed, " + allowed;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (items[j] == items[i]) return quote(items[i]) + " given twice, " + allowed;
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> check_string(const Entry& e, const std::string& s) {

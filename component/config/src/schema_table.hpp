@@ -9,12 +9,15 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gyrocompass/config/config.hpp"
 
 namespace gyrocompass::config::detail {
 
-enum class Kind : std::uint8_t { kString, kNumber, kInteger, kVector3 };
+/// kStringList: a YAML list of strings, each one of `choices`, its length within `bounds`, no
+/// repeats; the accessors are get_string/set_string with the items joined by ",".
+enum class Kind : std::uint8_t { kString, kNumber, kInteger, kVector3, kStringList };
 
 /// Allowed interval of a number, an integer, each element of a vector, or a string's length.
 struct Bounds {
@@ -62,6 +65,11 @@ struct Section {
 
 /// "number", "integer", "string", "list of 3 numbers".
 [[nodiscard]] std::string type_name(const Entry& e);
+/// The items of a kStringList value ("hdt,ths" -> {"hdt", "ths"}; "" -> {}).
+[[nodiscard]] std::vector<std::string> split_list(std::string_view joined);
+/// Why the items of a kStringList value are not allowed, or nullopt.
+[[nodiscard]] std::optional<std::string> check_list(const Entry& e,
+                                                    const std::vector<std::string>& items);
 /// "[-89, 89]", "(0, 10]" (interval only, no unit).
 [[nodiscard]] std::string bounds_text(const Bounds& b);
 /// "[-89, 89]", "(0, 10]", "each in [-1, 1]", "1..64 chars of [A-Za-z0-9_.-]"; with

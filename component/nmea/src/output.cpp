@@ -17,24 +17,69 @@ const char* to_string(NotAligned policy) noexcept {
   return policy == NotAligned::kSilent ? "silent" : "invalid";
 }
 
+SentenceKind parse_sentence_kind(std::string_view text) {
+  if (text == "hdt") return SentenceKind::kHdt;
+  if (text == "ths") return SentenceKind::kThs;
+  if (text == "phtro") return SentenceKind::kPhtro;
+  if (text == "pgyro") return SentenceKind::kPgyro;
+  throw std::invalid_argument("nmea.sentences item '" + std::string(text) +
+                              "': allowed hdt | ths | phtro | pgyro");
+}
+
+const char* to_string(SentenceKind kind) noexcept {
+  switch (kind) {
+    case SentenceKind::kHdt:
+      return "hdt";
+    case SentenceKind::kThs:
+      return "ths";
+    case SentenceKind::kPhtro:
+      return "phtro";
+    case SentenceKind::kPgyro:
+      return "pgyro";
+  }
+  return "?";
+}
+
+std::vector<SentenceKind> default_sentences() {
+  return {SentenceKind::kHdt, SentenceKind::kPhtro, SentenceKind::kPgyro};
+}
+
+ThsMode ths_mode(bool aligned, bool simulator) noexcept {
+  if (!aligned) return ThsMode::kNotValid;
+  return simulator ? ThsMode::kSimulator : ThsMode::kAutonomous;
+}
+
 std::vector<std::string> sentences_for(const Fix& fix, const OutputOptions& options) {
   std::vector<std::string> out;
   const bool send_empty = options.when_not_aligned == NotAligned::kInvalid;
-  if (fix.aligned) {
-    out.push_back(hdt(fix.heading_deg, options.talker));
-  } else if (send_empty) {
-    out.push_back(hdt(std::nullopt, options.talker));
+  const std::optional<double> heading =
+      fix.aligned ? std::optional<double>(fix.heading_deg) : std::nullopt;
+  for (const SentenceKind kind : options.sentences) {
+    switch (kind) {
+      case SentenceKind::kHdt:
+        if (heading || send_empty) out.push_back(hdt(heading, options.talker));
+        break;
+      case SentenceKind::kThs:
+        if (heading || send_empty) {
+          out.push_back(ths(heading, ths_mode(fix.aligned, options.simulator), options.talker));
+        }
+        break;
+      case SentenceKind::kPhtro:
+        if (fix.attitude_valid) {
+          out.push_back(phtro(PitchRoll{.pitch_deg = fix.pitch_deg, .roll_deg = fix.roll_deg}));
+        } else if (send_empty) {
+          out.push_back(phtro(std::nullopt));
+        }
+        break;
+      case SentenceKind::kPgyro:
+        out.push_back(pgyro(Status{.state = fix.state,
+                                   .heading_valid = fix.aligned,
+                                   .heading_std_deg = fix.heading_std_deg,
+                                   .progress = fix.progress,
+                                   .motion_restarts = fix.motion_restarts}));
+        break;
+    }
   }
-  if (fix.attitude_valid) {
-    out.push_back(phtro(PitchRoll{.pitch_deg = fix.pitch_deg, .roll_deg = fix.roll_deg}));
-  } else if (send_empty) {
-    out.push_back(phtro(std::nullopt));
-  }
-  out.push_back(pgyro(Status{.state = fix.state,
-                             .heading_valid = fix.aligned,
-                             .heading_std_deg = fix.heading_std_deg,
-                             .progress = fix.progress,
-                             .motion_restarts = fix.motion_restarts}));
   return out;
 }
 
@@ -44,8 +89,12 @@ Output::Output(OutputOptions options, std::unique_ptr<Sink> sink)
     throw std::invalid_argument("nmea.rate_hz " + std::to_string(options_.rate_hz) +
                                 ": allowed (0, 100] Hz");
   }
-  if (options_.talker.size() != 2) {
-    throw std::invalid_argument("NMEA talker '" + options_.talker + "': two characters");
+  if (!valid_talker(options_.talker)) {
+    throw std::invalid_argument("nmea.talker '" + options_.talker +
+                                "': allowed two upper-case letters A-Z (HE, IN, HC, GP, ...)");
+  }
+  if (options_.sentences.empty()) {
+    throw std::invalid_argument("nmea.sentences: empty, allowed 1..4 of hdt, ths, phtro, pgyro");
   }
   if (!sink_) throw std::invalid_argument("NMEA output without a sink");
   period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / options_.rate_hz));

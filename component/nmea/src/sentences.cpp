@@ -19,7 +19,23 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
+// "123.45" for a finite heading, rounded to 0.01 deg, then wrapped to [0, 360); "" otherwise.
+std::string heading_field(std::optional<double> heading_deg) {
+  if (!heading_deg || !std::isfinite(*heading_deg)) return {};
+  // Round first, then wrap, so that 359.996 reads 0.00 and never 360.00.
+  double h = std::round(*heading_deg * 100.0) / 100.0;
+  h = std::fmod(h, 360.0);
+  if (h < 0.0) h += 360.0;
+  if (h >= 359.995) h = 0.0;
+  return fixed(h, 2);
+}
+
 }  // namespace
+
+bool valid_talker(std::string_view talker) noexcept {
+  return talker.size() == 2 &&
+         std::all_of(talker.begin(), talker.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+}
 
 std::uint8_t checksum(std::string_view body) noexcept {
   std::uint8_t sum = 0;
@@ -44,15 +60,18 @@ std::string sentence(std::string_view body) {
 std::string hdt(std::optional<double> heading_deg, std::string_view talker) {
   std::string body(talker);
   body += "HDT,";
-  if (heading_deg && std::isfinite(*heading_deg)) {
-    // Round first, then wrap, so that 359.996 reads 0.00 and never 360.00.
-    double h = std::round(*heading_deg * 100.0) / 100.0;
-    h = std::fmod(h, 360.0);
-    if (h < 0.0) h += 360.0;
-    if (h >= 359.995) h = 0.0;
-    body += fixed(h, 2);
-  }
+  body += heading_field(heading_deg);
   body += ",T";
+  return sentence(body);
+}
+
+std::string ths(std::optional<double> heading_deg, ThsMode mode, std::string_view talker) {
+  const std::string field = heading_field(heading_deg);
+  std::string body(talker);
+  body += "THS,";
+  body += field;
+  body += ',';
+  body += field.empty() ? static_cast<char>(ThsMode::kNotValid) : static_cast<char>(mode);
   return sentence(body);
 }
 

@@ -12,20 +12,33 @@
 namespace gyrocompass::runtime {
 using common::kDegPerRad;
 
-std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config) {
+std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config, bool simulator) {
   if (!config.enabled) return nullptr;
-  nmea::OutputOptions options{.rate_hz = config.rate_hz};
+  nmea::OutputOptions options{
+      .rate_hz = config.rate_hz, .talker = config.talker, .simulator = simulator};
   nmea::Destination destination;
+  std::string names;
   try {
     options.when_not_aligned = nmea::parse_not_aligned(config.when_not_aligned);
+    options.sentences.clear();
+    for (const std::string& name : config.sentences) {
+      options.sentences.push_back(nmea::parse_sentence_kind(name));
+      names += (names.empty() ? "" : ", ") + name;
+    }
     destination = nmea::parse_destination(config.destination);
   } catch (const std::invalid_argument& e) {
     throw config::ConfigError(std::string("nmea: ") + e.what());
   }
-  auto output = std::make_unique<nmea::Output>(options, nmea::open_sink(destination));
-  spdlog::info("NMEA 0183 to {} at {} Hz (HDT, PHTRO, PGYRO; before ALIGNED: {})",
-               nmea::to_string(destination), config.rate_hz,
-               nmea::to_string(options.when_not_aligned));
+  std::unique_ptr<nmea::Output> output;
+  try {
+    output = std::make_unique<nmea::Output>(options, nmea::open_sink(destination));
+  } catch (const std::invalid_argument& e) {  // rate, talker, sentences
+    throw config::ConfigError(std::string("nmea: ") + e.what());
+  }
+  spdlog::info("NMEA 0183 to {} at {} Hz (talker {}: {}; before ALIGNED: {}{})",
+               nmea::to_string(destination), config.rate_hz, config.talker, names,
+               nmea::to_string(options.when_not_aligned),
+               simulator ? "; THS mode S, simulator" : "");
   return output;
 }
 

@@ -539,7 +539,7 @@ TEST(ConfigGenerated, GivenTheConfigurationDocThenItHoldsTheSchemaTable) {
 
 TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   const std::vector<KeyInfo> keys = schema();
-  ASSERT_EQ(keys.size(), 36U);
+  ASSERT_EQ(keys.size(), 38U);
   std::set<std::string> seen;
   for (const KeyInfo& k : keys) {
     EXPECT_TRUE(seen.insert(k.key).second) << "duplicate " << k.key;
@@ -558,6 +558,38 @@ TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   EXPECT_EQ(keys[5].range, "[0.01, 1], <= alignment.window_s");
 }
 
+TEST(ConfigSchema, GivenNmeaTalkerAndSentencesThenCheckedAtLoad) {
+  const Config c = parse_config("nmea:\n  talker: IN\n  sentences: [ths, hdt]\n", "t.yaml");
+  EXPECT_EQ(c.nmea.talker, "IN");
+  EXPECT_EQ(c.nmea.sentences, (std::vector<std::string>{"ths", "hdt"}));
+  EXPECT_EQ(Config{}.nmea.sentences, (std::vector<std::string>{"hdt", "phtro", "pgyro"}));
+  Config o;
+  apply_override(o, "nmea.sentences=hdt,ths");
+  EXPECT_EQ(o.nmea.sentences, (std::vector<std::string>{"hdt", "ths"}));
+  apply_override(o, "nmea.sentences=[pgyro]");
+  EXPECT_EQ(o.nmea.sentences, (std::vector<std::string>{"pgyro"}));
+  const auto error = [](const std::string& text) -> std::string {
+    try {
+      (void)parse_config(text, "t.yaml");
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_THAT(error("nmea:\n  talker: in\n"),
+              HasSubstr("nmea.talker = \"in\": character 'i' not allowed, allowed 2..2 chars "
+                        "of [A-Z]"));
+  EXPECT_THAT(error("nmea:\n  talker: HEX\n"), HasSubstr("nmea.talker = \"HEX\": too long"));
+  EXPECT_THAT(error("nmea:\n  sentences: [hdt, vtg]\n"),
+              HasSubstr("nmea.sentences = [hdt, vtg]: \"vtg\" not allowed, allowed 1..4 of hdt, "
+                        "ths, phtro, pgyro, no repeats"));
+  EXPECT_THAT(error("nmea:\n  sentences: [hdt, hdt]\n"), HasSubstr("\"hdt\" given twice"));
+  EXPECT_THAT(error("nmea:\n  sentences: []\n"), HasSubstr("0 items"));
+  Config bad;
+  bad.nmea.talker = "H";
+  EXPECT_THROW(validate(bad), ConfigError);
+}
+
 TEST(ConfigSchema, GivenTheCalibrationFileKeyThenEmptyMeansNoneAndAPathIsKept) {
   Config c = parse_config("bias:\n  calibration_file: \"\"\n", "site.yaml");
   EXPECT_EQ(c.calibration_file, "");
@@ -574,7 +606,7 @@ TEST(ConfigSchema, GivenTheCalibrationFileKeyThenEmptyMeansNoneAndAPathIsKept) {
 
 TEST(ConfigSchema, GivenAValueJustOutsideEachNumericRangeThenRefusedNamingTheKey) {
   for (const KeyInfo& k : schema()) {
-    if (k.type == "string") continue;
+    if (k.type == "string" || k.type == "list of strings") continue;  // not numbers
     // The range text is "[lo, hi]" or "(lo, hi]", or "each in ..." for lists.
     const std::string range = k.range.substr(k.range.find_first_of("[("));
     const double hi = std::stod(range.substr(range.find(',') + 1));

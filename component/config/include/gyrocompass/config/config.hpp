@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
 
@@ -23,6 +24,12 @@ struct NmeaConfig {
   std::string destination = "udp://127.0.0.1:10110";
   double rate_hz = 1.0;  ///< sentence groups per second of device time, (0, 100]
   std::string when_not_aligned = "invalid";  ///< "invalid" (empty HDT field) | "silent" (no HDT)
+  /// Talker id of HDT and THS: two upper-case letters ("HE" gyro north seeking, "IN" integrated
+  /// navigation, "HC", "GP", ...); gpsd 3.22 drops $HE (docs/nmea.md).
+  std::string talker = "HE";
+  /// The sentences of one group, in the order sent; each of "hdt", "ths", "phtro", "pgyro",
+  /// 1..4 of them without repeats.
+  std::vector<std::string> sentences = {"hdt", "phtro", "pgyro"};
 };
 
 /// The optional ROS 2 mirror of `gyrocompass run` (docs/interop.md): sensor_msgs/Imu on

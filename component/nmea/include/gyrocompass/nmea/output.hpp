@@ -21,11 +21,26 @@ enum class NotAligned : std::uint8_t {
 [[nodiscard]] NotAligned parse_not_aligned(std::string_view text);
 [[nodiscard]] const char* to_string(NotAligned policy) noexcept;
 
+/// One sentence of a group (config nmea.sentences).
+enum class SentenceKind : std::uint8_t { kHdt, kThs, kPhtro, kPgyro };
+/// "hdt" | "ths" | "phtro" | "pgyro". @throws std::invalid_argument otherwise.
+[[nodiscard]] SentenceKind parse_sentence_kind(std::string_view text);
+[[nodiscard]] const char* to_string(SentenceKind kind) noexcept;
+/// What is sent today and by default: HDT, PHTRO, PGYRO.
+[[nodiscard]] std::vector<SentenceKind> default_sentences();
+
 struct OutputOptions {
   double rate_hz = 1.0;  ///< sentence groups per second of device time
   NotAligned when_not_aligned = NotAligned::kInvalid;
-  std::string talker = "HE";  ///< HDT talker id
+  std::string talker = "HE";  ///< HDT and THS talker id, two upper-case letters
+  std::vector<SentenceKind> sentences = default_sentences();  ///< the group, in order
+  bool simulator = false;  ///< the source is the simulator: THS mode S instead of A
 };
+
+/// THS mode of a fix: A (S from the simulator) when ALIGNED, V otherwise. E (dead reckoning)
+/// and M (manual) are never sent: the static aligner does not carry a heading through motion,
+/// and there is no manual heading input.
+[[nodiscard]] ThsMode ths_mode(bool aligned, bool simulator) noexcept;
 
 /// One snapshot of the solution, in degrees.
 struct Fix {
@@ -40,17 +55,18 @@ struct Fix {
   std::uint32_t motion_restarts = 0;
 };
 
-/// The sentences of one group, in order HDT, PHTRO, PGYRO, after the not-aligned policy:
-/// HDT carries the heading only when aligned; PHTRO carries pitch/roll when attitude_valid;
-/// a sentence without its value is sent with empty fields (kInvalid) or left out (kSilent);
-/// PGYRO (status) is always sent.
+/// The sentences of one group, in the order of options.sentences, after the not-aligned policy:
+/// HDT and THS carry the heading only when aligned (THS mode A or S, else V); PHTRO carries
+/// pitch/roll when attitude_valid; a sentence without its value is sent with empty fields
+/// (kInvalid) or left out (kSilent); PGYRO (status), when configured, is always sent.
 [[nodiscard]] std::vector<std::string> sentences_for(const Fix& fix, const OutputOptions& options);
 
 /// Paces sentence groups by device time and writes them to a sink. Never blocks, never throws
 /// from update()/emit() (a sink that cannot take a sentence drops and counts it).
 class Output {
  public:
-  /// @throws std::invalid_argument for rate_hz outside (0, 100] or a talker not of 2 letters.
+  /// @throws std::invalid_argument for rate_hz outside (0, 100], a talker not of 2 upper-case
+  ///         letters or an empty sentence list.
   Output(OutputOptions options, std::unique_ptr<Sink> sink);
 
   /// Call on every sample: emits a group when the device time reaches the next slot.

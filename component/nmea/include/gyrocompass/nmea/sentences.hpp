@@ -25,6 +25,24 @@ inline constexpr std::size_t kMaxSentenceLength = 82;
 /// @param talker two-character talker id ("HE": north-seeking gyro)
 [[nodiscard]] std::string hdt(std::optional<double> heading_deg, std::string_view talker = "HE");
 
+/// Mode indicator of THS (IEC 61162-1 ed. 4, 8.3.97): A autonomous, E estimated (dead
+/// reckoning), M manual input, S simulator, V data not valid.
+enum class ThsMode : char {
+  kAutonomous = 'A',
+  kEstimated = 'E',
+  kManual = 'M',
+  kSimulator = 'S',
+  kNotValid = 'V',
+};
+
+/// True heading and status: "$HETHS,123.45,A*hh"; nullopt heading gives "$HETHS,,V*hh" whatever
+/// `mode` says (no heading is never valid). Heading rounded and wrapped as in hdt().
+[[nodiscard]] std::string ths(std::optional<double> heading_deg, ThsMode mode,
+                              std::string_view talker = "HE");
+
+/// True when `talker` is two upper-case letters A-Z.
+[[nodiscard]] bool valid_talker(std::string_view talker) noexcept;
+
 /// Pitch and roll, Octans style: "$PHTRO,<|pitch|>,<M|P>,<|roll|>,<B|T>*hh", 0.01 deg.
 /// M = bow (body x) up, P = bow down; B = port down (starboard up), T = port up (starboard
 /// down). With the project's conventions (pitch positive nose up, roll positive starboard down)
