@@ -56,6 +56,9 @@ class EchoCommand {
   double max_age_ms_ = 0.0;  // --max-age-ms: drop samples older than this by source time; 0 off
   bool tether_ = false;      // --tether: the tether DDS profile
   bool exclusive_ = false;   // --exclusive: EXCLUSIVE ownership reader for Heading/Attitude
+  std::vector<std::string> fields_;  // --fields: top-level fields to print, in order
+  std::string format_ = "json";      // --format: json | table
+  std::string security_file_;        // --security: YAML with the security.* keys
 };
 
 /// `gyrocompass simulate`: writes a simulated recording.

@@ -11,9 +11,12 @@
 #include "gyrocompass/component/dds/reader.hpp"
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
+#include "gyrocompass/component/dds_security.hpp"
 #include "gyrocompass/component/message_json.hpp"
+#include "gyrocompass/component/message_table.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
 #include "gyrocompass/component/topic_types.hpp"
+#include "gyrocompass/config/config.hpp"
 #include "gyrocompass/runtime/signal_stopper.hpp"
 #include "gyrocompass/runtime/stale_filter.hpp"
 #include "gyrocompass/runtime/stamp_clock.hpp"
@@ -29,10 +32,37 @@ struct EchoLimits {
   double max_age_ms;    // StaleFilter limit, 0: off
 };
 
-/// Prints every sample of topic `name` as one JSON line until `limits` or a stop.
+struct EchoOutput {
+  std::vector<std::string> fields;  // empty: all
+  bool table = false;
+};
+
+const std::vector<std::string>& topic_names() {
+  static const std::vector<std::string> names = {"Heading", "Attitude", "Health", "ImuSample",
+                                                 "Calibration"};
+  return names;
+}
+
+std::vector<std::string> fields_of(const std::string& topic) {
+  using namespace gyrocompass::component;
+  if (topic == "Heading") return topic_fields<gyrocompass_Heading>();
+  if (topic == "Attitude") return topic_fields<gyrocompass_Attitude>();
+  if (topic == "Health") return topic_fields<gyrocompass_Health>();
+  if (topic == "ImuSample") return topic_fields<gyrocompass_ImuSample>();
+  return topic_fields<gyrocompass_Calibration>();
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+/// Prints every sample of topic `name` as one JSON line (or one table row) until `limits` or a
+/// stop.
 template <typename T>
 int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::Qos& qos,
-               EchoLimits limits) {
+               EchoLimits limits, const EchoOutput& output) {
   using Clock = std::chrono::steady_clock;
   constexpr std::chrono::milliseconds kPoll{100};
   component::dds::Participant participant(domain_id);
@@ -46,6 +76,14 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
                                            std::chrono::duration<double>(limits.timeout_s));
   runtime::StaleFilter filter(std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double, std::milli>(limits.max_age_ms)));
+  const std::vector<std::string> columns =
+      output.fields.empty() ? component::topic_fields<T>() : output.fields;
+  const component::TableFormat table(columns);
+  if (output.table) {
+    std::fputs(table.header().c_str(), stdout);
+    std::fputc('\n', stdout);
+    std::fflush(stdout);
+  }
   std::uint64_t received = 0;
   while (!stop.stop_requested() && (limits.count == 0 || received < limits.count)) {
     auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(kPoll);
@@ -59,7 +97,11 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
     reader.take([&](const T& sample, const dds_sample_info_t& info) {
       if (limits.count != 0 && received >= limits.count) return;
       if (!filter.accept(info.source_timestamp, now_ns)) return;
-      const std::string line = component::to_json(sample).dump();
+      const nlohmann::json object = component::to_json(sample);
+      const std::string line = output.table ? table.row(object)
+                               : output.fields.empty()
+                                   ? object.dump()
+                                   : component::select_fields(object, output.fields).dump();
       std::fputs(line.c_str(), stdout);
       std::fputc('\n', stdout);
       std::fflush(stdout);
@@ -91,9 +133,34 @@ int echo_topic(std::uint32_t domain_id, const char* name, const component::dds::
 EchoCommand::EchoCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
       "echo", "Subscribe to a gyrocompass topic and print one JSON line per sample");
-  command_->add_option("--topic", topic_, "topic type to print")
-      ->check(CLI::IsMember({"Heading", "Attitude", "Health", "ImuSample", "Calibration"}))
+  command_->add_option("--topic", topic_, "topic type to print (any case: heading, HEALTH)")
+      ->transform(CLI::IsMember(topic_names(), CLI::ignore_case))
       ->capture_default_str();
+  command_
+      ->add_option("--fields", fields_,
+                   "print only these top-level fields, in this order (comma-separated, e.g. "
+                   "heading_deg,state); the names of each topic are in docs/topics.md")
+      ->delimiter(',');
+  command_
+      ->add_option("--format", format_,
+                   "json: one JSON object per line (for scripts); table: a header line and "
+                   "aligned columns (for people)")
+      ->transform(CLI::IsMember({"json", "table"}, CLI::ignore_case))
+      ->capture_default_str();
+  command_->add_option("--security", security_file_,
+                       "join a secured domain: a YAML file with the security.* keys, the same "
+                       "as `run --config` takes (scripts/make-security.sh NAME.yaml, "
+                       "docs/security.md)");
+  // Field names depend on the topic: checked once both are parsed, as a usage error.
+  command_->parse_complete_callback([this] {
+    if (fields_.empty()) return;
+    const std::vector<std::string> allowed = fields_of(topic_);
+    const std::vector<std::string> unknown = component::unknown_fields(fields_, allowed);
+    if (!unknown.empty()) {
+      throw CLI::ValidationError("--fields", "unknown field(s) " + joined(unknown) + " of " +
+                                                 topic_ + "; allowed: " + joined(allowed));
+    }
+  });
   command_->add_option("--count", count_, "exit after N samples (0: no limit)")
       ->capture_default_str();
   command_
@@ -123,25 +190,37 @@ EchoCommand::EchoCommand(CLI::App& parent) {
 int EchoCommand::execute() {
   using namespace gyrocompass::component;
   const EchoLimits limits{count_, timeout_s_, max_age_ms_};
+  const EchoOutput output{.fields = fields_, .table = format_ == "table"};
   if (tether_) select_dds_profile("tether");
+  if (!security_file_.empty()) {
+    // The same security.* keys and the same CYCLONEDDS_URI fragment as `run`.
+    const config::Config security_config = config::load_config(security_file_);
+    if (!security_config.security.enabled) {
+      throw config::ConfigError(security_file_ +
+                                ": security.enabled is false; --security needs a file with "
+                                "security.enabled: true and the six security files");
+    }
+    select_dds_security(security_config.security);
+  }
   const Ownership ownership = exclusive_ ? Ownership::kExclusive : Ownership::kShared;
   if (topic_ == "Heading") {
     return echo_topic<gyrocompass_Heading>(domain_id_, kHeadingTopic,
-                                           latest_value_reader_qos(16, ownership), limits);
+                                           latest_value_reader_qos(16, ownership), limits, output);
   }
   if (topic_ == "Attitude") {
     return echo_topic<gyrocompass_Attitude>(domain_id_, kAttitudeTopic,
-                                            latest_value_reader_qos(16, ownership), limits);
+                                            latest_value_reader_qos(16, ownership), limits, output);
   }
   if (topic_ == "Health") {
-    return echo_topic<gyrocompass_Health>(domain_id_, kHealthTopic, status_reader_qos(), limits);
+    return echo_topic<gyrocompass_Health>(domain_id_, kHealthTopic, status_reader_qos(), limits,
+                                          output);
   }
   if (topic_ == "ImuSample") {
     return echo_topic<gyrocompass_ImuSample>(domain_id_, kImuSampleTopic, sensor_stream_qos(),
-                                             limits);
+                                             limits, output);
   }
   return echo_topic<gyrocompass_Calibration>(domain_id_, kCalibrationTopic, status_reader_qos(),
-                                             limits);
+                                             limits, output);
 }
 
 }  // namespace gyrocompass::app

@@ -21,6 +21,7 @@ gyrocompass_add_gtest(gyrocompass_component_tests
     dds_wrapper_test.cpp
     message_conversion_test.cpp
     message_json_test.cpp
+    echo_table_test.cpp
     stale_filter_test.cpp
     timing_test.cpp
   LIBS gyrocompass::component gyrocompass_component_test_support

@@ -99,6 +99,18 @@ TEST(CliUsage, UnknownEchoTopic) {
   expect_one_line_error(gyrocompass({"echo", "--topic", "Position"}), 2, "Position");
 }
 
+TEST(CliUsage, UnknownEchoFieldListsTheTopicsFields) {
+  const ProcessResult r =
+      gyrocompass({"echo", "--topic", "heading", "--fields", "heading_deg,bogus"});
+  expect_one_line_error(r, 2, "unknown field(s) bogus of Heading; allowed: ");
+  EXPECT_NE(r.err.find("heading_std_rad"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sensor_id"), std::string::npos) << r.err;
+}
+
+TEST(CliUsage, UnknownEchoFormat) {
+  expect_one_line_error(gyrocompass({"echo", "--format", "xml"}), 2, "xml");
+}
+
 TEST(CliUsage, NegativeEchoMaxAge) {
   expect_one_line_error(gyrocompass({"echo", "--max-age-ms", "-5"}), 2, "--max-age-ms");
 }
@@ -193,6 +205,12 @@ TEST_F(CliTest, BadSimulatorOptionIsNamed) {
   expect_one_line_error(gyrocompass({"align", "--source", "sim://?headng=3"}), 1, "headng");
   expect_one_line_error(gyrocompass({"simulate", "--out", path("x.kvh"), "--pitch", "100"}), 1,
                         "pitch");
+}
+
+TEST_F(CliTest, EchoTopicIsCaseInsensitive) {
+  const ProcessResult r =
+      gyrocompass({"echo", "--topic", "hEaLtH", "--domain", "163", "--timeout", "1"});
+  expect_one_line_error(r, 1, "no sample on topic gyrocompass/Health");
 }
 
 TEST_F(CliTest, EchoTimesOutWhenNothingArrives) {

@@ -45,6 +45,7 @@ constexpr std::uint32_t kEchoDomain = 164;
 constexpr std::uint32_t kSignalDomain = 165;
 constexpr std::uint32_t kLateJoinerDomain = 166;
 constexpr std::uint32_t kMaxAgeDomain = 168;
+constexpr std::uint32_t kEchoTableDomain = 169;
 
 double angle_between_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
@@ -214,6 +215,44 @@ TEST_F(EndToEnd, EchoPrintsWhatRunPublishes) {
   const std::optional<int> run_code = run.wait_for(30s);
   ASSERT_TRUE(run_code.has_value());
   EXPECT_EQ(*run_code, 0) << run.stderr_text();
+}
+
+// echo for people: any-case topic, chosen fields, a table with a header and aligned columns.
+TEST_F(EndToEnd, EchoPrintsATableOfTheChosenFields) {
+  const std::string recording = simulate("table.kvh", {"--heading", "42", "--duration", "12"});
+  const std::string id = test::unique_sensor_id("table");
+  test::ChildProcess echo({kExe, "echo", "--topic", "heading", "--format", "TABLE", "--fields",
+                           "sensor_id,state,heading_deg", "--count", "3", "--timeout", "60",
+                           "--domain", std::to_string(kEchoTableDomain)});
+  std::this_thread::sleep_for(500ms);
+  test::ChildProcess run({kExe, "run", "--source", "file://" + recording + "?speed=5", "--domain",
+                          std::to_string(kEchoTableDomain), "--window", "10", "--sensor-id", id});
+  const std::optional<int> echo_code = echo.wait_for(70s);
+  ASSERT_TRUE(echo_code.has_value());
+  EXPECT_EQ(*echo_code, 0) << echo.stderr_text();
+  std::istringstream lines(echo.stdout_text());
+  std::string header;
+  ASSERT_TRUE(std::getline(lines, header)) << echo.stdout_text();
+  const std::size_t state_col = header.find("state");
+  const std::size_t heading_col = header.find("heading_deg");
+  EXPECT_EQ(header.rfind("sensor_id", 0), 0U) << header;
+  ASSERT_NE(state_col, std::string::npos) << header;
+  ASSERT_NE(heading_col, std::string::npos) << header;
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(line.rfind(id + " ", 0), 0U) << line;
+    ASSERT_GT(line.size(), heading_col) << line;
+    EXPECT_NE(line[state_col], ' ') << line;
+    EXPECT_EQ(line[state_col - 1], ' ') << line;
+    const double heading = std::stod(line.substr(heading_col));
+    EXPECT_GE(heading, 0.0);
+    EXPECT_LT(heading, 360.0);
+    ++count;
+  }
+  EXPECT_EQ(count, 3) << echo.stdout_text();
+  const std::optional<int> run_code = run.wait_for(30s);
+  ASSERT_TRUE(run_code.has_value());
 }
 
 TEST_F(EndToEnd, EchoWithMaxAgeDropsASampleStampedTooLongAgo) {

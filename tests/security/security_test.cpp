@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -100,6 +102,46 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
   EXPECT_EQ(plain_echo.stdout_text(), "");
   EXPECT_NE(plain_echo.stderr_text().find("no sample"), std::string::npos)
       << plain_echo.stderr_text();
+  std::filesystem::remove_all(pki);
+}
+
+// `echo --security FILE` joins the secured domain with the security.* YAML that `run --config`
+// takes (DDS domain 213), and a file without security.enabled is refused naming it.
+TEST(DdsSecurity, EchoWithTheSecurityFileOfRunReceivesTheSecuredHeading) {
+  const std::filesystem::path pki = test::make_temp_dir("security-echo");
+  const test::ProcessResult made =
+      test::run_process({"/bin/bash", GYROCOMPASS_MAKE_SECURITY, pki.string()}, 60s);
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  test::use_loopback_dds_config();
+  const std::string id = test::unique_sensor_id("secure-echo");
+  constexpr std::uint32_t kDomain = 213;
+  test::ChildProcess echo({kExe, "echo", "--topic", "heading", "--domain", std::to_string(kDomain),
+                           "--security", (pki / "topside.yaml").string(), "--fields",
+                           "sensor_id,state", "--count", "3", "--timeout", "60"});
+  test::ChildProcess run({kExe, "run", "--source",
+                          "sim://?heading=77&lat=49&seed=3&duration=30&speed=realtime", "--domain",
+                          std::to_string(kDomain), "--window", "5", "--sensor-id", id, "--config",
+                          (pki / "gyrocompass.yaml").string()});
+  const std::optional<int> echo_code = echo.wait_for(90s);
+  ASSERT_TRUE(echo_code.has_value()) << echo.stderr_text();
+  EXPECT_EQ(*echo_code, 0) << echo.stderr_text() << run.stderr_text();
+  std::istringstream lines(echo.stdout_text());
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(line.rfind("{\"sensor_id\":\"" + id + "\",\"state\":\"", 0), 0U) << line;
+    ++count;
+  }
+  EXPECT_EQ(count, 3) << echo.stdout_text();
+
+  // A file whose security.enabled is false: one error line naming the file, exit 1.
+  const std::string plain = (pki / "plain.yaml").string();
+  std::ofstream(plain) << "sensor_id: x\n";
+  const test::ProcessResult refused =
+      test::run_process({kExe, "echo", "--security", plain, "--timeout", "1"}, 30s);
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_NE(refused.err.find(plain + ": security.enabled is false"), std::string::npos)
+      << refused.err;
   std::filesystem::remove_all(pki);
 }
 
