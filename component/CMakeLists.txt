@@ -36,6 +36,7 @@ add_library(gyrocompass_component STATIC
   src/imu_measurement.cpp
   src/message_json.cpp
   src/message_table.cpp
+  src/monitor.cpp
   src/publisher.cpp
   src/topic_qos.cpp
   src/dds_security.cpp

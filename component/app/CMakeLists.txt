@@ -1,10 +1,11 @@
 # gyrocompass: the executable and composition root, the only CLI11 user. Each subcommand
-# (run | align | echo | simulate | calibrate | allan | bearing | send) parses its options here
+# (run | align | echo | monitor | simulate | calibrate | allan | bearing | send) parses its options here
 # and calls a library: the component (DDS), the tools (offline jobs) or the simulator.
 add_executable(gyrocompass
   main.cpp
   align_command.cpp
   echo_command.cpp
+  monitor_command.cpp
   run_command.cpp
   simulate_command.cpp
   overrides.cpp

@@ -61,6 +61,22 @@ class EchoCommand {
   std::string security_file_;        // --security: YAML with the security.* keys
 };
 
+/// `gyrocompass monitor`: one terminal screen of every gyrocompass on a domain.
+class MonitorCommand {
+ public:
+  explicit MonitorCommand(CLI::App& parent);
+  [[nodiscard]] bool selected() const { return command_->parsed(); }
+  int execute();
+
+ private:
+  CLI::App* command_;
+  std::uint32_t domain_id_ = 0;
+  double refresh_s_ = 0.5;
+  double duration_s_ = 0.0;
+  bool tether_ = false;  // --tether: the tether DDS profile
+  bool plain_ = false;   // --plain: no ANSI clear-screen
+};
+
 /// `gyrocompass simulate`: writes a simulated recording.
 class SimulateCommand {
  public:

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     gyrocompass::app::RunCommand run(app);
     gyrocompass::app::AlignCommand align(app);
     gyrocompass::app::EchoCommand echo(app);
+    gyrocompass::app::MonitorCommand monitor(app);
     gyrocompass::app::SimulateCommand simulate(app);
     gyrocompass::app::CalibrateCommand calibrate(app);
     gyrocompass::app::AllanCommand allan(app);
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     if (run.selected()) return run.execute();
     if (align.selected()) return align.execute();
     if (echo.selected()) return echo.execute();
+    if (monitor.selected()) return monitor.execute();
     if (simulate.selected()) return simulate.execute();
     if (calibrate.selected()) return calibrate.execute();
     if (allan.selected()) return allan.execute();

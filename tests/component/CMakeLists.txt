@@ -22,6 +22,7 @@ gyrocompass_add_gtest(gyrocompass_component_tests
     message_conversion_test.cpp
     message_json_test.cpp
     echo_table_test.cpp
+    monitor_test.cpp
     stale_filter_test.cpp
     timing_test.cpp
   LIBS gyrocompass::component gyrocompass_component_test_support
@@ -57,3 +58,10 @@ gyrocompass_add_gtest(gyrocompass_e2e_tests
 target_compile_definitions(gyrocompass_e2e_tests PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(gyrocompass_e2e_tests gyrocompass)
+
+# `gyrocompass monitor` in tmux against two `run`s (DDS domains 214-215; docs/monitor.md).
+add_test(NAME gyrocompass_monitor_tmux
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_tmux.sh $<TARGET_FILE:gyrocompass>
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} 214)
+set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 300
+  SKIP_RETURN_CODE 77)

@@ -111,6 +111,10 @@ TEST(CliUsage, UnknownEchoFormat) {
   expect_one_line_error(gyrocompass({"echo", "--format", "xml"}), 2, "xml");
 }
 
+TEST(CliUsage, MonitorRefreshOutOfRange) {
+  expect_one_line_error(gyrocompass({"monitor", "--refresh", "0"}), 2, "--refresh");
+}
+
 TEST(CliUsage, NegativeEchoMaxAge) {
   expect_one_line_error(gyrocompass({"echo", "--max-age-ms", "-5"}), 2, "--max-age-ms");
 }
@@ -211,6 +215,15 @@ TEST_F(CliTest, EchoTopicIsCaseInsensitive) {
   const ProcessResult r =
       gyrocompass({"echo", "--topic", "hEaLtH", "--domain", "163", "--timeout", "1"});
   expect_one_line_error(r, 1, "no sample on topic gyrocompass/Health");
+}
+
+TEST_F(CliTest, MonitorForADurationPrintsItsScreen) {
+  const ProcessResult r = gyrocompass({"monitor", "--domain", "163", "--duration", "1.2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("gyrocompass monitor: DDS domain 163, 0 gyrocompass(es)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("SENSOR_ID"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << "no ANSI codes when not a terminal";
 }
 
 TEST_F(CliTest, EchoTimesOutWhenNothingArrives) {

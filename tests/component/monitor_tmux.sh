@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# `gyrocompass monitor` driven in tmux and read off the screen: two `run`s with different
+# sensor_ids on DDS domain DOMAIN, the monitor in a detached tmux session (private tmux server),
+# `tmux capture-pane -p` polled until both sensor_ids are ALIGNED, then the columns checked.
+# Then the same over the tether profile (run --tether, monitor --tether, peers localhost) on
+# DOMAIN+1. Usage: monitor_tmux.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DOMAIN
+set -uo pipefail
+bin=$1
+export CYCLONEDDS_URI="file://$2"
+domain=$3
+command -v tmux >/dev/null || { echo "SKIP: tmux not installed (Debian package tmux)"; exit 77; }
+work=$(mktemp -d)
+sock="gc-monitor-$$"
+pids=()
+cleanup() {
+  tmux -L "$sock" kill-server 2>/dev/null
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL: $*" >&2
+  echo "--- screen" >&2
+  cat "$work/screen" >&2 2>/dev/null
+  for f in "$work"/*.err; do [ -s "$f" ] && { echo "--- $f" >&2; tail -5 "$f" >&2; }; done
+  exit 1
+}
+
+# Column of the header word $2 in the header line of screen file $1 (0-based), and the text of a
+# row from that column on.
+column_of() { awk -v w="$2" '/^SENSOR_ID/ { print index($0, w) - 1; exit }' "$1"; }
+row_of() { grep -m1 "^$2 " "$1"; }
+field_at() { # file sensor_id header-word: the word of that row under that header
+  local col
+  col=$(column_of "$1" "$3")
+  row_of "$1" "$2" | cut -c$((col + 1))- | awk '{print $1}'
+}
+
+phase() {
+  local name=$1 dom=$2 flag=$3
+  local a="mon-a-$$" b="mon-b-$$"
+  for id in "$a" "$b"; do
+    "$bin" run $flag --source 'sim://?duration=300&speed=realtime&heading=45' --window 3 \
+      --domain "$dom" --sensor-id "$id" >/dev/null 2>"$work/$name-$id.err" &
+    pids+=($!)
+  done
+  tmux -L "$sock" new-session -d -s "$name" -x 200 -y 40 \
+    "exec $bin monitor $flag --domain $dom 2>$work/$name-monitor.err" ||
+    fail "$name: tmux new-session"
+  local end=$((SECONDS + 120)) ok=0
+  while ((SECONDS < end)); do
+    sleep 0.5
+    tmux -L "$sock" capture-pane -p -t "$name" >"$work/screen" 2>/dev/null || continue
+    # Both ALIGNED, and a Health sent after the monitor matched (the tether profile sends Health
+    # less often, and the first report of a run predates the monitor's readers).
+    if [ "$(field_at "$work/screen" "$a" STATE)" = ALIGNED ] &&
+      [ "$(field_at "$work/screen" "$b" STATE)" = ALIGNED ] &&
+      [[ "$(field_at "$work/screen" "$a" READERS)" =~ ^[1-9] ]] &&
+      [[ "$(field_at "$work/screen" "$b" READERS)" =~ ^[1-9] ]]; then
+      ok=1
+      break
+    fi
+  done
+  [ $ok = 1 ] || fail "$name: both sensor_ids not ALIGNED with a Health counting the monitor within 120 s"
+  grep -q "DDS domain $dom" "$work/screen" || fail "$name: title"
+  for id in "$a" "$b"; do
+    # HEADING: 45 deg +/- sigma (sim ARW 0.012 deg/sqrt(h), 3 s window: a few deg); the value
+    # only has to be plausible here, the accuracy tests check it.
+    local col heading sigma
+    col=$(column_of "$work/screen" HEADING)
+    read -r heading _ sigma < <(row_of "$work/screen" "$id" | cut -c$((col + 1))-)
+    awk -v h="$heading" -v s="$sigma" 'BEGIN { exit !(h >= 0 && h < 360 && s > 0 && s < 90) }' ||
+      fail "$name: $id heading '$heading' sigma '$sigma'"
+    [ "$(field_at "$work/screen" "$id" PROGRESS)" = "100%" ] || fail "$name: $id progress"
+    [ "$(field_at "$work/screen" "$id" SOURCE)" = OK ] || fail "$name: $id source state"
+    [ "$(field_at "$work/screen" "$id" DEVICE)" = NOT_APPLICABLE ] || fail "$name: $id device"
+    local rate
+    rate=$(field_at "$work/screen" "$id" RATE_HZ)
+    [[ "$rate" =~ ^[0-9]+/1000$ ]] || fail "$name: $id rate '$rate'"
+    [ "$(field_at "$work/screen" "$id" ERRORS)" = 0 ] || fail "$name: $id errors"
+    # The monitor itself is a Heading and a Health reader of each gyrocompass.
+    [[ "$(field_at "$work/screen" "$id" READERS)" =~ ^[1-9][0-9]*/[0-9]+/[1-9][0-9]*$ ]] ||
+      fail "$name: $id readers '$(field_at "$work/screen" "$id" READERS)'"
+  done
+  echo "$name: OK"
+  sed -n 1,6p "$work/screen"
+  tmux -L "$sock" kill-session -t "$name"
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  pids=()
+}
+
+phase default "$domain" ""
+GYROCOMPASS_PEERS=localhost phase tether "$((domain + 1))" --tether
+echo PASS
