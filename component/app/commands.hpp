@@ -60,6 +60,25 @@ class EchoCommand {
   double max_age_ms_ = 0.0;  // --max-age-ms: drop samples older than this by source time; 0 off
   bool tether_ = false;      // --tether: the tether DDS profile
   bool exclusive_ = false;   // --exclusive: EXCLUSIVE ownership reader for Heading/Attitude
+  std::vector<std::string> fields_;  // --fields: top-level fields to print, in order
+  std::string format_ = "json";      // --format: json | table
+  std::string security_file_;        // --security: YAML with the security.* keys
+};
+
+/// `gyrocompass monitor`: one terminal screen of every gyrocompass on a domain.
+class MonitorCommand {
+ public:
+  explicit MonitorCommand(CLI::App& parent);
+  [[nodiscard]] bool selected() const { return command_->parsed(); }
+  int execute();
+
+ private:
+  CLI::App* command_;
+  std::uint32_t domain_id_ = 0;
+  double refresh_s_ = 0.5;
+  double duration_s_ = 0.0;
+  bool tether_ = false;  // --tether: the tether DDS profile
+  bool plain_ = false;   // --plain: no ANSI clear-screen
 };
 
 /// `gyrocompass simulate`: writes a simulated recording.

@@ -21,6 +21,8 @@ gyrocompass_add_gtest(gyrocompass_component_tests
     dds_wrapper_test.cpp
     message_conversion_test.cpp
     message_json_test.cpp
+    echo_table_test.cpp
+    monitor_test.cpp
     stale_filter_test.cpp
     timing_test.cpp
   LIBS gyrocompass::component gyrocompass_component_test_support
@@ -68,3 +70,10 @@ target_include_directories(gyrocompass_align_live_tests PRIVATE "${CMAKE_CURRENT
 target_compile_definitions(gyrocompass_align_live_tests PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(gyrocompass_align_live_tests gyrocompass)
+
+# `gyrocompass monitor` in tmux against two `run`s (DDS domains 214-215; docs/monitor.md).
+add_test(NAME gyrocompass_monitor_tmux
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_tmux.sh $<TARGET_FILE:gyrocompass>
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} 214)
+set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
