@@ -45,8 +45,9 @@ void ConfigOverrides::add_to(CLI::App& command, Flags flags) {
       "sample (overrides the config's bias.calibration_file and bias.* values)");
   method_opt_ = command
                     .add_option("--method", method_,
-                                "alignment method: triad (still base) or filter (still or "
-                                "moving base, bias states); overrides alignment.method")
+                                "alignment method: filter (default; still or moving base, bias "
+                                "states) or triad (the paper's static TRIAD); overrides "
+                                "alignment.method")
                     ->transform(method_validator());
   command.add_option("--set", assignments_,
                      "override any config key, e.g. --set alignment.block_s=0.2 (repeatable; "

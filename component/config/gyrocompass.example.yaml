@@ -30,7 +30,7 @@ alignment:
   # allowed relative difference of |mean accel| from normal gravity; (0, 1]
   gravity_tolerance: 0.05
   # triad: static TRIAD over the window (still base only); filter: bias-estimating Kalman filter, still or moving base, north finding; one of triad, filter
-  method: "triad"
+  method: "filter"
   # filter: 1-sigma gyro bias left after calibration (per axis); [0, 36000] deg/h
   gyro_bias_prior_deg_h: 0.05
   # filter: 1-sigma accelerometer bias left after calibration (per axis); [0, 1000] mg

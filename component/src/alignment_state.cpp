@@ -14,6 +14,8 @@ gyrocompass_AlignmentState to_idl_state(estimator::AlignmentState state) noexcep
       return gyrocompass_MOTION_DETECTED;
     case estimator::AlignmentState::kFault:
       return gyrocompass_FAULT;
+    case estimator::AlignmentState::kNavigating:
+      return gyrocompass_NAVIGATING;
   }
   return gyrocompass_FAULT;
 }
@@ -30,6 +32,8 @@ const char* state_name(gyrocompass_AlignmentState state) noexcept {
       return "MOTION_DETECTED";
     case gyrocompass_FAULT:
       return "FAULT";
+    case gyrocompass_NAVIGATING:
+      return "NAVIGATING";
   }
   return "UNKNOWN";
 }

@@ -195,7 +195,17 @@ void Component::on_sample(const hal::ImuSample& sample) {
     publisher_.publish(
         make_imu_sample(sample, config_.sensor_id, to_idl_time(stamp_clock_.host_ns(sample.t_ns))));
   }
-  if (nmea_) nmea_->update(sample.t_ns, runtime::to_nmea_fix(aligner_.solution()));
+  if (nmea_) {
+    if (config_.latitude_deg != earth_rate_latitude_deg_) {
+      earth_rate_latitude_deg_ = config_.latitude_deg;
+      try {  // the latitude was validated (config, Position); keep the last rate if not
+        omega_ie_n_rad_s_ =
+            estimator::EarthModel(config_.latitude_deg, config_.height_m).omega_ie_n_rad_s();
+      } catch (...) {  // NOLINT(bugprone-empty-catch): the sample loop never throws
+      }
+    }
+    nmea_->update(sample.t_ns, runtime::to_nmea_fix(aligner_.solution(), omega_ie_n_rad_s_));
+  }
 }
 
 RunSummary Component::run() {

@@ -64,7 +64,7 @@ std::string progress_text(const MonitorRow& row) {
     return row.campaign_prompt;
   }
   if (!row.has_heading) return "-";
-  if (row.state == "ALIGNED") return "100%";
+  if (row.state == "ALIGNED" || row.state == "NAVIGATING") return "100%";
   return format("%.0f%%", std::clamp(row.progress, 0.0, 1.0) * 100.0);
 }
 

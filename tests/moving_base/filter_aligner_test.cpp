@@ -128,6 +128,39 @@ TEST(FilterAligner, ATiltChangeOfThirtyDegreesIsTrackedWithoutAHeadingOutsideThr
   }
 }
 
+TEST(FilterAligner, TurnsAfterAlignmentAreNavigatingWithAHeadingWithinItsGrowingSigma) {
+  // 300 s still, then turns of up to 180 deg with a 1 deg roll sway, unaided.
+  const Scenario s = maneuvers(3, 300.0, 240.0);
+  FilterAligner filter(s.filter, EarthModel(49.0, 0.0));
+  int navigating = 0;
+  int without_heading = 0;
+  double worst = 0.0;
+  double sigma_at_start = 0.0;
+  double sigma_max = 0.0;
+  std::int64_t last_t_ns = -1;
+  run<FilterAligner>(
+      s, filter, {}, [&](double t_s, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
+        const auto& sol = f.solution();
+        if (t_s < 300.0 || sol.t_ns == last_t_ns) return;
+        last_t_ns = sol.t_ns;
+        if (!sol.attitude_valid || !estimator::is_aligned(sol.state)) ++without_heading;
+        if (sol.state == AlignmentState::kNavigating) ++navigating;
+        const double sigma_deg = sol.uncertainty.heading_std_rad / kDeg;
+        if (sigma_at_start == 0.0) sigma_at_start = sigma_deg;
+        sigma_max = std::max(sigma_max, sigma_deg);
+        const double truth = m.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
+        const double e = wrap_deg(sol.attitude.heading_rad / kDeg - truth);
+        worst = std::max(worst, std::abs(e) / sigma_deg);
+      });
+  EXPECT_EQ(without_heading, 0);
+  // Four turns of 15-30 s each, reported every 0.1 s while they last.
+  EXPECT_GT(navigating, 4 * 150);
+  EXPECT_EQ(filter.solution().state, AlignmentState::kAligned);
+  EXPECT_LT(worst, 3.5);
+  EXPECT_GE(sigma_max, sigma_at_start);
+  EXPECT_EQ(filter.status().restarts, 0U);
+}
+
 estimator::ImuMeasurement still_sample(std::int64_t t_ns, double accel_scale = 1.0) {
   // A level IMU facing north at 49 deg: earth rate and gravity only.
   const EarthModel earth(49.0, 0.0);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenarios.hpp"
@@ -21,6 +22,8 @@ struct Row {
   double sum_e2 = 0.0;
   double sum_s2 = 0.0;
   double worst_ratio = 0.0;
+  double sum_nees = 0.0;
+  int n_nees = 0;
   int n = 0;
   int aligned = 0;
   [[nodiscard]] double rms() const { return std::sqrt(sum_e2 / n); }
@@ -29,8 +32,12 @@ struct Row {
     sum_e2 += c.heading_error_deg * c.heading_error_deg;
     sum_s2 += c.heading_std_deg * c.heading_std_deg;
     worst_ratio = std::max(worst_ratio, std::abs(c.heading_error_deg) / c.heading_std_deg);
+    if (std::isfinite(c.attitude_nees)) {
+      sum_nees += c.attitude_nees;
+      ++n_nees;
+    }
     ++n;
-    aligned += c.state == est::AlignmentState::kAligned ? 1 : 0;
+    aligned += est::is_aligned(c.state) ? 1 : 0;
   }
 };
 
@@ -41,6 +48,37 @@ struct Limit {
   double ratio_lo = 0.0;
   double ratio_hi = 0.0;
 };
+
+// Two-sided 95 % band of the mean of n chi-square(3) values (Wilson-Hilferty for chi2(3n)).
+std::pair<double, double> nees_band(int n) {
+  const double k = 3.0 * n;
+  auto quantile = [k](double z) {
+    const double c = 2.0 / (9.0 * k);
+    return k * std::pow(1.0 - c + z * std::sqrt(c), 3.0);
+  };
+  return {quantile(-1.96) / n, quantile(1.96) / n};
+}
+
+// The attitude NEES of the filter at each check time: its mean over the seeds should lie in
+// the 95 % band of chi-square(3) means when the 3 x 3 covariance is honest.
+void print_nees(const std::string& name, const std::vector<double>& times,
+                const std::vector<Row>& rows) {
+  std::string text;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const Row& r = rows[i];
+    if (r.n_nees == 0) continue;
+    const auto [lo, hi] = nees_band(r.n_nees);
+    char part[160];
+    std::snprintf(part, sizeof part, "%s%.0f s: %.2f (band [%.2f, %.2f], %s)",
+                  text.empty() ? "" : "; ", times[i], r.sum_nees / r.n_nees, lo, hi,
+                  r.sum_nees / r.n_nees >= lo && r.sum_nees / r.n_nees <= hi ? "in" : "out");
+    text += part;
+  }
+  if (!text.empty()) {
+    std::printf("|  |  |  |  |  |  |  |  |  | %s attitude NEES (3 dof, mean over seeds): %s |  |  |\n",
+                name.c_str(), text.c_str());
+  }
+}
 
 void print_row(const std::string& name, const char* method, double t_s, const Row& r,
                const Limit& limit) {
@@ -104,6 +142,7 @@ void campaign(const std::string& name, int seeds, const std::vector<double>& tim
     print_row(name, "filter", times[i], filter_rows[i], limit);
     if (with_triad) print_row(name, "triad", times[i], triad_rows[i], Limit{});
   }
+  print_nees(name, times, filter_rows);
   if (bias_checked > 0) {
     std::printf(
         "|  |  |  |  |  |  |  |  |  | horizontal gyro bias: %d of %d within 3 sigma of "
@@ -141,6 +180,46 @@ void tilt_campaign(int seeds) {
       "| tilt 30 deg at 15 s | filter | every 0.1 s | %d |  |  |  | %.2f |  | "
       "%.2f %% of %ld solutions beyond 3 sigma (limit 1 %%, worst 4) | - | %s |\n",
       seeds, worst, share, total, share <= 1.0 && worst <= 4.0 ? "pass" : "fail");
+}
+
+// Navigation without aiding: every solution after the 300 s still start, over 10 min of turns
+// with sway. Limits (issue 12): a heading in every one, RMS <= 0.4 deg, max <= 0.6 deg, >= 95 %
+// within 3 sigma.
+void maneuvers_campaign(int seeds) {
+  double sum_e2 = 0.0;
+  double worst_deg = 0.0;
+  long within = 0;
+  long total = 0;
+  long without_heading = 0;
+  long navigating = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const mb::Scenario s = mb::maneuvers(static_cast<std::uint64_t>(seed));
+    est::FilterAligner filter(s.filter, est::EarthModel(s.lat_deg, s.height_m));
+    std::int64_t last_t_ns = -1;
+    mb::run<est::FilterAligner>(
+        s, filter, {}, [&](double t_s, const est::FilterAligner& f, const auto& model) {
+          const auto& sol = f.solution();
+          if (t_s < 300.0 || sol.t_ns == last_t_ns) return;
+          last_t_ns = sol.t_ns;
+          if (!sol.attitude_valid || !est::is_aligned(sol.state)) ++without_heading;
+          navigating += sol.state == est::AlignmentState::kNavigating ? 1 : 0;
+          const double truth = model.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
+          const double e = mb::wrap_deg(sol.attitude.heading_rad / mb::kDeg - truth);
+          sum_e2 += e * e;
+          worst_deg = std::max(worst_deg, std::abs(e));
+          within += std::abs(e) <= 3.0 * sol.uncertainty.heading_std_rad / mb::kDeg ? 1 : 0;
+          ++total;
+        });
+  }
+  const double rms = std::sqrt(sum_e2 / static_cast<double>(total));
+  const double share = 100.0 * static_cast<double>(within) / static_cast<double>(total);
+  const bool ok = without_heading == 0 && rms <= 0.4 && worst_deg <= 0.6 && share >= 95.0;
+  std::printf(
+      "| maneuvers 300 s still + 600 s turns, unaided | filter | every 0.1 s | %d | %.3f |  |  |  "
+      "|  | RMS <= 0.4, max %.3f (<= 0.6), %.1f %% within 3 sigma (>= 95 %%), %ld of %ld "
+      "without heading (0), %.0f %% NAVIGATING | - | %s |\n",
+      seeds, rms, worst_deg, share, without_heading, total,
+      100.0 * static_cast<double>(navigating) / static_cast<double>(total), ok ? "pass" : "fail");
 }
 
 bool wanted(const std::vector<std::string>& names, const std::string& name) {
@@ -235,5 +314,6 @@ int main(int argc, char** argv) {
         false);
   }
   if (wanted(names, "tilt")) tilt_campaign(seeds);
+  if (wanted(names, "maneuvers")) maneuvers_campaign(seeds);
   return 0;
 }

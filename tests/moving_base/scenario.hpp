@@ -4,9 +4,11 @@
 // rounded to float32 as Format A carries them), and the heading error against the
 // trajectory's own truth at chosen times.
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -37,6 +39,9 @@ struct Check {
   double t_s = 0.0;
   double heading_error_deg = 0.0;  ///< estimate - truth, wrapped to (-180, 180]
   double heading_std_deg = 0.0;
+  /// Normalised estimation error squared of (roll, pitch, heading) with the reported 3 x 3
+  /// covariance; NaN when that covariance is not positive definite.
+  double attitude_nees = 0.0;
   estimator::AlignmentState state = estimator::AlignmentState::kWaiting;
   bool valid = false;
 };
@@ -89,6 +94,14 @@ std::vector<Check> run(const Scenario& s, Aligner& aligner,
       c.state = sol.state;
       c.heading_error_deg = wrap_deg(sol.attitude.heading_rad / kDeg - truth);
       c.heading_std_deg = sol.uncertainty.heading_std_rad / kDeg;
+      const auto truth_attitude = gen.model().at(t_sol);
+      const Eigen::Vector3d e_rad(
+          wrap_deg(sol.attitude.roll_rad / kDeg - truth_attitude.roll_deg) * kDeg,
+          wrap_deg(sol.attitude.pitch_rad / kDeg - truth_attitude.pitch_deg) * kDeg,
+          c.heading_error_deg * kDeg);
+      const Eigen::LLT<Eigen::Matrix3d> llt(sol.uncertainty.covariance_rpy_rad2);
+      c.attitude_nees = llt.info() == Eigen::Success ? e_rad.dot(llt.solve(e_rad))
+                                                     : std::numeric_limits<double>::quiet_NaN();
       checks.push_back(c);
       ++next;
     }

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "gyrocompass/common/units.hpp"
 #include "scenario.hpp"
 
 namespace gyrocompass::moving_base {
@@ -46,6 +47,11 @@ inline Scenario still(std::uint64_t seed, double duration_s, double prior_deg_h 
   s.errors.seed = seed;
   s.duration_s = duration_s;
   s.filter = filter_config(prior_deg_h, 30.0);
+  // The accelerometer bias is drawn from the filter's prior too, so that the attitude NEES
+  // (tilt included) tests the covariance against errors of the size it claims.
+  std::normal_distribution<double> accel_bias_mg(0.0, s.filter.accel_bias_prior_m_s2 /
+                                                          common::kStandardGravity_m_s2 * 1e3);
+  for (double& b : s.errors.accel_bias_mg) b = accel_bias_mg(rng);
   return s;
 }
 
@@ -73,7 +79,7 @@ inline Scenario sway_100hz_quantised(std::uint64_t seed, double duration_s,
   s.rate_hz = 100.0;
   s.float32 = false;
   s.errors.gyro_quantum_rad = 0.1 / 3600.0 * kDeg;
-  s.errors.accel_quantum_m_s = 125e-6 * 9.80665;  // 125 ug.s (g0: the unit's definition)
+  s.errors.accel_quantum_m_s = 125e-6 * common::kStandardGravity_m_s2;  // 125 ug.s
   return s;
 }
 
@@ -126,6 +132,37 @@ inline Scenario vibration(std::uint64_t seed, double duration_s) {
   s.trajectory.roll = {0.02, 1.0 / 30.0, phase(rng)};
   s.trajectory.pitch = {0.02, 1.0 / 25.0, phase(rng)};
   s.trajectory.down = {20e-6, 1.0 / 45.0, phase(rng)};
+  return s;
+}
+
+/// Navigation without aiding (issue 12's first acceptance case): `still_s` still, then
+/// `moving_s` of maneuvers: yaw turns of up to 180 deg (random sign and size, 15-30 s each,
+/// one every 60 s) with a roll sway of 1 deg at 7 s made of smooth +/-2 deg roll swings, the
+/// IMU 1.1 m from the centre of rotation. Calibrated gyro (prior 0.01 deg/h).
+/// Not simulated: the surge oscillation (the simulator's translation cannot start late).
+inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double moving_s = 600.0) {
+  Scenario s = still(seed, still_s + moving_s);
+  s.name = "maneuvers";
+  std::mt19937_64 rng(seed * 9973 + 17);
+  std::uniform_real_distribution<double> turn(45.0, 180.0);
+  std::uniform_real_distribution<double> turn_s(15.0, 30.0);
+  std::bernoulli_distribution left(0.5);
+  auto& t = s.trajectory;
+  t.lever_arm_b_m = Eigen::Vector3d(0.4, 0.3, -0.98);
+  for (double start = still_s + 10.0; start + 30.0 < still_s + moving_s; start += 60.0) {
+    const double angle = turn(rng) * (left(rng) ? -1.0 : 1.0);
+    t.maneuvers.push_back({start, turn_s(rng), angle, 0.0, 0.0});
+  }
+  // Roll sway: +1, then -2, +2, ... each over half a 7 s period, back to 0 at the end.
+  double sign = 1.0;
+  double roll = 0.0;
+  for (double start = still_s; start + 3.5 <= still_s + moving_s - 3.5; start += 3.5) {
+    const double target = sign;
+    t.maneuvers.push_back({start, 3.5, 0.0, 0.0, target - roll});
+    roll = target;
+    sign = -sign;
+  }
+  t.maneuvers.push_back({still_s + moving_s - 3.5, 3.5, 0.0, 0.0, -roll});
   return s;
 }
 

@@ -2,10 +2,13 @@
 // the output (component/src/nmea_output.cpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <string>
 
 #include "gyrocompass/config/config.hpp"
+#include "gyrocompass/estimator/alignment/triad.hpp"
+#include "gyrocompass/estimator/earth_model.hpp"
 #include "gyrocompass/runtime/nmea_output.hpp"
 #include "nmea_parser.hpp"
 #include "udp_receiver.hpp"
@@ -58,6 +61,41 @@ TEST(NmeaFix, GivenMotionOrFaultThenNothingValid) {
     EXPECT_FALSE(fix.heading_std_deg) << fix.state;
   }
   EXPECT_EQ(to_nmea_fix(solution(AlignmentState::kMotionDetected, true)).state, "MOTION_DETECTED");
+}
+
+TEST(NmeaFix, GivenNavigatingThenHeadingValidAndThsSaysEstimated) {
+  const nmea::Fix fix = to_nmea_fix(solution(AlignmentState::kNavigating, true));
+  EXPECT_TRUE(fix.aligned);
+  EXPECT_TRUE(fix.navigating);
+  EXPECT_TRUE(fix.attitude_valid);
+  EXPECT_EQ(fix.state, "NAVIGATING");
+  EXPECT_EQ(nmea::ths_mode(fix.aligned, false, fix.navigating), nmea::ThsMode::kEstimated);
+  EXPECT_EQ(nmea::ths_mode(true, false, false), nmea::ThsMode::kAutonomous);
+}
+
+TEST(NmeaFix, RateOfTurnIsTheHeadingRateWithTheEarthsRotationTakenOut) {
+  // A tilted body turning about the vertical at psi' = 0.02 rad/s with constant pitch and
+  // roll: its body rate from the Euler kinematics is (-sin(theta), sin(phi) cos(theta),
+  // cos(phi) cos(theta)) psi', plus the earth rate seen in the body.
+  const double roll = -20.0 * kRadPerDeg;
+  const double pitch = 10.0 * kRadPerDeg;
+  const double psi_dot_rad_s = 0.02;
+  estimator::AlignmentSolution s = solution(AlignmentState::kNavigating, true);
+  s.attitude.roll_rad = roll;
+  s.attitude.pitch_rad = pitch;
+  s.attitude.heading_rad = 30.0 * kRadPerDeg;
+  s.attitude.R_nb = estimator::rotation_from_euler(roll, pitch, s.attitude.heading_rad);
+  const Eigen::Vector3d omega_ie_n = estimator::EarthModel(49.0, 0.0).omega_ie_n_rad_s();
+  const Eigen::Vector3d euler_rate_b(-std::sin(pitch), std::sin(roll) * std::cos(pitch),
+                                     std::cos(roll) * std::cos(pitch));
+  s.gyro_mean_rad_s = euler_rate_b * psi_dot_rad_s + s.attitude.R_nb.transpose() * omega_ie_n;
+  const nmea::Fix fix = to_nmea_fix(s, omega_ie_n);
+  ASSERT_TRUE(fix.rate_of_turn_deg_min);
+  EXPECT_NEAR(*fix.rate_of_turn_deg_min, psi_dot_rad_s / kRadPerDeg * 60.0, 1e-9);
+  // Without the earth rate taken out, a still body at 49 deg would turn by its vertical part.
+  s.gyro_mean_rad_s = s.attitude.R_nb.transpose() * omega_ie_n;
+  EXPECT_NEAR(*to_nmea_fix(s, omega_ie_n).rate_of_turn_deg_min, 0.0, 1e-9);
+  EXPECT_FALSE(to_nmea_fix(solution(AlignmentState::kWaiting, false)).rate_of_turn_deg_min);
 }
 
 TEST(NmeaOutputConfig, GivenDisabledThenNoOutput) {

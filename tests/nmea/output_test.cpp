@@ -42,7 +42,10 @@ Fix collecting() {
              .roll_deg = 2.0,
              .state = "COLLECTING",
              .heading_std_deg = std::nullopt,
-             .progress = 0.5};
+             .progress = 0.5,
+             .motion_restarts = 0,
+             .navigating = false,
+             .rate_of_turn_deg_min = std::nullopt};
 }
 
 TEST(NmeaPolicy, InvalidSendsEmptyHeadingBeforeAlignment) {

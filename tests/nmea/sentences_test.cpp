@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -67,6 +68,18 @@ TEST(NmeaThs, HeadingAndModeIndicator) {
   EXPECT_EQ(test::parse(ths(std::nullopt, ThsMode::kAutonomous))->fields,
             (std::vector<std::string>{"", "V"}));
   EXPECT_EQ(ths(std::nullopt, ThsMode::kNotValid), "$HETHS,,V*14\r\n");
+}
+
+TEST(NmeaRot, RateOfTurnInDegreesPerMinuteWithStatus) {
+  const auto a = test::parse(rot(-12.34, "IN"));
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->address, "INROT");
+  EXPECT_EQ(a->fields, (std::vector<std::string>{"-12.3", "A"}));
+  EXPECT_EQ(test::parse(rot(68.75))->fields, (std::vector<std::string>{"68.8", "A"}));
+  // A rate that rounds to zero is "0.0", never "-0.0".
+  EXPECT_EQ(test::parse(rot(-0.04))->fields, (std::vector<std::string>{"0.0", "A"}));
+  EXPECT_EQ(test::parse(rot(std::nullopt))->fields, (std::vector<std::string>{"", "V"}));
+  EXPECT_EQ(test::parse(rot(std::nan("")))->fields, (std::vector<std::string>{"", "V"}));
 }
 
 TEST(NmeaTalker, TwoUpperCaseLetters) {

@@ -66,7 +66,7 @@ constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false};
 constexpr std::array<std::string_view, 2> kDdsProfiles = {"default", "tether"};
 constexpr std::array<std::string_view, 2> kBooleans = {"false", "true"};
 constexpr std::array<std::string_view, 2> kNmeaNotAligned = {"invalid", "silent"};
-constexpr std::array<std::string_view, 4> kNmeaSentences = {"hdt", "ths", "phtro", "pgyro"};
+constexpr std::array<std::string_view, 5> kNmeaSentences = {"hdt", "ths", "phtro", "pgyro", "rot"};
 constexpr std::array<std::string_view, 2> kOwnershipKinds = {"shared", "exclusive"};
 constexpr std::array<std::string_view, 2> kAlignmentMethods = {"triad", "filter"};
 
@@ -284,9 +284,10 @@ const std::array kEntries = {
           .set_string = [](Config& c, const std::string& v) { c.nmea.talker = v; }},
     Entry{.key = "nmea.sentences",
           .kind = Kind::kStringList,
-          .bounds = closed(1, 4),
+          .bounds = closed(1, 5),
           .description = "the sentences of one group, in the order sent: hdt (true heading), ths "
-                         "(true heading and mode), phtro (pitch, roll), pgyro (status)",
+                         "(true heading and mode), phtro (pitch, roll), pgyro (status), rot "
+                         "(rate of turn)",
           .choices = kNmeaSentences,
           .get_string = [](const Config& c) { return join_list(c.nmea.sentences); },
           .set_string = [](Config& c, const std::string& v) { c.nmea.sentences = split_list(v); }},

@@ -22,8 +22,9 @@ SentenceKind parse_sentence_kind(std::string_view text) {
   if (text == "ths") return SentenceKind::kThs;
   if (text == "phtro") return SentenceKind::kPhtro;
   if (text == "pgyro") return SentenceKind::kPgyro;
+  if (text == "rot") return SentenceKind::kRot;
   throw std::invalid_argument("nmea.sentences item '" + std::string(text) +
-                              "': allowed hdt | ths | phtro | pgyro");
+                              "': allowed hdt | ths | phtro | pgyro | rot");
 }
 
 const char* to_string(SentenceKind kind) noexcept {
@@ -36,6 +37,8 @@ const char* to_string(SentenceKind kind) noexcept {
       return "phtro";
     case SentenceKind::kPgyro:
       return "pgyro";
+    case SentenceKind::kRot:
+      return "rot";
   }
   return "?";
 }
@@ -44,8 +47,9 @@ std::vector<SentenceKind> default_sentences() {
   return {SentenceKind::kHdt, SentenceKind::kPhtro, SentenceKind::kPgyro};
 }
 
-ThsMode ths_mode(bool aligned, bool simulator) noexcept {
+ThsMode ths_mode(bool aligned, bool simulator, bool navigating) noexcept {
   if (!aligned) return ThsMode::kNotValid;
+  if (navigating) return ThsMode::kEstimated;
   return simulator ? ThsMode::kSimulator : ThsMode::kAutonomous;
 }
 
@@ -61,7 +65,7 @@ std::vector<std::string> sentences_for(const Fix& fix, const OutputOptions& opti
         break;
       case SentenceKind::kThs:
         if (heading || send_empty) {
-          out.push_back(ths(heading, ths_mode(fix.aligned, options.simulator), options.talker));
+          out.push_back(ths(heading, ths_mode(fix.aligned, options.simulator, fix.navigating), options.talker));
         }
         break;
       case SentenceKind::kPhtro:
@@ -69,6 +73,11 @@ std::vector<std::string> sentences_for(const Fix& fix, const OutputOptions& opti
           out.push_back(phtro(PitchRoll{.pitch_deg = fix.pitch_deg, .roll_deg = fix.roll_deg}));
         } else if (send_empty) {
           out.push_back(phtro(std::nullopt));
+        }
+        break;
+      case SentenceKind::kRot:
+        if (fix.rate_of_turn_deg_min || send_empty) {
+          out.push_back(rot(fix.rate_of_turn_deg_min, options.talker));
         }
         break;
       case SentenceKind::kPgyro:
@@ -94,7 +103,7 @@ Output::Output(OutputOptions options, std::unique_ptr<Sink> sink)
                                 "': allowed two upper-case letters A-Z (HE, IN, HC, GP, ...)");
   }
   if (options_.sentences.empty()) {
-    throw std::invalid_argument("nmea.sentences: empty, allowed 1..4 of hdt, ths, phtro, pgyro");
+    throw std::invalid_argument("nmea.sentences: empty, allowed 1..5 of hdt, ths, phtro, pgyro, rot");
   }
   if (!sink_) throw std::invalid_argument("NMEA output without a sink");
   period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / options_.rate_hz));

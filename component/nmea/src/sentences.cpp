@@ -75,6 +75,20 @@ std::string ths(std::optional<double> heading_deg, ThsMode mode, std::string_vie
   return sentence(body);
 }
 
+std::string rot(std::optional<double> rate_deg_min, std::string_view talker) {
+  std::string body(talker);
+  body += "ROT,";
+  if (rate_deg_min && std::isfinite(*rate_deg_min)) {
+    // -0.0 would print as "-0.0": rates that round to zero are sent as 0.0.
+    const double rounded = std::round(*rate_deg_min * 10.0) / 10.0;
+    body += fixed(rounded == 0.0 ? 0.0 : rounded, 1);
+    body += ",A";
+  } else {
+    body += ",V";
+  }
+  return sentence(body);
+}
+
 std::string phtro(std::optional<PitchRoll> attitude) {
   std::string body = "PHTRO,";
   if (attitude && std::isfinite(attitude->pitch_deg) && std::isfinite(attitude->roll_deg)) {

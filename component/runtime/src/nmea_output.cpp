@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Core>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -42,12 +44,13 @@ std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config,
   return output;
 }
 
-nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept {
+nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution,
+                      const Eigen::Vector3d& omega_ie_n_rad_s) noexcept {
   using estimator::AlignmentState;
   const bool levelled = solution.attitude_valid && (solution.state == AlignmentState::kCollecting ||
-                                                    solution.state == AlignmentState::kAligned);
+                                                    estimator::is_aligned(solution.state));
   nmea::Fix fix;
-  fix.aligned = levelled && solution.state == AlignmentState::kAligned;
+  fix.aligned = levelled && estimator::is_aligned(solution.state);
   fix.attitude_valid = levelled;
   fix.heading_deg = common::heading_rad_to_deg(solution.attitude.heading_rad);
   fix.pitch_deg = solution.attitude.pitch_rad * kDegPerRad;
@@ -56,6 +59,19 @@ nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept {
   if (levelled) fix.heading_std_deg = solution.uncertainty.heading_std_rad * kDegPerRad;
   fix.progress = solution.progress;
   fix.motion_restarts = solution.motion_restarts;
+  fix.navigating = solution.state == AlignmentState::kNavigating;
+  if (levelled) {
+    // Body rate relative to NED, then the ZYX Euler rate of heading:
+    // psi' = (sin(roll) w_y + cos(roll) w_z) / cos(pitch).
+    const estimator::Attitude& a = solution.attitude;
+    const Eigen::Vector3d w_nb_b = solution.gyro_mean_rad_s - a.R_nb.transpose() * omega_ie_n_rad_s;
+    const double cos_pitch = std::cos(a.pitch_rad);
+    if (std::abs(cos_pitch) > 1e-3) {
+      const double rate_rad_s =
+          (std::sin(a.roll_rad) * w_nb_b.y() + std::cos(a.roll_rad) * w_nb_b.z()) / cos_pitch;
+      fix.rate_of_turn_deg_min = rate_rad_s * kDegPerRad * 60.0;
+    }
+  }
   return fix;
 }
 

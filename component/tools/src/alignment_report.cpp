@@ -105,7 +105,7 @@ std::string alignment_text(const OfflineAlignment& r) {
   text += fmt::format("method     {}\n", estimator::to_string(r.method));
   text += fmt::format(
       "state      {}{}\n", estimator::to_string(s.state),
-      s.state == estimator::AlignmentState::kAligned
+      estimator::is_aligned(s.state)
           ? ""
           : fmt::format(" (averaged {:.1f} s of the {:.1f} s window)", s.averaging_s, r.window_s));
   if (s.attitude_valid) {

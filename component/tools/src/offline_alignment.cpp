@@ -72,7 +72,7 @@ OfflineAlignment align_recording(hal::ImuSource& source, const config::Config& c
         if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
           result.end = AlignEnd::kStopped;
           halt.store(true, std::memory_order_relaxed);
-        } else if (options.until_aligned && state == estimator::AlignmentState::kAligned) {
+        } else if (options.until_aligned && estimator::is_aligned(state)) {
           result.end = AlignEnd::kAligned;
           halt.store(true, std::memory_order_relaxed);
         } else if (options.duration_s > 0.0 && t_s >= options.duration_s) {

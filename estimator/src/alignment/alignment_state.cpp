@@ -14,6 +14,8 @@ const char* to_string(AlignmentState state) noexcept {
       return "MOTION_DETECTED";
     case AlignmentState::kFault:
       return "FAULT";
+    case AlignmentState::kNavigating:
+      return "NAVIGATING";
   }
   return "UNKNOWN";
 }

@@ -689,8 +689,13 @@ void FilterAligner::anchor_position(double sigma_m) noexcept {
 
 void FilterAligner::update_solution() noexcept {
   if (solution_.state == AlignmentState::kFault) solution_.fault_reason.clear();
-  solution_.state = elapsed_s_ >= config_.window_s * (1.0 - 1e-3) ? AlignmentState::kAligned
-                                                                  : AlignmentState::kCollecting;
+  if (elapsed_s_ < config_.window_s * (1.0 - 1e-3)) {
+    solution_.state = AlignmentState::kCollecting;
+  } else {
+    // Aligned; while the vehicle maneuvers the heading is carried by the gyros alone.
+    solution_.state = status_.motion == BaseMotion::kManeuvering ? AlignmentState::kNavigating
+                                                                 : AlignmentState::kAligned;
+  }
   solution_.attitude_valid = true;
   const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();
   solution_.attitude = attitude_from_rotation(C_nb);

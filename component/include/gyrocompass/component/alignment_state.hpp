@@ -9,7 +9,8 @@ namespace gyrocompass::component {
 /// estimator::AlignmentState -> the IDL enum (same order, same meaning).
 [[nodiscard]] gyrocompass_AlignmentState to_idl_state(estimator::AlignmentState state) noexcept;
 
-/// The IDL enumerator name: "WAITING", "COLLECTING", "ALIGNED", "MOTION_DETECTED", "FAULT".
+/// The IDL enumerator name: "WAITING", "COLLECTING", "ALIGNED", "MOTION_DETECTED", "FAULT",
+/// "NAVIGATING".
 [[nodiscard]] const char* state_name(gyrocompass_AlignmentState state) noexcept;
 
 /// "SOURCE_OK", "SOURCE_STALLED", "SOURCE_ERROR", "SOURCE_ENDED".

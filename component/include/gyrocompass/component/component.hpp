@@ -1,8 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,6 +90,10 @@ class Component {
   std::string source_description_;
   double nominal_rate_hz_;
   estimator::Aligner aligner_;  // alignment.method: triad or filter
+  // Earth rate in NED at config_.latitude_deg (which a Position input may change), for the
+  // NMEA rate of turn; recomputed when the latitude changes.
+  double earth_rate_latitude_deg_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d omega_ie_n_rad_s_ = Eigen::Vector3d::Zero();
   Publisher publisher_;
   std::unique_ptr<runtime::ConsoleStatus> console_;
   runtime::StampClock stamp_clock_;

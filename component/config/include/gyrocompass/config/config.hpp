@@ -32,7 +32,7 @@ struct NmeaConfig {
   /// navigation, "HC", "GP", ...); gpsd 3.22 drops $HE (docs/nmea.md).
   std::string talker = "HE";
   /// The sentences of one group, in the order sent; each of "hdt", "ths", "phtro", "pgyro",
-  /// 1..4 of them without repeats.
+  /// "rot", 1..5 of them without repeats.
   std::vector<std::string> sentences = {"hdt", "phtro", "pgyro"};
 };
 
@@ -75,7 +75,7 @@ struct Config {
   /// Averaging window, motion check and noise model. Noise in SI units (NoiseModel).
   estimator::AlignerConfig alignment;
   /// alignment.method: triad (StaticAligner) or filter (FilterAligner).
-  estimator::AlignmentMethod alignment_method = estimator::AlignmentMethod::kTriad;
+  estimator::AlignmentMethod alignment_method = estimator::AlignmentMethod::kFilter;
   FilterSettings filter;  ///< the filter's keys (alignment.*_prior_*, alignment.lever_arm_*)
   /// Calibration YAML (`gyrocompass calibrate --out`, tools/calibration_file.hpp); when set,
   /// its biases replace alignment.gyro_bias_rad_s / accel_bias_m_s2 (applied by the executable,

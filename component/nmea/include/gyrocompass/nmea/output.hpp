@@ -22,8 +22,8 @@ enum class NotAligned : std::uint8_t {
 [[nodiscard]] const char* to_string(NotAligned policy) noexcept;
 
 /// One sentence of a group (config nmea.sentences).
-enum class SentenceKind : std::uint8_t { kHdt, kThs, kPhtro, kPgyro };
-/// "hdt" | "ths" | "phtro" | "pgyro". @throws std::invalid_argument otherwise.
+enum class SentenceKind : std::uint8_t { kHdt, kThs, kPhtro, kPgyro, kRot };
+/// "hdt" | "ths" | "phtro" | "pgyro" | "rot". @throws std::invalid_argument otherwise.
 [[nodiscard]] SentenceKind parse_sentence_kind(std::string_view text);
 [[nodiscard]] const char* to_string(SentenceKind kind) noexcept;
 /// What is sent today and by default: HDT, PHTRO, PGYRO.
@@ -37,10 +37,10 @@ struct OutputOptions {
   bool simulator = false;  ///< the source is the simulator: THS mode S instead of A
 };
 
-/// THS mode of a fix: A (S from the simulator) when ALIGNED, V otherwise. E (dead reckoning)
-/// and M (manual) are never sent: the static aligner does not carry a heading through motion,
-/// and there is no manual heading input.
-[[nodiscard]] ThsMode ths_mode(bool aligned, bool simulator) noexcept;
+/// THS mode of a fix: A (S from the simulator) when ALIGNED, E (estimated: dead reckoning by
+/// the gyros) when NAVIGATING, V otherwise. M (manual) is never sent: there is no manual
+/// heading input.
+[[nodiscard]] ThsMode ths_mode(bool aligned, bool simulator, bool navigating = false) noexcept;
 
 /// One snapshot of the solution, in degrees.
 struct Fix {
@@ -53,6 +53,10 @@ struct Fix {
   std::optional<double> heading_std_deg;
   double progress = 0.0;
   std::uint32_t motion_restarts = 0;
+  bool navigating = false;  ///< state NAVIGATING: the heading is carried by the gyros
+  /// Rate of turn of the heading [deg/min], positive clockwise seen from above; nullopt when
+  /// the attitude is not valid.
+  std::optional<double> rate_of_turn_deg_min;
 };
 
 /// The sentences of one group, in the order of options.sentences, after the not-aligned policy:

@@ -40,6 +40,10 @@ enum class ThsMode : char {
 [[nodiscard]] std::string ths(std::optional<double> heading_deg, ThsMode mode,
                               std::string_view talker = "HE");
 
+/// Rate of turn: "$HEROT,-12.3,A*hh" [deg/min], negative = bow turns to port, 0.1 deg/min;
+/// nullopt (or not finite) gives "$HEROT,,V*hh".
+[[nodiscard]] std::string rot(std::optional<double> rate_deg_min, std::string_view talker = "HE");
+
 /// True when `talker` is two upper-case letters A-Z.
 [[nodiscard]] bool valid_talker(std::string_view talker) noexcept;
 
@@ -54,8 +58,8 @@ struct PitchRoll {
 [[nodiscard]] std::string phtro(std::optional<PitchRoll> attitude);
 
 /// Status: "$PGYRO,<state>,<A|V>,<heading sigma deg>,<progress %>,<motion restarts>*hh".
-/// state: WAITING | COLLECTING | ALIGNED | MOTION_DETECTED | FAULT; A = heading valid (ALIGNED), V
-/// = not; sigma with 0.01 deg (empty when unknown), progress 0..100 rounded to whole percent.
+/// state: WAITING | COLLECTING | ALIGNED | MOTION_DETECTED | FAULT | NAVIGATING; A = heading
+/// valid (ALIGNED, NAVIGATING), V = not; sigma with 0.01 deg (empty when unknown), progress 0..100 rounded to whole percent.
 struct Status {
   std::string_view state = "WAITING";
   bool heading_valid = false;

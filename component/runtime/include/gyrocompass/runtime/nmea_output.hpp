@@ -17,8 +17,12 @@ namespace gyrocompass::runtime {
 [[nodiscard]] std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config,
                                                              bool simulator = false);
 
-/// The solution in NMEA terms: heading valid only when ALIGNED; pitch and roll (and the
-/// predicted heading sigma) while the attitude is valid in COLLECTING or ALIGNED.
-[[nodiscard]] nmea::Fix to_nmea_fix(const estimator::AlignmentSolution& solution) noexcept;
+/// The solution in NMEA terms: heading valid only when ALIGNED or NAVIGATING; pitch and roll
+/// (and the predicted heading sigma) while the attitude is valid in COLLECTING, ALIGNED or
+/// NAVIGATING. The rate of turn is the heading's rate from the mean body rate of the last block
+/// with the earth's rotation (`omega_ie_n_rad_s`, NED) taken out.
+[[nodiscard]] nmea::Fix to_nmea_fix(
+    const estimator::AlignmentSolution& solution,
+    const Eigen::Vector3d& omega_ie_n_rad_s = Eigen::Vector3d::Zero()) noexcept;
 
 }  // namespace gyrocompass::runtime

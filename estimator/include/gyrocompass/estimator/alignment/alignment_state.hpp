@@ -11,9 +11,18 @@ enum class AlignmentState : std::uint8_t {
   kAligned = 2,         ///< the averaging window is full; heading is valid
   kMotionDetected = 3,  ///< the IMU moved; the window restarted
   kFault = 4,           ///< data unusable (see fault_reason)
+  kNavigating = 5,      ///< aligned, and the vehicle maneuvers: heading propagated by the gyros,
+                        ///< sigma growing; back to kAligned when it holds still or sways again
 };
 
-/// "WAITING", "COLLECTING", "ALIGNED", "MOTION_DETECTED", "FAULT" (the IDL enumerator names).
+/// True for the states in which the heading is the result of a completed alignment (ALIGNED,
+/// NAVIGATING).
+[[nodiscard]] constexpr bool is_aligned(AlignmentState state) noexcept {
+  return state == AlignmentState::kAligned || state == AlignmentState::kNavigating;
+}
+
+/// "WAITING", "COLLECTING", "ALIGNED", "MOTION_DETECTED", "FAULT", "NAVIGATING" (the IDL
+/// enumerator names).
 [[nodiscard]] const char* to_string(AlignmentState state) noexcept;
 
 }  // namespace gyrocompass::estimator
