@@ -90,7 +90,7 @@ nmea:
   when_not_aligned: "invalid"
   # talker id of HDT and THS (HE gyro, IN integrated navigation, HC, GP, ...); gpsd 3.22 drops HE, reads IN and HC (docs/nmea.md); 2..2 chars of [A-Z]
   talker: "HE"
-  # the sentences of one group, in the order sent: hdt (true heading), ths (true heading and mode), phtro (pitch, roll), pgyro (status); 1..4 of hdt, ths, phtro, pgyro, no repeats
+  # the sentences of one group, in the order sent: hdt (true heading), ths (true heading and mode), phtro (pitch, roll), pgyro (status), rot (rate of turn); 1..5 of hdt, ths, phtro, pgyro, rot, no repeats
   sentences: [hdt, phtro, pgyro]
 
 # ROS 2 mirror topics (docs/interop.md)

@@ -259,8 +259,8 @@ TEST_F(CliTest, AlignJsonOnASimulatedRecordingMatchesTheTruth) {
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   ASSERT_TRUE(std::filesystem::exists(recording));
   // WHEN aligned offline with --json
-  const ProcessResult r =
-      gyrocompass({"align", "--source", "file://" + recording, "--lat", "49", "--json"});
+  const ProcessResult r = gyrocompass(
+      {"align", "--source", "file://" + recording, "--method", "triad", "--lat", "49", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // THEN stdout is exactly one JSON object
   EXPECT_EQ(line_count(r.out), 1U) << r.out;

@@ -116,9 +116,10 @@ TEST_F(EndToEnd, RunPublishesTheAlignedHeadingAndAConsistentAttitude) {
                                            component::status_reader_qos(100));
 
   // WHEN the component plays it back at 50x as a child process
-  test::ChildProcess child({kExe, "run", "--source", "file://" + recording + "?speed=50",
-                            "--domain", std::to_string(kRunDomain), "--lat", "49", "--window",
-                            "120", "--sensor-id", id});
+  test::ChildProcess child({kExe, "run", "--method", "triad", "--source",
+                            "file://" + recording + "?speed=50", "--domain",
+                            std::to_string(kRunDomain), "--lat", "49", "--window", "120",
+                            "--sensor-id", id});
   std::vector<gyrocompass_Heading> headings;
   std::vector<gyrocompass_Attitude> attitudes;
   std::vector<gyrocompass_Health> reports;

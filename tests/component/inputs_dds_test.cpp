@@ -87,6 +87,9 @@ config::Config test_config(std::uint32_t domain, const std::string& sensor_id) {
   config.sensor_id = sensor_id;
   config.latitude_deg = 49.0;
   config.domain_id = domain;
+  // These tests check triad's own behaviour (its predicted sigma, its window); the filter's
+  // tests select it.
+  config.alignment_method = estimator::AlignmentMethod::kTriad;
   return config;
 }
 

@@ -74,9 +74,9 @@ std::int64_t stamp_ns(std::int32_t sec, std::uint32_t nanosec) {
 template <typename Drain>
 int run_component(std::uint32_t domain, const std::vector<std::string>& extra, Drain&& drain,
                   std::string& stderr_text) {
-  std::vector<std::string> args{
-      kExe,       "run", "--source", kSimSource, "--domain", std::to_string(domain),
-      "--window", "10",  "--lat",    "49"};
+  std::vector<std::string> args{kExe,       "run",      "--method", "triad",
+                                "--source", kSimSource, "--domain", std::to_string(domain),
+                                "--window", "10",       "--lat",    "49"};
   args.insert(args.end(), extra.begin(), extra.end());
   test::ChildProcess child(args);
   const auto deadline = std::chrono::steady_clock::now() + 40s;

@@ -138,20 +138,21 @@ TEST(FilterAligner, TurnsAfterAlignmentAreNavigatingWithAHeadingWithinItsGrowing
   double sigma_at_start = 0.0;
   double sigma_max = 0.0;
   std::int64_t last_t_ns = -1;
-  run<FilterAligner>(
-      s, filter, {}, [&](double t_s, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
-        const auto& sol = f.solution();
-        if (t_s < 300.0 || sol.t_ns == last_t_ns) return;
-        last_t_ns = sol.t_ns;
-        if (!sol.attitude_valid || !estimator::is_aligned(sol.state)) ++without_heading;
-        if (sol.state == AlignmentState::kNavigating) ++navigating;
-        const double sigma_deg = sol.uncertainty.heading_std_rad / kDeg;
-        if (sigma_at_start == 0.0) sigma_at_start = sigma_deg;
-        sigma_max = std::max(sigma_max, sigma_deg);
-        const double truth = m.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
-        const double e = wrap_deg(sol.attitude.heading_rad / kDeg - truth);
-        worst = std::max(worst, std::abs(e) / sigma_deg);
-      });
+  run<FilterAligner>(s, filter, {},
+                     [&](double t_s, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
+                       const auto& sol = f.solution();
+                       if (t_s < 300.0 || sol.t_ns == last_t_ns) return;
+                       last_t_ns = sol.t_ns;
+                       if (!sol.attitude_valid || !estimator::is_aligned(sol.state))
+                         ++without_heading;
+                       if (sol.state == AlignmentState::kNavigating) ++navigating;
+                       const double sigma_deg = sol.uncertainty.heading_std_rad / kDeg;
+                       if (sigma_at_start == 0.0) sigma_at_start = sigma_deg;
+                       sigma_max = std::max(sigma_max, sigma_deg);
+                       const double truth = m.at(static_cast<double>(sol.t_ns) * 1e-9).heading_deg;
+                       const double e = wrap_deg(sol.attitude.heading_rad / kDeg - truth);
+                       worst = std::max(worst, std::abs(e) / sigma_deg);
+                     });
   EXPECT_EQ(without_heading, 0);
   // Four turns of 15-30 s each, reported every 0.1 s while they last.
   EXPECT_GT(navigating, 4 * 150);

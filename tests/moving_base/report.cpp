@@ -75,8 +75,9 @@ void print_nees(const std::string& name, const std::vector<double>& times,
     text += part;
   }
   if (!text.empty()) {
-    std::printf("|  |  |  |  |  |  |  |  |  | %s attitude NEES (3 dof, mean over seeds): %s |  |  |\n",
-                name.c_str(), text.c_str());
+    std::printf(
+        "|  |  |  |  |  |  |  |  |  | %s attitude NEES (3 dof, mean over seeds): %s |  |  |\n",
+        name.c_str(), text.c_str());
   }
 }
 

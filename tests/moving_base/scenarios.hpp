@@ -49,8 +49,8 @@ inline Scenario still(std::uint64_t seed, double duration_s, double prior_deg_h 
   s.filter = filter_config(prior_deg_h, 30.0);
   // The accelerometer bias is drawn from the filter's prior too, so that the attitude NEES
   // (tilt included) tests the covariance against errors of the size it claims.
-  std::normal_distribution<double> accel_bias_mg(0.0, s.filter.accel_bias_prior_m_s2 /
-                                                          common::kStandardGravity_m_s2 * 1e3);
+  std::normal_distribution<double> accel_bias_mg(
+      0.0, s.filter.accel_bias_prior_m_s2 / common::kStandardGravity_m_s2 * 1e3);
   for (double& b : s.errors.accel_bias_mg) b = accel_bias_mg(rng);
   return s;
 }

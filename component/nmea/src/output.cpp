@@ -65,7 +65,8 @@ std::vector<std::string> sentences_for(const Fix& fix, const OutputOptions& opti
         break;
       case SentenceKind::kThs:
         if (heading || send_empty) {
-          out.push_back(ths(heading, ths_mode(fix.aligned, options.simulator, fix.navigating), options.talker));
+          out.push_back(ths(heading, ths_mode(fix.aligned, options.simulator, fix.navigating),
+                            options.talker));
         }
         break;
       case SentenceKind::kPhtro:
@@ -103,7 +104,8 @@ Output::Output(OutputOptions options, std::unique_ptr<Sink> sink)
                                 "': allowed two upper-case letters A-Z (HE, IN, HC, GP, ...)");
   }
   if (options_.sentences.empty()) {
-    throw std::invalid_argument("nmea.sentences: empty, allowed 1..5 of hdt, ths, phtro, pgyro, rot");
+    throw std::invalid_argument(
+        "nmea.sentences: empty, allowed 1..5 of hdt, ths, phtro, pgyro, rot");
   }
   if (!sink_) throw std::invalid_argument("NMEA output without a sink");
   period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / options_.rate_hz));

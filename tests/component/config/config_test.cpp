@@ -229,7 +229,12 @@ bias:
   EXPECT_EQ(f.gyro_bias_rad_s, Eigen::Vector3d(1.0e-6, -2.0e-6, 3.0e-6));
   EXPECT_EQ(make_aligner(c, estimator::EarthModel(49.0, 0.0)).method(),
             estimator::AlignmentMethod::kFilter);
+  // filter is the default; triad is selected by name.
   EXPECT_EQ(make_aligner(Config{}, estimator::EarthModel(49.0, 0.0)).method(),
+            estimator::AlignmentMethod::kFilter);
+  Config triad;
+  triad.alignment_method = estimator::AlignmentMethod::kTriad;
+  EXPECT_EQ(make_aligner(triad, estimator::EarthModel(49.0, 0.0)).method(),
             estimator::AlignmentMethod::kTriad);
   EXPECT_EQ(Config{}.filter.lever_arm_sigma_m, 2.0);
   EXPECT_EQ(Config{}.filter.gyro_bias_prior_deg_h, 0.05);
@@ -625,8 +630,8 @@ TEST(ConfigSchema, GivenNmeaTalkerAndSentencesThenCheckedAtLoad) {
                         "of [A-Z]"));
   EXPECT_THAT(error("nmea:\n  talker: HEX\n"), HasSubstr("nmea.talker = \"HEX\": too long"));
   EXPECT_THAT(error("nmea:\n  sentences: [hdt, vtg]\n"),
-              HasSubstr("nmea.sentences = [hdt, vtg]: \"vtg\" not allowed, allowed 1..4 of hdt, "
-                        "ths, phtro, pgyro, no repeats"));
+              HasSubstr("nmea.sentences = [hdt, vtg]: \"vtg\" not allowed, allowed 1..5 of hdt, "
+                        "ths, phtro, pgyro, rot, no repeats"));
   EXPECT_THAT(error("nmea:\n  sentences: [hdt, hdt]\n"), HasSubstr("\"hdt\" given twice"));
   EXPECT_THAT(error("nmea:\n  sentences: []\n"), HasSubstr("0 items"));
   Config bad;

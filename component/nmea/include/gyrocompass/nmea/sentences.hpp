@@ -59,7 +59,8 @@ struct PitchRoll {
 
 /// Status: "$PGYRO,<state>,<A|V>,<heading sigma deg>,<progress %>,<motion restarts>*hh".
 /// state: WAITING | COLLECTING | ALIGNED | MOTION_DETECTED | FAULT | NAVIGATING; A = heading
-/// valid (ALIGNED, NAVIGATING), V = not; sigma with 0.01 deg (empty when unknown), progress 0..100 rounded to whole percent.
+/// valid (ALIGNED, NAVIGATING), V = not; sigma with 0.01 deg (empty when unknown), progress 0..100
+/// rounded to whole percent.
 struct Status {
   std::string_view state = "WAITING";
   bool heading_valid = false;
