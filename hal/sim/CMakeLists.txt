@@ -3,6 +3,7 @@
 add_library(gyrocompass_hal_sim
   src/increment_generator.cpp
   src/increments_csv.cpp
+  src/local_earth.cpp
   src/sim_channel.cpp
   src/sim_config.cpp
   src/sim_frame_generator.cpp

@@ -58,6 +58,7 @@ gyrocompass_add_gtest(gyrocompass_hal_io_acceptance_tests
 gyrocompass_add_gtest(gyrocompass_hal_sim_tests
   SOURCES
     increment_generator_test.cpp
+    navigation_trajectory_test.cpp
     sim_channel_test.cpp
     sim_noise_test.cpp
     sim_options_test.cpp

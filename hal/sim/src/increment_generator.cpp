@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "gyrocompass/hal/sim/local_earth.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "gyrocompass/hal/standard_gravity.hpp"
@@ -34,7 +35,11 @@ void check(const char* field, double value, const NumberRange& range) {
 
 IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_deg,
                                        double height_m, double rate_hz, const ImuErrorModel& errors)
-    : model_(trajectory), rate_hz_(rate_hz) {
+    : model_(trajectory),
+      lat_deg_(lat_deg),
+      height_m_(height_m),
+      travels_(model_.trajectory().travels()),
+      rate_hz_(rate_hz) {
   check("lat_deg", lat_deg, kLatitudeRange);
   check("height_m", height_m, kHeightRange);
   check("rate_hz", rate_hz, kIncrementRateRange);
@@ -82,6 +87,15 @@ IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_
 void IncrementGenerator::body_rates(double t_s, Eigen::Vector3d& omega_ib_b_rad_s,
                                     Eigen::Vector3d& f_b_m_s2) const noexcept {
   const TrajectoryModel::State s = model_.at(t_s);
+  if (travels_) {
+    const LocalEarth earth = local_earth_at(lat_deg_, height_m_, s.position_n_m);
+    const Eigen::Vector3d omega_en_n = earth.transport_rate_n_rad_s(s.velocity_n_m_s);
+    const Eigen::Vector3d& omega_ie_n = earth.omega_ie_n_rad_s;
+    omega_ib_b_rad_s = s.omega_nb_b_rad_s + s.R_nb.transpose() * (omega_ie_n + omega_en_n);
+    f_b_m_s2 = s.R_nb.transpose() * (s.accel_n_m_s2 - earth.g_n_m_s2 +
+                                     (2.0 * omega_ie_n + omega_en_n).cross(s.velocity_n_m_s));
+    return;
+  }
   omega_ib_b_rad_s = s.omega_nb_b_rad_s + s.R_nb.transpose() * omega_ie_n_;
   f_b_m_s2 =
       s.R_nb.transpose() * (s.accel_n_m_s2 - g_n_ + 2.0 * omega_ie_n_.cross(s.velocity_n_m_s));

@@ -1,25 +1,15 @@
 #include "gyrocompass/hal/sim/trajectory.hpp"
 
-#include <cstdio>
 #include <string>
 
 #include "gyrocompass/hal/sim/sim_config.hpp"
-#include "gyrocompass/hal/source_error.hpp"
+#include "setting_check.hpp"
 
 namespace gyrocompass::hal::sim {
 namespace {
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
 void check(const std::string& field, double value, const NumberRange& range) {
-  if (!range.contains(value)) {
-    throw SourceError("invalid trajectory setting " + field + " = " + number(value) +
-                      ": expected " + to_string(range));
-  }
+  check_setting("trajectory", field, value, range);
 }
 
 void check_sway(const std::string& name, const SwayAxis& sway) {
@@ -46,7 +36,18 @@ bool Trajectory::is_static() const noexcept {
   for (const Maneuver& m : maneuvers) {
     if (m.heading_deg != 0.0 || m.pitch_deg != 0.0 || m.roll_deg != 0.0) return false;
   }
-  return true;
+  return !travels();
+}
+
+bool Trajectory::travels() const noexcept {
+  if (speed_m_s != 0.0 || !current_n_m_s.isZero(0.0)) return true;
+  for (const SpeedChange& c : speed_changes) {
+    if (c.delta_m_s != 0.0) return true;
+  }
+  for (const DepthChange& c : depth_changes) {
+    if (c.delta_m != 0.0) return true;
+  }
+  return false;
 }
 
 void validate(const Trajectory& trajectory) {
@@ -70,6 +71,23 @@ void validate(const Trajectory& trajectory) {
   check_oscillation("translation.down", trajectory.down);
   const char* axes[] = {"lever_arm_m[0]", "lever_arm_m[1]", "lever_arm_m[2]"};
   for (int i = 0; i < 3; ++i) check(axes[i], trajectory.lever_arm_b_m[i], kLeverArmRange);
+  check("speed_m_s", trajectory.speed_m_s, kSpeedRange);
+  for (std::size_t i = 0; i < trajectory.speed_changes.size(); ++i) {
+    const SpeedChange& c = trajectory.speed_changes[i];
+    const std::string at = "speed_changes[" + std::to_string(i) + "].";
+    check(at + "start_s", c.start_s, kManeuverStartRange);
+    check(at + "duration_s", c.duration_s, kManeuverDurationRange);
+    check(at + "delta_m_s", c.delta_m_s, kSpeedRange);
+  }
+  for (std::size_t i = 0; i < trajectory.depth_changes.size(); ++i) {
+    const DepthChange& c = trajectory.depth_changes[i];
+    const std::string at = "depth_changes[" + std::to_string(i) + "].";
+    check(at + "start_s", c.start_s, kManeuverStartRange);
+    check(at + "duration_s", c.duration_s, kManeuverDurationRange);
+    check(at + "delta_m", c.delta_m, kDepthChangeRange);
+  }
+  const char* current[] = {"current_m_s[0]", "current_m_s[1]", "current_m_s[2]"};
+  for (int i = 0; i < 3; ++i) check(current[i], trajectory.current_n_m_s[i], kCurrentRange);
 }
 
 }  // namespace gyrocompass::hal::sim

@@ -36,9 +36,15 @@ struct ImuIncrement {
 ///   omega_ib_b = omega_nb_b + R_nb^T omega_ie_n,
 ///   f_b        = R_nb^T (a_n - g_n + 2 omega_ie_n x v_n),
 /// g_n = normal gravity (GeographicLib, includes the centrifugal term), a_n and v_n of the IMU
-/// point w.r.t. the local-level frame. The transport rate (v / R, below 1e-7 rad/s for the
-/// small oscillatory translations here) and the frame's motion with the translation are
-/// neglected. Each increment is the integral over its interval by 3-point Gauss-Legendre on
+/// point w.r.t. the local-level frame. Without travel (Trajectory::travels() false) the
+/// transport rate (v / R, below 1e-7 rad/s for the small oscillatory translations) and the
+/// frame's motion with the translation are neglected, the earth terms are those of the origin.
+/// With travel the local-level frame moves with the IMU over the ellipsoid:
+///   omega_ib_b = omega_nb_b + R_nb^T (omega_ie_n + omega_en_n),
+///   f_b        = R_nb^T (a_n + (2 omega_ie_n + omega_en_n) x v_n - g_n),
+/// omega_en_n the transport rate, omega_ie_n and g_n at the IMU's latitude and height
+/// (local_earth_at()); these are the NED mechanization equations solved for the sensor, so a
+/// strapdown in NED integrates the increments back to the truth up to its own errors. Each increment is the integral over its interval by 3-point Gauss-Legendre on
 /// sub-steps of at most 1 ms, so coning and sculling are in the data (a maneuver's start and
 /// end, where its angular acceleration jumps, are integrated to O(jump * substep^2)). On a
 /// static trajectory the increments are the constant rates times the interval.
@@ -67,12 +73,16 @@ class IncrementGenerator {
   [[nodiscard]] const Eigen::Vector3d& omega_ie_n_rad_s() const noexcept { return omega_ie_n_; }
   [[nodiscard]] const Eigen::Vector3d& g_n_m_s2() const noexcept { return g_n_; }
 
-  /// Angular rate and specific force in the body at time t_s (error free).
+  /// Angular rate and specific force in the body at time t_s (error free). With travel the
+  /// earth terms are those at the IMU position at t_s.
   void body_rates(double t_s, Eigen::Vector3d& omega_ib_b_rad_s,
                   Eigen::Vector3d& f_b_m_s2) const noexcept;
 
  private:
   TrajectoryModel model_;
+  double lat_deg_ = 0.0;  // origin
+  double height_m_ = 0.0;
+  bool travels_ = false;
   double rate_hz_ = 0.0;
   double dt_s_ = 0.0;
   int substeps_ = 1;
