@@ -29,8 +29,10 @@ TEST(DepthSimulator, DepthIsMinusTheHeightPlusTheDiveWithBiasAndNoise) {
   DepthSimulator depth(TrajectoryModel(dive()), -50.0, d, 1);
   for (int k = 0; k < 4000; ++k) {
     const DepthSample s = depth.next();
-    const double expected = 50.0 + 0.4 + 30.0 * 0.5 * (1.0 - std::cos(std::numbers::pi *
-                                                                    std::clamp((s.t_s - 100.0) / 200.0, 0.0, 1.0)));
+    const double expected =
+        50.0 + 0.4 +
+        30.0 * 0.5 *
+            (1.0 - std::cos(std::numbers::pi * std::clamp((s.t_s - 100.0) / 200.0, 0.0, 1.0)));
     ASSERT_NEAR(s.true_depth_m, expected, 1e-9) << "t = " << s.t_s;
     ASSERT_NEAR(s.depth_m, expected + 0.25, 1e-9);
   }

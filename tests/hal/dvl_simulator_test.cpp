@@ -107,8 +107,7 @@ TEST(DvlSimulator, ScheduledDropoutsInvalidateExactlyTheirWindow) {
   int invalid = 0;
   for (int k = 0; k < 5000; ++k) {
     const DvlSample s = dvl.next();
-    const bool inside =
-        (s.t_s >= 100.0 && s.t_s < 130.0) || (s.t_s >= 500.0 && s.t_s < 510.0);
+    const bool inside = (s.t_s >= 100.0 && s.t_s < 130.0) || (s.t_s >= 500.0 && s.t_s < 510.0);
     EXPECT_EQ(s.valid, !inside) << "t = " << s.t_s;
     if (!s.valid) {
       ++invalid;
@@ -186,7 +185,8 @@ TEST(DvlSimulator, OutOfRangeSettingsNameTheKeyAndTheRange) {
   EXPECT_EQ(message(d), "invalid DVL setting dvl.rate_hz = 0: expected (0, 100] Hz");
   d = DvlModel{};
   d.outlier_fraction = 1.5;
-  EXPECT_EQ(message(d), "invalid DVL setting dvl.outlier_fraction = 1.5: expected [0, 1] (fraction)");
+  EXPECT_EQ(message(d),
+            "invalid DVL setting dvl.outlier_fraction = 1.5: expected [0, 1] (fraction)");
   d = DvlModel{};
   d.misalignment_deg = {0.0, 20.0, 0.0};
   EXPECT_EQ(message(d), "invalid DVL setting dvl.misalignment_deg[1] = 20: expected [-10, 10] deg");

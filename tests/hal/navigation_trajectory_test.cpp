@@ -146,8 +146,7 @@ TEST(NavigationTrajectory, StrapdownOfTheIncrementsReturnsTheTruthAfterTenMinute
   RecordProperty("velocity_err_m_s", std::to_string((v - truth.velocity_n_m_s).norm()));
   RecordProperty("position_err_m", std::to_string((p - truth.position_n_m).norm()));
   std::printf("strapdown after 600 s: attitude %.3g deg, velocity %.3g m/s, position %.3g m\n",
-              attitude_err_deg, (v - truth.velocity_n_m_s).norm(),
-              (p - truth.position_n_m).norm());
+              attitude_err_deg, (v - truth.velocity_n_m_s).norm(), (p - truth.position_n_m).norm());
 }
 
 TEST(NavigationTrajectory, TheModelVelocityIsTheDerivativeOfItsPosition) {

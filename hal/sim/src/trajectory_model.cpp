@@ -88,9 +88,9 @@ TrajectoryModel::TrajectoryModel(Trajectory trajectory)
     : trajectory_(std::move(trajectory)), track_(std::make_shared<SurgeTrack>()) {
   validate(trajectory_);
   const Trajectory& tr = trajectory_;
-  surges_ = tr.speed_m_s != 0.0 ||
-            std::any_of(tr.speed_changes.begin(), tr.speed_changes.end(),
-                        [](const SpeedChange& c) { return c.delta_m_s != 0.0; });
+  surges_ =
+      tr.speed_m_s != 0.0 || std::any_of(tr.speed_changes.begin(), tr.speed_changes.end(),
+                                         [](const SpeedChange& c) { return c.delta_m_s != 0.0; });
   // Cells resolve the fastest heading sway (20 per period) and each turn or speed change
   // (8 per duration); the kinks split the cells they fall in.
   cell_s_ = kMaxSurgeCell_s;
@@ -112,8 +112,8 @@ TrajectoryModel::TrajectoryModel(Trajectory trajectory)
 
 Eigen::Vector2d TrajectoryModel::surge_integral(double a_s, double b_s) const noexcept {
   // 5-point Gauss-Legendre on [-1, 1].
-  constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
-                                0.5384693101056831, 0.9061798459386640};
+  constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                0.9061798459386640};
   constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                   0.4786286704993665, 0.2369268850561891};
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();

@@ -14,9 +14,9 @@ namespace gyrocompass::hal::sim {
 /// sensor's height above the WGS84 ellipsoid (the ellipsoid stands for the sea surface; tide,
 /// waves and water density are not modelled): depth = -(h0 - down) + bias + noise.
 struct DepthSensorModel {
-  double rate_hz = 10.0;   ///< output rate [Hz], (0, 100]
-  double noise_m = 0.01;   ///< white noise, 1 sigma [m], [0, 100]
-  double bias_m = 0.0;     ///< constant bias [m], [-1000, 1000]
+  double rate_hz = 10.0;                                    ///< output rate [Hz], (0, 100]
+  double noise_m = 0.01;                                    ///< white noise, 1 sigma [m], [0, 100]
+  double bias_m = 0.0;                                      ///< constant bias [m], [-1000, 1000]
   Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();  ///< IMU -> sensor, body [m],
                                                             ///< [-1000, 1000]
 };
@@ -31,9 +31,9 @@ void validate(const DepthSensorModel& depth);
 
 /// One depth reading.
 struct DepthSample {
-  double t_s = 0.0;         ///< [s] (the IMU time base)
-  double depth_m = 0.0;     ///< measured depth [m], positive down
-  double sigma_m = 0.0;     ///< the configured noise, 1 sigma [m]
+  double t_s = 0.0;           ///< [s] (the IMU time base)
+  double depth_m = 0.0;       ///< measured depth [m], positive down
+  double sigma_m = 0.0;       ///< the configured noise, 1 sigma [m]
   double true_depth_m = 0.0;  ///< error free
 };
 

@@ -24,16 +24,16 @@ struct DvlDropout {
 /// the (earth-fixed) sea bed: v_d = (1 + scale_error) R_bd_actual^T (R_nb^T v_n + omega_eb_b x
 /// lever_arm) + noise.
 struct DvlModel {
-  double rate_hz = 5.0;                  ///< ping rate [Hz], (0, 100]
-  double noise_m_s = 0.01;               ///< white noise per axis, 1 sigma [m/s], [0, 1]
-  double scale_error = 0.0;              ///< velocity scale error [1] (0.002 = 0.2 %), [-0.1, 0.1]
-  Eigen::Vector3d mount_rpy_deg = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw of R_bd [deg],
-                                                            ///< each [-180, 180]
+  double rate_hz = 5.0;      ///< ping rate [Hz], (0, 100]
+  double noise_m_s = 0.01;   ///< white noise per axis, 1 sigma [m/s], [0, 1]
+  double scale_error = 0.0;  ///< velocity scale error [1] (0.002 = 0.2 %), [-0.1, 0.1]
+  Eigen::Vector3d mount_rpy_deg = Eigen::Vector3d::Zero();     ///< roll, pitch, yaw of R_bd [deg],
+                                                               ///< each [-180, 180]
   Eigen::Vector3d misalignment_deg = Eigen::Vector3d::Zero();  ///< unknown rotation about the
                                                                ///< DVL x, y, z [deg], [-10, 10]
-  Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();  ///< IMU -> DVL, body [m], [-1000,
-                                                            ///< 1000]
-  std::vector<DvlDropout> dropouts;  ///< scheduled losses of bottom lock
+  Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();     ///< IMU -> DVL, body [m], [-1000,
+                                                               ///< 1000]
+  std::vector<DvlDropout> dropouts;                            ///< scheduled losses of bottom lock
   double dropout_probability = 0.0;  ///< chance that a ping is invalid at random [1], [0, 1]
   double outlier_fraction = 0.0;     ///< chance that a valid ping is an outlier [1], [0, 1]
   double outlier_size_m_s = 0.5;     ///< an outlier's error: this magnitude in a random

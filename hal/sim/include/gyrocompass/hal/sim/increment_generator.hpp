@@ -44,14 +44,15 @@ struct ImuIncrement {
 ///   f_b        = R_nb^T (a_n + (2 omega_ie_n + omega_en_n) x v_n - g_n),
 /// omega_en_n the transport rate, omega_ie_n and g_n at the IMU's latitude and height
 /// (local_earth_at()); these are the NED mechanization equations solved for the sensor, so a
-/// strapdown in NED integrates the increments back to the truth up to its own errors. Each increment is the integral over its interval by 3-point Gauss-Legendre on
-/// sub-steps of at most 1 ms, so coning and sculling are in the data (a maneuver's start and
-/// end, where its angular acceleration jumps, are integrated to O(jump * substep^2)). On a
-/// static trajectory the increments are the constant rates times the interval.
-/// Errors: constant biases, white noise per increment (gyro sigma ARW * sqrt(dt), accel sigma
-/// density * sqrt(dt), the convention of SimFrameGenerator), then quantisation of each channel's
-/// running sum to its quantum (outputs are the differences of consecutive quantised sums:
-/// integer counts, no drift). Draw order per increment: gyro X, Y, Z, accel X, Y, Z.
+/// strapdown in NED integrates the increments back to the truth up to its own errors. Each
+/// increment is the integral over its interval by 3-point Gauss-Legendre on sub-steps of at most 1
+/// ms, so coning and sculling are in the data (a maneuver's start and end, where its angular
+/// acceleration jumps, are integrated to O(jump * substep^2)). On a static trajectory the
+/// increments are the constant rates times the interval. Errors: constant biases, white noise per
+/// increment (gyro sigma ARW * sqrt(dt), accel sigma density * sqrt(dt), the convention of
+/// SimFrameGenerator), then quantisation of each channel's running sum to its quantum (outputs are
+/// the differences of consecutive quantised sums: integer counts, no drift). Draw order per
+/// increment: gyro X, Y, Z, accel X, Y, Z.
 class IncrementGenerator {
  public:
   /// Throws SourceError naming the field and its allowed range.

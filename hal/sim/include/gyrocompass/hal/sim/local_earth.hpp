@@ -6,10 +6,10 @@ namespace gyrocompass::hal::sim {
 
 /// The WGS84 earth (GeographicLib) at one point, in its local-level NED frame.
 struct LocalEarth {
-  double lat_rad = 0.0;             ///< geodetic latitude [rad]
-  double height_m = 0.0;            ///< height above the ellipsoid [m]
-  double meridian_radius_m = 0.0;   ///< M, radius of curvature in the meridian [m]
-  double normal_radius_m = 0.0;     ///< N, radius of curvature in the prime vertical [m]
+  double lat_rad = 0.0;              ///< geodetic latitude [rad]
+  double height_m = 0.0;             ///< height above the ellipsoid [m]
+  double meridian_radius_m = 0.0;    ///< M, radius of curvature in the meridian [m]
+  double normal_radius_m = 0.0;      ///< N, radius of curvature in the prime vertical [m]
   Eigen::Vector3d omega_ie_n_rad_s;  ///< earth rate Omega (cos lat, 0, -sin lat) [rad/s]
   Eigen::Vector3d g_n_m_s2;          ///< normal gravity (down positive) [m/s^2]
 
