@@ -1,6 +1,7 @@
 # gyrocompass::hal_sim: a static, multi-pose or moving-base (Trajectory) KVH 1750 on the WGS84 earth, emitting Format A
 # bytes (SimChannel) or, without the byte path, samples (SimSampleSource).
 add_library(gyrocompass_hal_sim
+  src/aiding_yaml.cpp
   src/depth_simulator.cpp
   src/dvl_simulator.cpp
   src/increment_generator.cpp

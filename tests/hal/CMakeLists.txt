@@ -57,6 +57,7 @@ gyrocompass_add_gtest(gyrocompass_hal_io_acceptance_tests
 # Independent truth in the simulator tests comes straight from GeographicLib.
 gyrocompass_add_gtest(gyrocompass_hal_sim_tests
   SOURCES
+    aiding_yaml_test.cpp
     depth_simulator_test.cpp
     dvl_simulator_test.cpp
     increment_generator_test.cpp

@@ -113,7 +113,7 @@ TEST(SimOptions, UnknownKeyListsAllowedKeys) {
             "unknown option 'latitude' for sim:// sources; allowed options: heading, pitch, roll, "
             "lat, height, arw, accel_noise, gyro_bias, accel_bias, seed, duration, rate, rotfmt, "
             "speed, gyro_quantum, accel_quantum, sway_roll, sway_pitch, sway_yaw, heave, surge, "
-            "lever_arm, turn, tilt, trajectory");
+            "lever_arm, turn, tilt, trajectory, surge_speed, dive, current");
 }
 
 TEST(SimOptions, FromUriChecksSchemeAndPath) {

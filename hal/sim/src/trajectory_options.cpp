@@ -11,9 +11,9 @@
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr std::array<std::string_view, 9> kKeys{"sway_roll", "sway_pitch", "sway_yaw",
-                                                "heave",     "surge",      "lever_arm",
-                                                "turn",      "tilt",       "trajectory"};
+constexpr std::array<std::string_view, 12> kKeys{
+    "sway_roll", "sway_pitch", "sway_yaw",   "heave",       "surge", "lever_arm",
+    "turn",      "tilt",       "trajectory", "surge_speed", "dive",  "current"};
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
   std::vector<std::string_view> parts;
@@ -101,6 +101,33 @@ void apply_trajectory_options(const std::map<std::string, std::string>& options,
       m.heading_deg = parse_number_option("turn angle", f[2], kTurnAngleRange);
       trajectory.maneuvers.push_back(m);
     }
+  }
+  if (const auto* v = find("surge_speed")) {
+    for (const std::string_view item : split(*v, ';')) {
+      const std::vector<std::string_view> f = split(item, ',');
+      if (f.size() != 3) bad_shape("surge_speed", item, "start,duration,delta[;...] [s, s, m/s]");
+      SpeedChange c;
+      c.start_s = parse_number_option("surge_speed start", f[0], kManeuverStartRange);
+      c.duration_s = parse_number_option("surge_speed duration", f[1], kManeuverDurationRange);
+      c.delta_m_s = parse_number_option("surge_speed delta", f[2], kSpeedRange);
+      trajectory.speed_changes.push_back(c);
+    }
+  }
+  if (const auto* v = find("dive")) {
+    for (const std::string_view item : split(*v, ';')) {
+      const std::vector<std::string_view> f = split(item, ',');
+      if (f.size() != 3) bad_shape("dive", item, "start,duration,delta[;...] [s, s, m]");
+      DepthChange c;
+      c.start_s = parse_number_option("dive start", f[0], kManeuverStartRange);
+      c.duration_s = parse_number_option("dive duration", f[1], kManeuverDurationRange);
+      c.delta_m = parse_number_option("dive delta", f[2], kDepthChangeRange);
+      trajectory.depth_changes.push_back(c);
+    }
+  }
+  if (const auto* v = find("current")) {
+    if (split(*v, ',').size() != 3) bad_shape("current", *v, "north,east,down [m/s]");
+    const auto c = parse_vector3_option("current", *v, kCurrentRange);
+    trajectory.current_n_m_s = Eigen::Vector3d(c[0], c[1], c[2]);
   }
   if (const auto* v = find("tilt")) {
     for (const std::string_view item : split(*v, ';')) {

@@ -1,69 +1,19 @@
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
-#include <initializer_list>
 #include <string>
 
 #include "gyrocompass/hal/sim/trajectory_options.hpp"
-#include "gyrocompass/hal/source_error.hpp"
+#include "yaml_reader.hpp"
 
 namespace gyrocompass::hal::sim {
-namespace {
-
-/// Reads one YAML file, every error naming the file and the key path.
-class Reader {
- public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw SourceError("trajectory file '" + path_ + "': " + what);
-  }
-
-  void check_keys(const YAML::Node& node, const std::string& at,
-                  std::initializer_list<const char*> allowed) const {
-    if (!node.IsMap())
-      fail((at.empty() ? std::string("the document") : "'" + at + "'") + " must be a mapping");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail("unknown key '" + (at.empty() ? key : at + "." + key) + "' (allowed: " + list + ")");
-      }
-    }
-  }
-
-  void number(const YAML::Node& node, const char* key, const std::string& at, double& out) const {
-    const YAML::Node value = node[key];
-    if (!value) return;
-    try {
-      out = value.as<double>();
-    } catch (const YAML::Exception&) {
-      fail("'" + at + key + "' must be a number");
-    }
-  }
-
- private:
-  std::string path_;
-};
-
-}  // namespace
 
 Trajectory load_trajectory_yaml(const std::string& path) {
-  const Reader reader(path);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    reader.fail("cannot be read");
-  } catch (const YAML::Exception& e) {
-    reader.fail(std::string("not valid YAML: ") + e.what());
-  }
+  const YamlReader reader(path);
+  const YAML::Node root = reader.load();
   Trajectory t;
   if (!root || root.IsNull()) return t;
   reader.check_keys(
       root, "",
-      {"heading_deg", "pitch_deg", "roll_deg", "sway", "maneuvers", "translation", "lever_arm_m"});
+      {"heading_deg", "pitch_deg", "roll_deg", "sway", "maneuvers", "translation", "lever_arm_m",
+       "speed_m_s", "speed_changes", "depth_changes", "current_m_s", "dvl", "depth_sensor"});
   reader.number(root, "heading_deg", "", t.heading_deg);
   reader.number(root, "pitch_deg", "", t.pitch_deg);
   reader.number(root, "roll_deg", "", t.roll_deg);
@@ -108,16 +58,30 @@ Trajectory load_trajectory_yaml(const std::string& path) {
       }
     }
   }
-  if (const YAML::Node arm = root["lever_arm_m"]) {
-    if (!arm.IsSequence() || arm.size() != 3) reader.fail("'lever_arm_m' must be [x, y, z]");
-    for (std::size_t i = 0; i < 3; ++i) {
-      try {
-        t.lever_arm_b_m[static_cast<int>(i)] = arm[i].as<double>();
-      } catch (const YAML::Exception&) {
-        reader.fail("'lever_arm_m[" + std::to_string(i) + "]' must be a number");
-      }
-    }
+  reader.vector3(root, "lever_arm_m", "", t.lever_arm_b_m);
+  reader.number(root, "speed_m_s", "", t.speed_m_s);
+  const YAML::Node speeds = reader.list(root, "speed_changes", "");
+  for (std::size_t i = 0; speeds && i < speeds.size(); ++i) {
+    const std::string at = "speed_changes[" + std::to_string(i) + "]";
+    reader.check_keys(speeds[i], at, {"start_s", "duration_s", "delta_m_s"});
+    SpeedChange c;
+    reader.number(speeds[i], "start_s", at + ".", c.start_s);
+    reader.number(speeds[i], "duration_s", at + ".", c.duration_s);
+    reader.number(speeds[i], "delta_m_s", at + ".", c.delta_m_s);
+    t.speed_changes.push_back(c);
   }
+  const YAML::Node depths = reader.list(root, "depth_changes", "");
+  for (std::size_t i = 0; depths && i < depths.size(); ++i) {
+    const std::string at = "depth_changes[" + std::to_string(i) + "]";
+    reader.check_keys(depths[i], at, {"start_s", "duration_s", "delta_m"});
+    DepthChange c;
+    reader.number(depths[i], "start_s", at + ".", c.start_s);
+    reader.number(depths[i], "duration_s", at + ".", c.duration_s);
+    reader.number(depths[i], "delta_m", at + ".", c.delta_m);
+    t.depth_changes.push_back(c);
+  }
+  reader.vector3(root, "current_m_s", "", t.current_n_m_s);
+  // dvl and depth_sensor: load_aiding_yaml().
   try {
     validate(t);
   } catch (const SourceError& e) {

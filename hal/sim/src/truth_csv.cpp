@@ -18,15 +18,23 @@ void write_truth_csv(const std::string& path, const TrajectoryModel& model, doub
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"),
                                                              &std::fclose);
   if (!file) throw SourceError("cannot write the truth file '" + path + "'");
-  std::fputs("t_s,heading_deg,pitch_deg,roll_deg,north_m,east_m,down_m\n", file.get());
+  std::fputs(
+      "t_s,heading_deg,pitch_deg,roll_deg,north_m,east_m,down_m,v_north_m_s,v_east_m_s,"
+      "v_down_m_s,north_from_start_m,east_from_start_m,down_from_start_m\n",
+      file.get());
+  const Eigen::Vector3d start_m = model.at(0.0).position_n_m;
   const auto lines = static_cast<std::uint64_t>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
   for (std::uint64_t i = 0; i < lines; ++i) {
     const double t_s = static_cast<double>(i) / rate_hz;
     const TrajectoryModel::State s = model.at(t_s);
     double heading = std::fmod(s.heading_deg, 360.0);
     if (heading < 0.0) heading += 360.0;
-    std::fprintf(file.get(), "%.6f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f\n", t_s, heading, s.pitch_deg,
-                 s.roll_deg, s.position_n_m.x(), s.position_n_m.y(), s.position_n_m.z());
+    const Eigen::Vector3d& v = s.velocity_n_m_s;
+    const Eigen::Vector3d from_start = s.position_n_m - start_m;
+    std::fprintf(file.get(), "%.6f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f\n",
+                 t_s, heading, s.pitch_deg, s.roll_deg, s.position_n_m.x(), s.position_n_m.y(),
+                 s.position_n_m.z(), v.x(), v.y(), v.z(), from_start.x(), from_start.y(),
+                 from_start.z());
   }
   if (std::ferror(file.get()) != 0)
     throw SourceError("error writing the truth file '" + path + "'");
