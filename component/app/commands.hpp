@@ -111,6 +111,8 @@ class SimulateCommand {
   std::string trajectory_;
   std::map<std::string, std::string> motion_;  // key of trajectory_option_keys() -> value
   std::string truth_;
+  std::string dvl_;    // --dvl FILE (DVL CSV)
+  std::string depth_;  // --depth FILE (depth sensor CSV)
   bool increments_ = false;
   double gyro_quantum_rad_ = 0.0;
   double accel_quantum_m_s_ = 0.0;

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
+#include "gyrocompass/hal/sim/aiding_yaml.hpp"
 #include "gyrocompass/hal/sim/increments_csv.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
@@ -94,7 +96,10 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
       {"surge", "translation along the base heading amplitude,period[,phase] [m, s, deg]"},
       {"lever_arm", "centre of rotation -> IMU x,y,z, body axes [m]"},
       {"turn", "heading changes start,duration,angle[;...] [s, s, deg]"},
-      {"tilt", "tilt changes start,duration,dpitch,droll[;...] [s, s, deg, deg]"}};
+      {"tilt", "tilt changes start,duration,dpitch,droll[;...] [s, s, deg, deg]"},
+      {"surge_speed", "forward speed changes start,duration,delta[;...] [s, s, m/s]"},
+      {"dive", "depth changes start,duration,delta[;...] [s, s, m], positive = deeper"},
+      {"current", "constant water current north,east,down [m/s]"}};
   for (const auto& [key, help] : motion) {
     std::string flag = std::string("--") + key;
     std::replace(flag.begin(), flag.end(), '_', '-');
@@ -103,7 +108,14 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
   }
   command_->add_option("--truth", truth_,
                        "also write the truth CSV (t_s,heading_deg,pitch_deg,roll_deg,north_m,"
-                       "east_m,down_m at 10 Hz)");
+                       "east_m,down_m,v_north_m_s,v_east_m_s,v_down_m_s,north_from_start_m,"
+                       "east_from_start_m,down_from_start_m at 10 Hz)");
+  command_->add_option("--dvl", dvl_,
+                       "also write DVL bottom-track pings t_s,vx_m_s,vy_m_s,vz_m_s,sigma_m_s,valid "
+                       "(DVL frame; model from the trajectory file's dvl section)");
+  command_->add_option("--depth", depth_,
+                       "also write depth sensor readings t_s,depth_m,sigma_m (model from the "
+                       "trajectory file's depth_sensor section)");
   command_->add_flag("--increments", increments_,
                      "with --format csv: write increments t_s,dthx,dthy,dthz,dvx,dvy,dvz "
                      "[s, rad, m/s] (play back with ?rotfmt=delta) instead of rates");
@@ -142,6 +154,14 @@ int SimulateCommand::execute() {
   }
   hal::sim::apply_trajectory_options(motion_, sim.heading_deg, sim.trajectory);
   hal::sim::validate(sim);
+  // The aiding sensors' settings are checked before anything is written.
+  std::optional<hal::sim::AidingSensors> aiding;
+  if (!dvl_.empty() || !depth_.empty()) {
+    if (!sim.poses.empty())
+      throw std::invalid_argument("--dvl/--depth cannot be used with --poses");
+    aiding =
+        trajectory_.empty() ? hal::sim::AidingSensors{} : hal::sim::load_aiding_yaml(trajectory_);
+  }
   const hal::RecordingFormat format =
       format_.empty() ? hal::recording_format_for_path(out_) : hal::parse_recording_format(format_);
   if (increments_ && format != hal::RecordingFormat::kCsv) {
@@ -153,6 +173,21 @@ int SimulateCommand::execute() {
     const hal::sim::TrajectoryModel model(hal::sim::effective_trajectory(sim));
     hal::sim::write_truth_csv(truth_, model, hal::sim::schedule_duration_s(sim));
     spdlog::info("wrote truth {}", truth_);
+  }
+  if (aiding) {
+    const hal::sim::TrajectoryModel model(hal::sim::effective_trajectory(sim));
+    const double duration_s = hal::sim::schedule_duration_s(sim);
+    if (!dvl_.empty()) {
+      hal::sim::DvlSimulator dvl(model, sim.lat_deg, sim.height_m, aiding->dvl, sim.seed);
+      const std::uint64_t pings = hal::sim::write_dvl_csv(dvl_, dvl, duration_s);
+      spdlog::info("wrote DVL {} ({} pings at {} Hz)", dvl_, pings, aiding->dvl.rate_hz);
+    }
+    if (!depth_.empty()) {
+      hal::sim::DepthSimulator depth(model, sim.height_m, aiding->depth_sensor, sim.seed);
+      const std::uint64_t readings = hal::sim::write_depth_csv(depth_, depth, duration_s);
+      spdlog::info("wrote depth {} ({} readings at {} Hz)", depth_, readings,
+                   aiding->depth_sensor.rate_hz);
+    }
   }
   spdlog::info("wrote {} ({} frames, {} s at {} Hz, {}{})", out_, frames,
                hal::sim::schedule_duration_s(sim), rate_hz_, hal::to_string(format),

@@ -299,6 +299,50 @@ TEST_F(CliTest, AlignWithoutJsonPrintsAReadableSummary) {
   EXPECT_NE(r.out.find("csv"), std::string::npos) << r.out;  // the source description
 }
 
+TEST_F(CliTest, SimulateWritesTheDvlDepthAndTruthOfATravellingTrajectory) {
+  const std::string yaml = path("survey.yaml");
+  std::ofstream(yaml) << "heading_deg: 45\n"
+                         "speed_changes: [{start_s: 0, duration_s: 5, delta_m_s: 1}]\n"
+                         "depth_changes: [{start_s: 2, duration_s: 6, delta_m: 3}]\n"
+                         "current_m_s: [0.1, 0, 0]\n"
+                         "dvl: {rate_hz: 4, dropouts: [{start_s: 5, duration_s: 1}]}\n"
+                         "depth_sensor: {rate_hz: 2, noise_m: 0}\n";
+  const std::string dvl = path("dvl.csv");
+  const std::string depth = path("depth.csv");
+  const std::string truth = path("truth.csv");
+  const ProcessResult r = gyrocompass({"simulate", "--out", path("imu.csv"), "--duration", "10",
+                                       "--trajectory", yaml, "--height", "-20", "--turn", "6,2,30",
+                                       "--dvl", dvl, "--depth", depth, "--truth", truth});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = [](const std::string& file) {
+    std::ifstream in(file);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const std::vector<std::string> d = lines(dvl);
+  ASSERT_EQ(d.size(), 42U);  // header + pings 0 .. 10 s at 4 Hz
+  EXPECT_EQ(d[0], "t_s,vx_m_s,vy_m_s,vz_m_s,sigma_m_s,valid");
+  EXPECT_EQ(d[21].substr(0, 13), "5.000000,nan,");  // the scheduled dropout
+  EXPECT_EQ(d[25].back(), '1');
+  const std::vector<std::string> z = lines(depth);
+  ASSERT_EQ(z.size(), 22U);
+  EXPECT_EQ(z[0], "t_s,depth_m,sigma_m");
+  EXPECT_EQ(z[1], "0.000000,20.000000,0.000000");
+  EXPECT_EQ(z.back(), "10.000000,23.000000,0.000000");  // the 3 m dive
+  const std::vector<std::string> t = lines(truth);
+  ASSERT_EQ(t.size(), 102U);
+  EXPECT_NE(t[0].find(",v_north_m_s,v_east_m_s,v_down_m_s,north_from_start_m,"), std::string::npos);
+}
+
+TEST_F(CliTest, SimulateRejectsABadDvlSettingNamingTheKey) {
+  const std::string yaml = path("bad.yaml");
+  std::ofstream(yaml) << "dvl: {noise_m_s: 2}\n";
+  expect_one_line_error(gyrocompass({"simulate", "--out", path("x.csv"), "--duration", "1",
+                                     "--trajectory", yaml, "--dvl", path("dvl.csv")}),
+                        1, "dvl.noise_m_s = 2: expected [0, 1] m/s");
+}
+
 TEST_F(CliTest, AlignOfAShortRecordingSaysItIsNotAligned) {
   const std::string recording = path("short.kvh");
   ASSERT_EQ(gyrocompass({"simulate", "--out", recording, "--duration", "3"}).exit_code, 0);
