@@ -14,6 +14,6 @@ function(gyrocompass_add_gtest name)
 endfunction()
 
 foreach(dir hal estimator moving_base component acceptance calibration accuracy bench install nmea interop tether
-    security replay)
+    security replay faults soak)
   add_subdirectory(${dir})
 endforeach()

@@ -37,6 +37,7 @@ int RunCommand::execute() {
   const auto calibration = apply_configured_calibration(config);
   // Before the participant exists: Cyclone reads CYCLONEDDS_URI when the domain is created.
   component::select_dds_profile(config.dds_profile);
+  component::select_run_sizing();  // flat RSS, no huge input samples (docs/performance.md)
   component::select_dds_security(config.security);
   component::Component component(config, hal::open_source(config.source));
   if (calibration) component.use_calibration(calibration_record(*calibration));

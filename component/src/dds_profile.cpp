@@ -70,6 +70,32 @@ void select_dds_profile(std::string_view profile) {
   }
 }
 
+std::string run_sizing_fragment() {
+  return "<CycloneDDS><Domain Id=\"any\"><Internal><MaxSampleSize>" +
+         std::to_string(kMaxSampleKiB) +
+         "KiB</MaxSampleSize></Internal><Sizing><ReceiveBufferSize>" +
+         std::to_string(kReceiveBufferKiB) +
+         "KiB</ReceiveBufferSize></Sizing></Domain></CycloneDDS>";
+}
+
+std::string with_run_sizing(std::string_view current) {
+  std::string uri = run_sizing_fragment();
+  if (!current.empty()) {
+    uri += ',';
+    uri += current;
+  }
+  return uri;
+}
+
+void select_run_sizing() {
+  const char* current = std::getenv("CYCLONEDDS_URI");
+  const std::string uri = with_run_sizing(current == nullptr ? "" : current);
+  if (::setenv("CYCLONEDDS_URI", uri.c_str(), 1) != 0) {
+    throw std::runtime_error(std::string("setting CYCLONEDDS_URI (run sizing): ") +
+                             std::strerror(errno));
+  }
+}
+
 bool apply_tether_rates(config::Config& config) noexcept {
   if (config.dds_profile != "tether") return false;
   const config::Config defaults;

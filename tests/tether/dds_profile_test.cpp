@@ -37,6 +37,11 @@ TEST(TetherProfile, CallerSettingsComeAfterTheProfileSoThatTheyWin) {
   EXPECT_EQ(cyclonedds_uri_for("tether", ""), tether_profile_fragment());
   EXPECT_EQ(cyclonedds_uri_for("default", mine), mine);
   EXPECT_EQ(cyclonedds_uri_for("default", ""), "");
+  // The sizing of `run` goes in front: the user's and the profile's settings win.
+  EXPECT_EQ(component::with_run_sizing(mine), component::run_sizing_fragment() + "," + mine);
+  EXPECT_EQ(component::with_run_sizing(""), component::run_sizing_fragment());
+  EXPECT_NE(component::run_sizing_fragment().find("<ReceiveBufferSize>160KiB<"), std::string::npos);
+  EXPECT_NE(component::run_sizing_fragment().find("<MaxSampleSize>64KiB<"), std::string::npos);
 }
 
 TEST(TetherProfile, UnknownProfileIsRefusedByName) {

@@ -25,6 +25,30 @@ namespace gyrocompass::component {
 /// @throws std::invalid_argument for an unknown profile, std::runtime_error if setenv fails.
 void select_dds_profile(std::string_view profile);
 
+/// Cyclone DDS sizing of `gyrocompass run` as one CYCLONEDDS_URI element:
+/// - Sizing/ReceiveBufferSize kReceiveBufferKiB (Cyclone's default is 1 MiB). Cyclone carves each
+///   received message out of a receive buffer and moves to a fresh buffer only when one is used
+///   up; with the default size and the few hundred bytes per second that readers'
+///   acknowledgements bring, the pages of one buffer are touched for the first time over about
+///   an hour, which showed as a steady RSS growth of ~1 MB/h (issue 15). A small buffer is used
+///   up and recycled in minutes, so the RSS is flat after a short warm-up. The chunk size (the
+///   largest datagram, 128 KiB) is unchanged.
+/// - Internal/MaxSampleSize kMaxSampleKiB: larger samples are dropped by Cyclone on arrival (with
+///   a warning in its log), before they are reassembled and deserialised. The largest sample
+///   `run` writes (Health) is ~2 KB and its inputs (Command, Position) are a few hundred bytes;
+///   a foreign writer sending megabyte strings costs the transport only.
+inline constexpr int kReceiveBufferKiB = 160;
+inline constexpr int kMaxSampleKiB = 64;
+[[nodiscard]] std::string run_sizing_fragment();
+
+/// `current` (a CYCLONEDDS_URI value, may be empty) with run_sizing_fragment() in front, so
+/// that the same settings in `current` (or a profile) still win.
+[[nodiscard]] std::string with_run_sizing(std::string_view current);
+
+/// Puts run_sizing_fragment() in front of CYCLONEDDS_URI; like select_dds_profile, before the
+/// first participant. @throws std::runtime_error if setenv fails.
+void select_run_sizing();
+
 /// Publish rates of the tether topic set [Hz]: Heading stays at its configured rate (10 Hz by
 /// default); Attitude and Health are slowed so that the default set plus discovery stays within a
 /// third of 100 kbit/s (docs/tether.md).
