@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/config/config.hpp"
 #include "gyrocompass/hal/open_source.hpp"
 #include "gyrocompass/tools/allan_run.hpp"
@@ -61,10 +62,7 @@ int AllanCommand::execute() {
     config::set_key(config, "noise.accel_noise_mg_sqrt_hz",
                     std::to_string(run.accel_noise_mg_sqrt_hz));
     config::validate(config);
-    std::ofstream out(config_out_, std::ios::trunc);
-    out << config::to_yaml(config);
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + config_out_ + "'");
+    common::write_file_atomically(config_out_, config::to_yaml(config));
     std::fprintf(stderr, "gyrocompass: wrote %s with the measured noise\n", config_out_.c_str());
   }
   return 0;

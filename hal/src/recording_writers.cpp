@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/hal/source_error.hpp"
-#include "text_util.hpp"
 
 namespace gyrocompass::hal {
 namespace {
@@ -20,54 +20,37 @@ namespace {
 constexpr std::chrono::milliseconds kReadTimeout{200};
 constexpr std::size_t kChunkSize = std::size_t{64} * 1024;
 
-/// `<path>.tmp`, renamed to `path` by commit(); removed if never committed.
+/// An AtomicFile (temporary file, fsync, rename) whose errors are SourceErrors naming the
+/// recording; removed if never committed, so `path` is the old file or the whole new one.
 class TempFile {
  public:
-  explicit TempFile(std::filesystem::path path) : path_(std::move(path)), temp_(path_) {
-    temp_ += ".tmp";
-    file_ = std::fopen(temp_.c_str(), "wbe");
-    if (file_ == nullptr) fail(errno);
+  explicit TempFile(const std::filesystem::path& path) try : path_(path), file_(path) {
+  } catch (const common::AtomicFileError& e) {
+    throw SourceError("cannot write IMU recording '" + path.string() + "': " + e.what());
   }
-  ~TempFile() {
-    if (file_ != nullptr) std::fclose(file_);
-    if (!committed_) {
-      std::error_code ignored;
-      std::filesystem::remove(temp_, ignored);
-    }
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
 
   void write(const void* data, std::size_t size) {
-    if (size > 0 && std::fwrite(data, 1, size, file_) != size) fail(errno);
+    try {
+      file_.write(data, size);
+    } catch (const common::AtomicFileError& e) {
+      fail(e);
+    }
   }
   void commit() {
-    std::FILE* file = file_;
-    file_ = nullptr;
-    if (std::fflush(file) != 0) {
-      const int error = errno;
-      std::fclose(file);
-      fail(error);
+    try {
+      file_.commit();
+    } catch (const common::AtomicFileError& e) {
+      fail(e);
     }
-    if (std::fclose(file) != 0) fail(errno);
-    std::error_code error;
-    std::filesystem::rename(temp_, path_, error);
-    if (error) {
-      throw SourceError("cannot write IMU recording '" + path_.string() + "': " + error.message());
-    }
-    committed_ = true;
   }
 
  private:
-  [[noreturn]] void fail(int error) const {
-    throw SourceError("cannot write IMU recording '" + path_.string() +
-                      "': " + detail::errno_text(error));
+  [[noreturn]] void fail(const common::AtomicFileError& e) const {
+    throw SourceError("cannot write IMU recording '" + path_.string() + "': " + e.what());
   }
 
   std::filesystem::path path_;
-  std::filesystem::path temp_;
-  std::FILE* file_ = nullptr;
-  bool committed_ = false;
+  common::AtomicFile file_;
 };
 
 }  // namespace

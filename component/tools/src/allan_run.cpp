@@ -12,6 +12,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/common/text.hpp"
 #include "gyrocompass/common/units.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
@@ -198,10 +199,7 @@ int run_gnuplot(const std::string& script) {
 }
 
 void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  common::write_file_atomically(path, text);  // AtomicFileError is a std::runtime_error
 }
 
 std::string gnuplot_string(const std::string& s) {

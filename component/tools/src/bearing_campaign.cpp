@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/common/text.hpp"
 #include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/open_source.hpp"
@@ -295,8 +296,7 @@ SimulatedCampaign simulate_campaign(const std::string& spec_path, const std::str
   if (ec) throw CampaignError("cannot create '" + out_dir + "': " + ec.message());
   SimulatedCampaign out;
   out.campaign_csv = (std::filesystem::path(out_dir) / "campaign.csv").string();
-  std::ofstream csv(out.campaign_csv, std::ios::trunc);
-  if (!csv) throw CampaignError("cannot write '" + out.campaign_csv + "'");
+  std::ostringstream csv;  // written atomically once complete
   csv << "# simulated bearing campaign (gyrocompass bearing simulate " << spec_path << ")\n"
       << "recording,observer_lat_deg,observer_lon_deg,landmark_lat_deg,landmark_lon_deg,landmark\n";
   std::mt19937_64 setup_rng(sim.seed);
@@ -335,8 +335,11 @@ SimulatedCampaign simulate_campaign(const std::string& spec_path, const std::str
       ++out.recordings;
     }
   }
-  csv.flush();
-  if (!csv) throw CampaignError("cannot write '" + out.campaign_csv + "'");
+  try {
+    common::write_file_atomically(out.campaign_csv, csv.str());
+  } catch (const common::AtomicFileError& e) {
+    throw CampaignError(e.what());
+  }
   if (sim.calibration_hold_s > 0.0) {
     hal::sim::SimConfig c;
     c.lat_deg = specs.front().observer.latitude_deg;

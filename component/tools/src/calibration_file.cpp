@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 
 namespace gyrocompass::tools {
@@ -263,18 +264,11 @@ CalibrationFile load_calibration(const std::string& path) {
 }
 
 void save_calibration(const CalibrationFile& file, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw CalibrationFileError("cannot write calibration file '" + tmp + "'");
-    out << to_yaml(file);
-    out.flush();
-    if (!out) throw CalibrationFileError("cannot write calibration file '" + tmp + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    throw CalibrationFileError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  // Atomic (temporary file, fsync, rename): a crash or kill -9 leaves the old file or the new.
+  try {
+    common::write_file_atomically(path, to_yaml(file));
+  } catch (const common::AtomicFileError& e) {
+    throw CalibrationFileError("cannot write calibration file: " + std::string(e.what()));
   }
 }
 

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <memory>
+#include <string_view>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/hal/sim/increment_generator.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
@@ -28,17 +30,22 @@ std::uint64_t write_increments_csv(const SimConfig& config, const std::filesyste
   errors.seed = config.seed;
   IncrementGenerator generator(effective_trajectory(config), config.lat_deg, config.height_m,
                                config.rate_hz, errors);
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"),
-                                                             &std::fclose);
-  if (!file) throw SourceError("cannot write '" + path.string() + "'");
-  std::fputs("t_s,dthx,dthy,dthz,dvx,dvy,dvz\n", file.get());
-  for (std::uint64_t i = 0; i < lines; ++i) {
-    const ImuIncrement inc = generator.next();
-    std::fprintf(file.get(), "%.9f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", inc.t_s,
-                 inc.dtheta_rad.x(), inc.dtheta_rad.y(), inc.dtheta_rad.z(), inc.dv_m_s.x(),
-                 inc.dv_m_s.y(), inc.dv_m_s.z());
+  try {
+    common::AtomicFile file(path);  // temporary file, fsync, rename: never a torn file
+    file.write(std::string_view("t_s,dthx,dthy,dthz,dvx,dvy,dvz\n"));
+    char line[256];
+    for (std::uint64_t i = 0; i < lines; ++i) {
+      const ImuIncrement inc = generator.next();
+      const int n =
+          std::snprintf(line, sizeof line, "%.9f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", inc.t_s,
+                        inc.dtheta_rad.x(), inc.dtheta_rad.y(), inc.dtheta_rad.z(), inc.dv_m_s.x(),
+                        inc.dv_m_s.y(), inc.dv_m_s.z());
+      file.write(line, static_cast<std::size_t>(n));
+    }
+    file.commit();
+  } catch (const common::AtomicFileError& e) {
+    throw SourceError(std::string("cannot write increments CSV: ") + e.what());
   }
-  if (std::ferror(file.get()) != 0) throw SourceError("error writing '" + path.string() + "'");
   return lines;
 }
 

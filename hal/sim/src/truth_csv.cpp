@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <string_view>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
 namespace gyrocompass::hal::sim {
@@ -15,21 +17,25 @@ void write_truth_csv(const std::string& path, const TrajectoryModel& model, doub
     throw SourceError("write_truth_csv: rate " + std::to_string(rate_hz) +
                       " Hz is not in (0, 10000] Hz");
   }
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"),
-                                                             &std::fclose);
-  if (!file) throw SourceError("cannot write the truth file '" + path + "'");
-  std::fputs("t_s,heading_deg,pitch_deg,roll_deg,north_m,east_m,down_m\n", file.get());
-  const auto lines = static_cast<std::uint64_t>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
-  for (std::uint64_t i = 0; i < lines; ++i) {
-    const double t_s = static_cast<double>(i) / rate_hz;
-    const TrajectoryModel::State s = model.at(t_s);
-    double heading = std::fmod(s.heading_deg, 360.0);
-    if (heading < 0.0) heading += 360.0;
-    std::fprintf(file.get(), "%.6f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f\n", t_s, heading, s.pitch_deg,
-                 s.roll_deg, s.position_n_m.x(), s.position_n_m.y(), s.position_n_m.z());
+  try {
+    common::AtomicFile file(path);  // temporary file, fsync, rename: never a torn file
+    file.write(std::string_view("t_s,heading_deg,pitch_deg,roll_deg,north_m,east_m,down_m\n"));
+    const auto lines = static_cast<std::uint64_t>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
+    char line[256];
+    for (std::uint64_t i = 0; i < lines; ++i) {
+      const double t_s = static_cast<double>(i) / rate_hz;
+      const TrajectoryModel::State s = model.at(t_s);
+      double heading = std::fmod(s.heading_deg, 360.0);
+      if (heading < 0.0) heading += 360.0;
+      const int n = std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f\n", t_s,
+                                  heading, s.pitch_deg, s.roll_deg, s.position_n_m.x(),
+                                  s.position_n_m.y(), s.position_n_m.z());
+      file.write(line, static_cast<std::size_t>(n));
+    }
+    file.commit();
+  } catch (const common::AtomicFileError& e) {
+    throw SourceError(std::string("cannot write the truth file: ") + e.what());
   }
-  if (std::ferror(file.get()) != 0)
-    throw SourceError("error writing the truth file '" + path + "'");
 }
 
 }  // namespace gyrocompass::hal::sim
