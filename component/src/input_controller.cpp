@@ -84,7 +84,20 @@ void InputController::reject(const InputEvent& event) noexcept {
   } catch (...) {
     // Out of memory for the text: the counter still says it.
   }
-  spdlog::warn("{}", last_rejection_);
+  const std::int64_t period_ns = std::chrono::nanoseconds(kRejectionLogPeriod).count();
+  if (rejection_logged_ && last_poll_ns_ - last_rejection_log_ns_ < period_ns) {
+    ++rejections_not_logged_;
+    return;
+  }
+  if (rejections_not_logged_ > 0) {
+    spdlog::warn("{} (and {} more input(s) rejected since the last such line)", last_rejection_,
+                 rejections_not_logged_);
+  } else {
+    spdlog::warn("{}", last_rejection_);
+  }
+  rejection_logged_ = true;
+  last_rejection_log_ns_ = last_poll_ns_;
+  rejections_not_logged_ = 0;
 }
 
 void InputController::set_position(const PositionFix& fix) noexcept {

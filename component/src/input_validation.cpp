@@ -18,11 +18,17 @@ constexpr const char* kStartCalibration = "start_calibration";
 constexpr const char* kSetPosition = "set_position";
 constexpr const char* kStartNorthFinding = "start_north_finding";
 
-std::string text_of(const char* s) { return s == nullptr ? std::string{} : std::string(s); }
+std::string_view view_of(const char* s) noexcept {
+  return s == nullptr ? std::string_view{} : std::string_view(s);
+}
+
+// Names that are only logged (Command.issuer, Position.source): at most 256 characters, so that
+// a huge string from a foreign writer costs no more than a normal one.
+std::string label_of(const char* s) { return std::string(view_of(s).substr(0, 256)); }
 
 // At most 64 characters, control characters as '?': safe to log and to put in Health.
-std::string printable(const std::string& s) {
-  std::string shown = s.substr(0, 64);
+std::string printable(std::string_view s) {
+  std::string shown(s.substr(0, 64));
   for (char& c : shown) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   }
@@ -78,15 +84,15 @@ Validated<PositionFix> validate_position(const gyrocompass_Position& msg) {
   return validate_position_fix(PositionFix{.latitude_deg = msg.latitude_deg,
                                            .longitude_deg = msg.longitude_deg,
                                            .height_m = msg.height_m,
-                                           .source = text_of(msg.source)});
+                                           .source = label_of(msg.source)});
 }
 
 Validated<CommandRequest> validate_command(const gyrocompass_Command& msg) {
   Validated<CommandRequest> out;
   CommandRequest& request = out.value;
   request.sequence = msg.command_seq;
-  request.issuer = text_of(msg.issuer);
-  const std::string kind = text_of(msg.kind);
+  request.issuer = label_of(msg.issuer);
+  const std::string_view kind = view_of(msg.kind);
   if (kind == kStartAlignment) {
     request.kind = CommandKind::kStartAlignment;
   } else if (kind == kStartCalibration) {
@@ -112,7 +118,7 @@ Validated<CommandRequest> validate_command(const gyrocompass_Command& msg) {
     request.position = fix.value;
   } else if (kind == kStartNorthFinding) {
     request.kind = CommandKind::kStartNorthFinding;
-    const std::string procedure = text_of(msg.procedure);
+    const std::string_view procedure = view_of(msg.procedure);
     const auto parsed = estimator::parse_north_finding_procedure(procedure);
     if (!parsed) {
       out.reason = fmt::format(

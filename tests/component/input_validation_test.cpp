@@ -189,5 +189,21 @@ TEST(CommandValidation, GivenControlCharactersInAnUnknownKindThenTheReasonStaysO
   EXPECT_EQ(v.reason.find('\n'), std::string::npos);
 }
 
+TEST(InputValidation, GivenHugeStringsThenOnlyAShortPartIsKept) {
+  // A foreign writer's 1 MB strings cost no more than short ones (issue 15 item 5).
+  std::string huge(1 << 20, 'x');
+  gyrocompass_Position p = position(10.0, 20.0, 30.0);
+  p.source = huge.data();
+  const auto vp = validate_position(p);
+  ASSERT_TRUE(vp.ok);
+  EXPECT_EQ(vp.value.source, std::string(256, 'x'));
+  gyrocompass_Command c = command(huge.c_str());
+  c.issuer = huge.data();
+  const auto vc = validate_command(c);
+  EXPECT_FALSE(vc.ok);
+  EXPECT_LT(vc.reason.size(), 200u) << vc.reason;
+  EXPECT_EQ(vc.value.issuer, std::string(256, 'x'));
+}
+
 }  // namespace
 }  // namespace gyrocompass::component

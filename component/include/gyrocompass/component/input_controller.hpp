@@ -85,6 +85,12 @@ class InputController {
   std::uint32_t poses_required_ = 0;
   std::string campaign_prompt_;
   std::string last_rejection_;
+  // Rejections are logged at most once per kRejectionLogPeriod (a flooding writer must not
+  // flood the log too); the ones in between are counted and summed up in the next line.
+  static constexpr std::chrono::seconds kRejectionLogPeriod{1};
+  std::int64_t last_rejection_log_ns_ = 0;
+  bool rejection_logged_ = false;
+  std::uint64_t rejections_not_logged_ = 0;
   // Guided north finding (Command start_north_finding, filter only).
   std::optional<estimator::NorthFindingGuide> north_finding_;
   std::int64_t north_finding_block_t_ns_ = 0;  // solution time the guide saw last
