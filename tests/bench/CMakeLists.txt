@@ -11,3 +11,9 @@ add_executable(gyrocompass_allan_bench allan_benchmark.cpp)
 target_link_libraries(gyrocompass_allan_bench PRIVATE gyrocompass::tools gyrocompass::hal_sim
   gyrocompass::estimator benchmark::benchmark)
 gyrocompass_warnings(gyrocompass_allan_bench)
+
+# Data age at a reader of `gyrocompass run` (receive time - stamp): scripts/bench-data-age.sh,
+# beside ddsperf's one-way latency in the same run.
+add_executable(gyrocompass_data_age data_age_reader.cpp)
+target_link_libraries(gyrocompass_data_age PRIVATE gyrocompass::component gyrocompass::runtime)
+gyrocompass_warnings(gyrocompass_data_age)
