@@ -1,10 +1,18 @@
 # libFuzzer targets (clang only; enabled with -DGYROCOMPASS_BUILD_FUZZERS=ON, see
-# scripts/fuzz.sh). Each target links gyrocompass::hal; build the whole tree with
-# -fsanitize=fuzzer-no-link,address,undefined so that the library is instrumented too.
-foreach(target kvh_decoder can_reassembly source_uri csv_source)
+# scripts/fuzz.sh). Build the whole tree with -fsanitize=fuzzer-no-link,address,undefined so
+# that the libraries are instrumented too.
+function(gyrocompass_add_fuzzer target)
   add_executable(gyrocompass_fuzz_${target} ${target}_fuzz.cpp)
-  target_link_libraries(gyrocompass_fuzz_${target} PRIVATE gyrocompass::hal)
+  target_link_libraries(gyrocompass_fuzz_${target} PRIVATE ${ARGN})
   target_compile_options(gyrocompass_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(gyrocompass_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   gyrocompass_warnings(gyrocompass_fuzz_${target})
+endfunction()
+
+foreach(target kvh_decoder can_reassembly source_uri csv_source)
+  gyrocompass_add_fuzzer(${target} gyrocompass::hal)
 endforeach()
+gyrocompass_add_fuzzer(config_yaml gyrocompass::config)
+gyrocompass_add_fuzzer(calibration_file gyrocompass::tools)
+gyrocompass_add_fuzzer(nmea_destination gyrocompass::nmea)
+gyrocompass_add_fuzzer(input_validation gyrocompass::component)

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (fuzz/) with clang + ASan + UBSan in their own build directory and
 # runs each for a short time on the committed seed corpus. A crash, leak or UB report fails the
 # script; the input that caused it is kept in <build>/fuzz-artifacts/.
-# Usage: scripts/fuzz.sh [seconds per target, default 20]
+# Usage: scripts/fuzz.sh [seconds per target, default 20] [target ...]  (default: all targets)
 #   GYROCOMPASS_FUZZ_DIR  build directory (default build-fuzz)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +10,11 @@ bash scripts/setup.sh
 
 seconds=${1:-${GYROCOMPASS_FUZZ_SECONDS:-20}}
 build_dir=${GYROCOMPASS_FUZZ_DIR:-build-fuzz}
-targets=(kvh_decoder can_reassembly source_uri csv_source)
+all_targets=(kvh_decoder can_reassembly source_uri csv_source config_yaml calibration_file nmea_destination
+  input_validation)
+shift || true
+targets=("$@")
+[[ ${#targets[@]} -gt 0 ]] || targets=("${all_targets[@]}")
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -24,19 +28,39 @@ artifacts="$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-for target in "${targets[@]}"; do
+jobs=${GYROCOMPASS_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
+run_target() {
+  local target=$1
   # New inputs go to a scratch corpus; the committed seeds (fuzz/corpus/<target>) stay as they are.
-  work="$build_dir/fuzz-corpus/$target"
+  local work="$build_dir/fuzz-corpus/$target"
   mkdir -p "$work"
-  echo "fuzz: $target for ${seconds}s"
   "$build_dir/bin/gyrocompass_fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 \
     -artifact_prefix="$artifacts/$target-" -max_len=4096 "$work" "fuzz/corpus/$target" \
-    2>"$build_dir/fuzz-$target.log" || {
+    >"$build_dir/fuzz-$target.out" 2>"$build_dir/fuzz-$target.log"
+}
+# Up to $jobs targets at a time (one per core), so that the CI run stays short.
+failed=0
+for ((i = 0; i < ${#targets[@]}; i += jobs)); do
+  batch=("${targets[@]:i:jobs}")
+  declare -A pid_of=()
+  for target in "${batch[@]}"; do
+    echo "fuzz: $target for ${seconds}s"
+    run_target "$target" &
+    pid_of[$target]=$!
+  done
+  for target in "${batch[@]}"; do
+    if wait "${pid_of[$target]}"; then
+      grep -E "stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb" \
+        "$build_dir/fuzz-$target.log" | sed "s/^/fuzz: $target /"
+      grep -oE "cov: [0-9]+ ft: [0-9]+" "$build_dir/fuzz-$target.log" | tail -n 1 |
+        sed "s/^/fuzz: $target final /"
+    else
       tail -n 60 "$build_dir/fuzz-$target.log" >&2
       echo "fuzz: $target FAILED (log: $build_dir/fuzz-$target.log, inputs: $artifacts)" >&2
-      exit 1
-    }
-  grep -E "stat::number_of_executed_units|stat::new_units_added" "$build_dir/fuzz-$target.log" |
-    sed "s/^/fuzz: $target /"
+      failed=1
+    fi
+  done
+  unset pid_of
 done
+[[ $failed -eq 0 ]] || exit 1
 echo "fuzz: all ${#targets[@]} targets ran ${seconds}s each without a finding"

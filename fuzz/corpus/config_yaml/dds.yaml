@@ -1,0 +1,4 @@
+source: "sim://?duration=0"
+dds:
+  domain_id: 7
+  profile: tether

@@ -1,0 +1,3 @@
+alignment:
+  window_s: 60
+  method: filter
