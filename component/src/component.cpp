@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <thread>
 #include <utility>
 
@@ -54,6 +55,7 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
       source_(std::move(source)),
       source_description_(source_->describe()),
       nominal_rate_hz_(source_->nominal_rate_hz()),
+      sample_interval_ns_(nominal_rate_hz_ > 0.0 ? std::llround(1e9 / nominal_rate_hz_) : 0),
       aligner_(config::make_aligner(config_,
                                     estimator::EarthModel(config_.latitude_deg, config_.height_m))),
       publisher_(publisher_settings(config_)),
@@ -184,10 +186,14 @@ void Component::on_sample(const hal::ImuSample& sample) {
   const estimator::AlignmentState after =
       to_campaign ? aligner_.solution().state : aligner_.add(measurement);
   if (!to_campaign) inputs_->after_alignment();  // north-finding guide, once per block
-  // The pacers run on every sample so that their grids never depend on state changes.
-  const bool heading_due = heading_pacer_.due(sample.t_ns);
+  // The pacers run on every sample so that their grids never depend on state changes. They are
+  // asked at the end of the sample's interval: the period that ends at a grid point is closed
+  // by the sample just before it (the aligner closes its 0.1 s block on that sample too), and
+  // its Heading goes out now, not one sample (1 ms at 1 kHz) later (issue 15, data age).
+  const std::int64_t interval_end_ns = sample.t_ns + sample_interval_ns_;
+  const bool heading_due = heading_pacer_.due(interval_end_ns);
   attitude_due_ =
-      attitude_pacer_.due(sample.t_ns) || attitude_due_ || config_.attitude_rate_hz == 0.0;
+      attitude_pacer_.due(interval_end_ns) || attitude_due_ || config_.attitude_rate_hz == 0.0;
   const bool health_due = health_pacer_.due(sample.t_ns);
   if (heading_due || after != before) publish_solution();
   if (health_due) publish_health(gyrocompass_SOURCE_OK);

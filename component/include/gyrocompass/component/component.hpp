@@ -87,6 +87,9 @@ class Component {
   std::unique_ptr<hal::ImuSource> source_;
   std::string source_description_;
   double nominal_rate_hz_;
+  // One sample's interval at the nominal rate [ns] (0 when the rate is not known): a sample
+  // at t covers [t, t + interval), so the pacers of Heading/Attitude are asked at its end.
+  std::int64_t sample_interval_ns_;
   estimator::Aligner aligner_;  // alignment.method: triad or filter
   Publisher publisher_;
   std::unique_ptr<runtime::ConsoleStatus> console_;
