@@ -4,8 +4,7 @@
 #   1. ddsperf ping (100 Hz) / pong for SECONDS: round-trip latency, one-way = round trip / 2;
 #   2. `gyrocompass run` on the simulator in real time at 1 kHz (Heading and Attitude at 10 Hz,
 #      ImuSample at 1 kHz) and gyrocompass_data_age (tests/bench/data_age_reader.cpp): receive
-#      wall time minus the sample's stamp, p50/p90/p99, split into the part inside the component
-#      (DDS write time minus stamp) and the transport (receive minus write time).
+#      wall time minus the sample's stamp, p50/p90/p99 per topic.
 # Usage: scripts/bench-data-age.sh [SECONDS] [BUILD_DIR]   (default 30 s, build)
 #   GYROCOMPASS_BENCH_DOMAIN  DDS domain (default 225)
 # ddsperf comes with Cyclone DDS (Debian: cyclonedds-tools); without it the ddsperf part is
@@ -50,8 +49,8 @@ if command -v ddsperf >/dev/null 2>&1; then
        END {
          if (total == 0) { print "ddsperf: no round trips"; exit 1 }
          printf "ddsperf ping/pong, 12-byte samples, %d round trips (per-second percentiles, averaged)\n", total
-         printf "  round trip                        p50 %7.3f  p90 %7.3f  p99 %7.3f  max %8.3f ms\n", p50 / total / 1000, p90 / total / 1000, p99 / total / 1000, mx / 1000
-         printf "  one-way (round trip / 2)          p50 %7.3f  p90 %7.3f  p99 %7.3f ms\n", p50 / total / 2000, p90 / total / 2000, p99 / total / 2000
+         printf "  round trip                       p50 %7.3f  p90 %7.3f  p99 %7.3f  max %8.3f ms\n", p50 / total / 1000, p90 / total / 1000, p99 / total / 1000, mx / 1000
+         printf "  one-way (round trip / 2)         p50 %7.3f  p90 %7.3f  p99 %7.3f ms\n", p50 / total / 2000, p90 / total / 2000, p99 / total / 2000
        }' "$work/ping.out"
 else
   echo "ddsperf: not installed (Debian package cyclonedds-tools): no transport baseline in this run"

@@ -1,8 +1,8 @@
 // Data age at a DDS reader (issue 15 item 2): subscribes to Heading, Attitude and ImuSample of a
 // running `gyrocompass run` and records, per sample, the receive wall time minus the sample's
-// stamp (the age a consumer sees), split into stamp -> DDS source timestamp (inside the
-// component: from the sample that closes the period to the write) and source timestamp ->
-// receive (transport and reader wake-up). Prints p50/p90/p99/max per topic, in ms.
+// stamp (the age a consumer sees: from the IMU sample that closes the period, through the
+// component and the transport, to the reader's wake-up). Prints p50/p90/p99/max per topic, in
+// ms. (The DDS source timestamp is the stamp itself, so it cannot split the age.)
 // Run by scripts/bench-data-age.sh beside ddsperf; not a test (nothing is asserted).
 //
 // Usage: gyrocompass_data_age DOMAIN SECONDS [SKIP_SECONDS]
@@ -30,9 +30,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct Ages {
-  std::vector<double> total_ms;    // receive - stamp
-  std::vector<double> publish_ms;  // source timestamp - stamp
-  std::vector<double> wire_ms;     // receive - source timestamp
+  std::vector<double> total_ms;  // receive - stamp
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -43,7 +41,7 @@ double percentile(std::vector<double> v, double p) {
 }
 
 void print(const char* name, const std::vector<double>& v) {
-  std::printf("  %-34s n %7zu  p50 %7.3f  p90 %7.3f  p99 %7.3f  max %8.3f ms\n", name, v.size(),
+  std::printf("  %-32s n %7zu  p50 %7.3f  p90 %7.3f  p99 %7.3f  max %8.3f ms\n", name, v.size(),
               percentile(v, 50), percentile(v, 90), percentile(v, 99),
               v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
 }
@@ -57,12 +55,10 @@ void read_topic(const dds::Participant& participant, const char* topic_name, con
     if (!reader.wait(std::chrono::milliseconds(100))) continue;
     const std::int64_t now_ns = gyrocompass::runtime::wall_clock_ns();
     const bool record = Clock::now() >= record_from;
-    (void)reader.take([&](const T& s, const dds_sample_info_t& info) {
+    (void)reader.take([&](const T& s, const dds_sample_info_t& /*info*/) {
       if (!record) return;
       const std::int64_t stamp_ns = component::from_idl_time(s.stamp);
       ages.total_ms.push_back(static_cast<double>(now_ns - stamp_ns) * 1e-6);
-      ages.publish_ms.push_back(static_cast<double>(info.source_timestamp - stamp_ns) * 1e-6);
-      ages.wire_ms.push_back(static_cast<double>(now_ns - info.source_timestamp) * 1e-6);
     });
   }
 }
@@ -99,13 +95,11 @@ int main(int argc, char** argv) {
                                       component::sensor_stream_qos(), from, until, imu);
     t1.join();
     t2.join();
-    for (auto& [name, ages] : {std::pair<const char*, Ages*>{"Heading", &heading},
-                               {"Attitude", &attitude},
-                               {"ImuSample", &imu}}) {
-      std::printf("%s\n", name);
-      print("age (receive - stamp)", ages->total_ms);
-      print("in the component (write - stamp)", ages->publish_ms);
-      print("transport (receive - write)", ages->wire_ms);
+    for (auto& [name, ages] :
+         {std::pair<const char*, Ages*>{"Heading age (receive - stamp)", &heading},
+          {"Attitude age", &attitude},
+          {"ImuSample age", &imu}}) {
+      print(name, ages->total_ms);
     }
     return heading.total_ms.empty() ? 1 : 0;
   } catch (const std::exception& e) {
