@@ -13,6 +13,17 @@ foreach(target kvh_decoder can_reassembly source_uri csv_source)
   gyrocompass_add_fuzzer(${target} gyrocompass::hal)
 endforeach()
 gyrocompass_add_fuzzer(config_yaml gyrocompass::config)
-gyrocompass_add_fuzzer(calibration_file gyrocompass::tools)
 gyrocompass_add_fuzzer(nmea_destination gyrocompass::nmea)
-gyrocompass_add_fuzzer(input_validation gyrocompass::component)
+# These two compile the one source file under test instead of linking its whole library
+# (gyrocompass::tools, gyrocompass::component with Cyclone DDS): the fuzz build in CI stays short.
+gyrocompass_add_fuzzer(calibration_file gyrocompass::config gyrocompass::estimator
+  gyrocompass::common yaml-cpp)
+target_sources(gyrocompass_fuzz_calibration_file PRIVATE
+  ${PROJECT_SOURCE_DIR}/component/tools/src/calibration_file.cpp)
+target_include_directories(gyrocompass_fuzz_calibration_file PRIVATE
+  ${PROJECT_SOURCE_DIR}/component/tools/include)
+gyrocompass_add_fuzzer(input_validation gyrocompass::idl gyrocompass::estimator spdlog::spdlog)
+target_sources(gyrocompass_fuzz_input_validation PRIVATE
+  ${PROJECT_SOURCE_DIR}/component/src/input_validation.cpp)
+target_include_directories(gyrocompass_fuzz_input_validation PRIVATE
+  ${PROJECT_SOURCE_DIR}/component/include)

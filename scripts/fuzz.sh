@@ -3,7 +3,8 @@
 # runs each for a short time on the committed seed corpus. A crash, leak or UB report fails the
 # script; the input that caused it is kept in <build>/fuzz-artifacts/.
 # Usage: scripts/fuzz.sh [seconds per target, default 20] [target ...]  (default: all targets)
-#   GYROCOMPASS_FUZZ_DIR  build directory (default build-fuzz)
+#   GYROCOMPASS_FUZZ_DIR   build directory (default build-fuzz)
+#   GYROCOMPASS_FUZZ_JOBS  targets run at the same time (default: the number of cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
