@@ -26,7 +26,7 @@ class TempFile {
  public:
   explicit TempFile(const std::filesystem::path& path) try : path_(path), file_(path) {
   } catch (const common::AtomicFileError& e) {
-    throw SourceError("cannot write IMU recording '" + path.string() + "': " + e.what());
+    throw SourceError("cannot write IMU recording '" + path.string() + "': " + e.code().message());
   }
 
   void write(const void* data, std::size_t size) {
@@ -46,7 +46,7 @@ class TempFile {
 
  private:
   [[noreturn]] void fail(const common::AtomicFileError& e) const {
-    throw SourceError("cannot write IMU recording '" + path_.string() + "': " + e.what());
+    throw SourceError("cannot write IMU recording '" + path_.string() + "': " + e.code().message());
   }
 
   std::filesystem::path path_;
