@@ -49,6 +49,13 @@ std::string quoted(const std::string& s) {
   throw CalibrationFileError(origin + ": " + text + where);
 }
 
+// A mapping key as text; a YAML complex key ("? [a, b]: ...") is not a name (found by fuzzing:
+// as<std::string>() on it threw YAML::BadConversion past the CalibrationFileError contract).
+std::string key_name(const std::string& origin, const YAML::Node& key) {
+  if (!key.IsScalar()) fail(origin, "keys must be plain names, not lists or maps", &key);
+  return key.Scalar();
+}
+
 double read_number(const std::string& origin, const std::string& key, const YAML::Node& node) {
   if (!node.IsScalar()) fail(origin, "calibration." + key + ": expected a number", &node);
   try {
@@ -164,7 +171,7 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
          "file? `gyrocompass calibrate --out FILE` writes one)");
   }
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = key_name(origin, item.first);
     if (key != "calibration") fail(origin, "unknown top-level key '" + key + "'", &item.first);
   }
   const YAML::Node c = root["calibration"];
@@ -186,7 +193,7 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
                                            "gyro_arw_deg_sqrt_h",
                                            "accel_noise_mg_sqrt_hz"};
   for (const auto& item : c) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = key_name(origin, item.first);
     if (!kKeys.count(key)) {
       std::string list;
       for (const auto& k : kKeys) list += (list.empty() ? "" : ", ") + k;
