@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "gyrocompass/common/atomic_file.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 
 namespace gyrocompass::tools {
@@ -46,6 +47,13 @@ std::string quoted(const std::string& s) {
             std::to_string(node->Mark().column + 1) + ")";
   }
   throw CalibrationFileError(origin + ": " + text + where);
+}
+
+// A mapping key as text; a YAML complex key ("? [a, b]: ...") is not a name (found by fuzzing:
+// as<std::string>() on it threw YAML::BadConversion past the CalibrationFileError contract).
+std::string key_name(const std::string& origin, const YAML::Node& key) {
+  if (!key.IsScalar()) fail(origin, "keys must be plain names, not lists or maps", &key);
+  return key.Scalar();
 }
 
 double read_number(const std::string& origin, const std::string& key, const YAML::Node& node) {
@@ -163,7 +171,7 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
          "file? `gyrocompass calibrate --out FILE` writes one)");
   }
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = key_name(origin, item.first);
     if (key != "calibration") fail(origin, "unknown top-level key '" + key + "'", &item.first);
   }
   const YAML::Node c = root["calibration"];
@@ -185,7 +193,7 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
                                            "gyro_arw_deg_sqrt_h",
                                            "accel_noise_mg_sqrt_hz"};
   for (const auto& item : c) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = key_name(origin, item.first);
     if (!kKeys.count(key)) {
       std::string list;
       for (const auto& k : kKeys) list += (list.empty() ? "" : ", ") + k;
@@ -263,18 +271,11 @@ CalibrationFile load_calibration(const std::string& path) {
 }
 
 void save_calibration(const CalibrationFile& file, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw CalibrationFileError("cannot write calibration file '" + tmp + "'");
-    out << to_yaml(file);
-    out.flush();
-    if (!out) throw CalibrationFileError("cannot write calibration file '" + tmp + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    throw CalibrationFileError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  // Atomic (temporary file, fsync, rename): a crash or kill -9 leaves the old file or the new.
+  try {
+    common::write_file_atomically(path, to_yaml(file));
+  } catch (const common::AtomicFileError& e) {
+    throw CalibrationFileError("cannot write calibration file: " + std::string(e.what()));
   }
 }
 

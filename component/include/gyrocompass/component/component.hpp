@@ -89,6 +89,9 @@ class Component {
   std::unique_ptr<hal::ImuSource> source_;
   std::string source_description_;
   double nominal_rate_hz_;
+  // One sample's interval at the nominal rate [ns] (0 when the rate is not known): a sample
+  // at t covers [t, t + interval), so the pacers of Heading/Attitude are asked at its end.
+  std::int64_t sample_interval_ns_;
   estimator::Aligner aligner_;  // alignment.method: triad or filter
   // Earth rate in NED at config_.latitude_deg (which a Position input may change), for the
   // NMEA rate of turn; recomputed when the latitude changes.
