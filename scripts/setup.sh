@@ -17,7 +17,7 @@ build_packages=(
 packages=(
   "${build_packages[@]}"
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev iproute2
+  clang libclang-rt-14-dev iproute2 python3
   gnuplot-nox
   libfastrtps-dev fastddsgen default-jre-headless openssl
   gpsd gpsd-clients python3-nmea2 tmux

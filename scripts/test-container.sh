@@ -10,7 +10,10 @@
 #                                configured and built (target gyrocompass only) when missing)
 #        GYROCOMPASS_BASE_CACHE  cache of the debootstrapped rootfs tarball
 #                                (default /var/cache/gyrocompass/bookworm-minbase.tar)
-# Exit:  0 pass, 1 fail, 77 skipped (a podman step cannot run here; the reason is printed).
+# Exit:  0 pass, 1 fail, 77 skipped only for a cause detected before the build and named: not
+#        root, podman/debootstrap/runc not installable, podman info failing, no CAP_SYS_ADMIN,
+#        no mount/PID namespaces, debootstrap or podman import failing. A failing podman build or
+#        podman run is a failure.
 set -uo pipefail
 
 cd "$(dirname "$0")/.."
@@ -51,6 +54,15 @@ if [ ${#missing[@]} -gt 0 ]; then
     >"$work/apt.log" 2>&1 || skip "cannot install ${missing[*]}: $(tail -n 2 "$work/apt.log" | tr '\n' ' ')"
 fi
 podman info >"$work/info.log" 2>&1 || skip "podman info fails: $(tail -n 3 "$work/info.log" | tr '\n' ' ')"
+# The causes for which podman cannot run on a machine, each detected here and named. Any later
+# failure of podman build or podman run is a failure, never a skip.
+cap_eff=$(sed -n 's/^CapEff:[[:space:]]*//p' /proc/self/status)
+if [ -n "$cap_eff" ] && (( (16#$cap_eff >> 21 & 1) == 0 )); then
+  skip "no CAP_SYS_ADMIN (CapEff $cap_eff; an unprivileged container): podman cannot mount"
+fi
+if ! unshare --mount --pid --fork --mount-proc true 2>"$work/unshare.log"; then
+  skip "cannot create mount and PID namespaces: unshare: $(tr '\n' ' ' <"$work/unshare.log")"
+fi
 
 # 2. Base image: a debootstrapped minbase bookworm, cached as a tarball.
 if ! podman image exists "$base"; then
@@ -88,10 +100,6 @@ build_start=$(date +%s)
 if ! podman build --isolation chroot --pull=never --format docker \
       --from "$base" --build-arg BASE_IMAGE="$base" \
       -f "$work/context/docker/Dockerfile" -t "$image" "$work/context" >"$work/build.log" 2>&1; then
-  if grep -qiE 'operation not permitted|permission denied|cannot set up namespace|mount' "$work/build.log" \
-     && ! grep -q 'CMake Error\|error:' "$work/build.log"; then
-    skip "podman build cannot run here: $(tail -n 3 "$work/build.log" | tr '\n' ' ')"
-  fi
   tail -n 40 "$work/build.log"
   fail "podman build failed"
 fi
@@ -113,9 +121,6 @@ if ! "${podman_run[@]}" run -d --name "$name" --network host \
       --ulimit nofile=1024:1024 --ulimit nproc=1024:1024 \
       -e GYROCOMPASS_SOURCE="$source_uri" -e GYROCOMPASS_DOMAIN="$domain" \
       "$image" --window 5 >"$work/run.log" 2>&1; then
-  if grep -qiE 'operation not permitted|permission denied|cgroup|namespace' "$work/run.log"; then
-    skip "podman run cannot run here: $(tail -n 3 "$work/run.log" | tr '\n' ' ')"
-  fi
   cat "$work/run.log"
   fail "podman run failed"
 fi

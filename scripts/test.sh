@@ -9,6 +9,13 @@
 # Usage: scripts/test.sh [extra ctest args]     e.g. scripts/test.sh -L estimator
 # Env:   GYROCOMPASS_SANITIZE=0   a plain gcc RelWithDebInfo build instead (no sanitizers)
 #        GYROCOMPASS_BUILD_DIR    build directory (default build-asan; build with SANITIZE=0)
+#        GYROCOMPASS_ALLOW_SKIPS=1  list skipped tests but do not fail on them (a developer
+#                                 machine without root, vcan, ...; never in CI)
+#
+# Both presets set GYROCOMPASS_REQUIRE_ALL=ON: a missing test dependency (Fast DDS, the DDS
+# Security plugins, gpsd, tmux, ...) fails at configure time and names its Debian package.
+# ctest runs with --no-tests=error; afterwards every skipped test is printed with its reason,
+# and a skip that tests/skip-allowlist.txt does not list fails this script (docs/testing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,8 +38,27 @@ else
   echo "test: plain build in $build_dir (GYROCOMPASS_SANITIZE=0, preset ci)"
 fi
 
-cmake --preset "$preset" -B "$build_dir" >/dev/null
+# Configure output is kept: a missing dependency's error must be seen.
+configure_log=$(mktemp /tmp/gyrocompass-configure.XXXXXX)
+junit=$(mktemp /tmp/gyrocompass-ctest.XXXXXX)
+trap 'rm -f "$configure_log" "$junit"' EXIT
+if ! cmake --preset "$preset" -B "$build_dir" >"$configure_log" 2>&1; then
+  cat "$configure_log" >&2
+  echo "test: configure failed (preset $preset)" >&2
+  exit 1
+fi
+grep -A3 "CMake Warning" "$configure_log" >&2 || true
 build_start=$SECONDS
 cmake --build "$build_dir" -j"$jobs"
 echo "test: built in $((SECONDS - build_start)) s"
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 600 "$@"
+rc=0
+ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 600 --no-tests=error \
+  --output-junit "$junit" --test-output-size-passed 65536 "$@" || rc=$?
+# Every skip, with its reason; one not on the allow-list fails the run.
+skip_args=()
+if [ "${GYROCOMPASS_ALLOW_SKIPS:-0}" = "1" ]; then skip_args=(--report-only); fi
+python3 scripts/ctest-skips.py "$junit" tests/skip-allowlist.txt "${skip_args[@]}" || {
+  [ "$rc" -ne 0 ] || rc=1
+  echo "test: a test was skipped that must run here (tests/skip-allowlist.txt, docs/testing.md)" >&2
+}
+exit "$rc"

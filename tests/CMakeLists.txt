@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
+include(GyrocompassTestDependencies)
 
 # gyrocompass_add_gtest(<name> SOURCES ... LIBS ... [LABELS ...])
 # One GoogleTest executable; every TEST becomes its own ctest entry.

@@ -13,6 +13,9 @@ target_include_directories(gyrocompass_tools_tests PRIVATE ${CMAKE_CURRENT_SOURC
 target_compile_definitions(gyrocompass_tools_tests PRIVATE
   GYROCOMPASS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# AllanRun plots with gnuplot (and skips without it).
+gyrocompass_test_program(gnuplot gnuplot-nox "the Allan plot test")
+
 # The reproduction of the paper's Fig. 3 and Table I (scripts/accuracy.sh); not a test.
 add_executable(gyrocompass_accuracy_report accuracy_report.cpp)
 target_link_libraries(gyrocompass_accuracy_report PRIVATE gyrocompass::tools gyrocompass::runtime gyrocompass::sources

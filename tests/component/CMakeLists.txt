@@ -71,6 +71,7 @@ target_compile_definitions(gyrocompass_align_live_tests PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(gyrocompass_align_live_tests gyrocompass)
 
+gyrocompass_test_program(tmux tmux "the monitor test (gyrocompass_monitor_tmux)")
 # `gyrocompass monitor` in tmux against two `run`s (DDS domains 214-215; docs/monitor.md).
 add_test(NAME gyrocompass_monitor_tmux
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_tmux.sh $<TARGET_FILE:gyrocompass>

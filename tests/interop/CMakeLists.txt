@@ -2,8 +2,9 @@
 # fastddsgen from the project's own IDL (idl/gyrocompass.idl and idl/ros2/ros2_messages.idl),
 # receives what `gyrocompass run` (Cyclone DDS) publishes. DDS domains 180-181 (183: the
 # Cyclone-only ROS 2 mirror test).
-# Built only when Fast DDS (Debian libfastrtps-dev) and fastddsgen are installed; otherwise the
-# test is registered anyway and reports itself SKIPPED.
+# Built only when Fast DDS (Debian libfastrtps-dev) and fastddsgen are installed; otherwise
+# configuring fails with GYROCOMPASS_REQUIRE_ALL=ON (CI), or the test is registered anyway and
+# reports itself SKIPPED.
 
 # The ROS 2 mirror's conversions and DDS names, with Cyclone only (always built).
 gyrocompass_add_gtest(gyrocompass_ros2_mirror_tests
@@ -15,8 +16,13 @@ find_package(fastrtps 2.9 QUIET)
 find_package(fastcdr QUIET)
 find_program(GYROCOMPASS_FASTDDSGEN fastddsgen)
 
+gyrocompass_test_dependency("${fastrtps_FOUND}" "Fast DDS 2.9 (find_package(fastrtps 2.9))"
+  libfastrtps-dev "the Fast DDS interop test")
+gyrocompass_test_dependency("${fastcdr_FOUND}" "Fast CDR (find_package(fastcdr))" libfastcdr-dev
+  "the Fast DDS interop test")
+gyrocompass_test_dependency("${GYROCOMPASS_FASTDDSGEN}" "fastddsgen" fastddsgen
+  "the Fast DDS interop test")
 if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND OR NOT GYROCOMPASS_FASTDDSGEN)
-  message(STATUS "interop: Fast DDS 2.9 or fastddsgen not found; the Fast DDS test is skipped")
   add_test(NAME FastDdsInterop.Skipped
     COMMAND ${CMAKE_COMMAND} -E echo
       "SKIPPED: Fast DDS 2.9 (libfastrtps-dev) or fastddsgen not installed (scripts/setup.sh)")

@@ -25,6 +25,8 @@ add_dependencies(nmea_e2e_test gyrocompass)
 # Real NMEA clients (docs/nmea.md): gpsd + gpspipe read `run`'s UDP output with talker IN (DDS
 # domain 210); pynmea2 parses every sentence (domains 211-212). Each exits 77 (skipped, with
 # the reason) only when its client is missing or gpsd cannot start for a reason it names.
+gyrocompass_test_program(gpsd gpsd "the gpsd client test (nmea_client.gpsd)")
+gyrocompass_test_program(gpspipe gpsd-clients "the gpsd client test (nmea_client.gpsd)")
 set(nmea_client_dds_xml "${PROJECT_SOURCE_DIR}/tests/component/cyclonedds-loopback.xml")
 add_test(NAME nmea_client.gpsd
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clients/gpsd_test.sh $<TARGET_FILE:gyrocompass>
@@ -35,6 +37,19 @@ set_tests_properties(nmea_client.gpsd PROPERTIES LABELS "nmea;e2e;clients" TIMEO
 find_program(GYROCOMPASS_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT GYROCOMPASS_SYSTEM_PYTHON3)
   find_program(GYROCOMPASS_SYSTEM_PYTHON3 python3)
+endif()
+gyrocompass_test_dependency("${GYROCOMPASS_SYSTEM_PYTHON3}" python3 python3
+  "the pynmea2 client test (nmea_client.pynmea2)")
+if(GYROCOMPASS_SYSTEM_PYTHON3)
+  execute_process(COMMAND ${GYROCOMPASS_SYSTEM_PYTHON3} -c "import pynmea2"
+    RESULT_VARIABLE pynmea2_rc OUTPUT_QUIET ERROR_QUIET)
+  if(pynmea2_rc EQUAL 0)
+    set(pynmea2_found TRUE)
+  else()
+    set(pynmea2_found FALSE)
+  endif()
+  gyrocompass_test_dependency(${pynmea2_found} "the Python module pynmea2" python3-nmea2
+    "the pynmea2 client test (nmea_client.pynmea2)")
 endif()
 add_test(NAME nmea_client.pynmea2
   COMMAND ${GYROCOMPASS_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/clients/pynmea2_test.py

@@ -24,6 +24,9 @@ add_executable(gyrocompass_tether_receiver tether_receiver.cpp)
 target_link_libraries(gyrocompass_tether_receiver PRIVATE gyrocompass::component)
 gyrocompass_warnings(gyrocompass_tether_receiver)
 
+gyrocompass_test_program(ip iproute2 "the tether test (tether.netns_100kbit)")
+gyrocompass_test_program(tc iproute2 "the tether test (tether.netns_100kbit)")
+gyrocompass_test_program(python3 python3 "the tether test (tether.netns_100kbit)")
 set(GYROCOMPASS_TETHER_SKIP 77)
 add_test(NAME tether.netns_100kbit
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tether_netns_test.sh"
