@@ -14,6 +14,17 @@ function(gyrocompass_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES})
 endfunction()
 
+# gyrocompass_test_domain(<var> <name>): the DDS domain id k<name> of the one list,
+# tests/component/support/dds_domains.hpp, for tests driven by scripts.
+function(gyrocompass_test_domain var name)
+  file(STRINGS "${PROJECT_SOURCE_DIR}/tests/component/support/dds_domains.hpp" line
+    REGEX "std::uint32_t k${name} = [0-9]+;")
+  if(NOT line MATCHES "= ([0-9]+);")
+    message(FATAL_ERROR "no DDS domain k${name} in tests/component/support/dds_domains.hpp")
+  endif()
+  set(${var} ${CMAKE_MATCH_1} PARENT_SCOPE)
+endfunction()
+
 foreach(dir hal estimator moving_base component acceptance calibration accuracy bench install nmea interop tether
     security replay)
   add_subdirectory(${dir})

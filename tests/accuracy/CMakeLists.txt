@@ -28,10 +28,12 @@ add_test(NAME gyrocompass_cli_calibration_workflow
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(gyrocompass_cli_calibration_workflow PROPERTIES LABELS "accuracy;cli"
   TIMEOUT 300)
-add_test(NAME gyrocompass_cli_calibrate_needs_source COMMAND gyrocompass calibrate)
-set_tests_properties(gyrocompass_cli_calibrate_needs_source PROPERTIES LABELS "accuracy;cli"
-  PASS_REGULAR_EXPRESSION "--source is required")
+# Refusals: the exit code (2 usage, 1 runtime error) and the message are both checked.
+set(expect_exit bash "${PROJECT_SOURCE_DIR}/tests/expect_exit.sh")
+add_test(NAME gyrocompass_cli_calibrate_needs_source
+  COMMAND ${expect_exit} 2 "--source is required" $<TARGET_FILE:gyrocompass> calibrate)
+set_tests_properties(gyrocompass_cli_calibrate_needs_source PROPERTIES LABELS "accuracy;cli")
 add_test(NAME gyrocompass_cli_bearing_bad_point
-  COMMAND gyrocompass bearing azimuth --observer 95,8 --landmark 49,8)
-set_tests_properties(gyrocompass_cli_bearing_bad_point PROPERTIES LABELS "accuracy;cli"
-  PASS_REGULAR_EXPRESSION "observer \\(95, 8\\) deg: latitude must be in \\[-90, 90\\]")
+  COMMAND ${expect_exit} 1 "observer \\(95, 8\\) deg: latitude must be in \\[-90, 90\\]"
+    $<TARGET_FILE:gyrocompass> bearing azimuth --observer 95,8 --landmark 49,8)
+set_tests_properties(gyrocompass_cli_bearing_bad_point PROPERTIES LABELS "accuracy;cli")

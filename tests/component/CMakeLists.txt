@@ -3,7 +3,7 @@
 #   cli:       the gyrocompass executable's subcommands and error handling (child processes)
 #   e2e:       simulate -> run (child process) -> a DDS reader in the test
 # DDS tests point CYCLONEDDS_URI at cyclonedds-loopback.xml (see that file and docs/topics.md)
-# and use a domain id of their own: dds_wrapper 150-153, component 154-158, e2e 160-169.
+# and use a domain id of their own, every one from the list support/dds_domains.hpp.
 
 add_subdirectory(config)
 
@@ -38,10 +38,11 @@ gyrocompass_add_gtest(gyrocompass_inputs_tests
   LIBS gyrocompass::component gyrocompass::hal_sim gyrocompass_component_test_support
   LABELS component)
 
-# `gyrocompass send` against `gyrocompass run` (child processes, DDS domain 194).
+# `gyrocompass send` against `gyrocompass run` (child processes).
+gyrocompass_test_domain(inputs_cli_domain InputsCli)
 add_test(NAME gyrocompass_inputs_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs_cli.sh $<TARGET_FILE:gyrocompass>
-          ${GYROCOMPASS_TEST_CYCLONEDDS_XML})
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${inputs_cli_domain})
 set_tests_properties(gyrocompass_inputs_cli PROPERTIES LABELS "cli;e2e" TIMEOUT 120)
 
 gyrocompass_add_gtest(gyrocompass_cli_tests
@@ -72,9 +73,10 @@ target_compile_definitions(gyrocompass_align_live_tests PRIVATE
 add_dependencies(gyrocompass_align_live_tests gyrocompass)
 
 gyrocompass_test_program(tmux tmux "the monitor test (gyrocompass_monitor_tmux)")
-# `gyrocompass monitor` in tmux against two `run`s (DDS domains 214-215; docs/monitor.md).
+# `gyrocompass monitor` in tmux against two `run`s (two DDS domains; docs/monitor.md).
+gyrocompass_test_domain(monitor_domain MonitorTmux)
 add_test(NAME gyrocompass_monitor_tmux
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_tmux.sh $<TARGET_FILE:gyrocompass>
-          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} 214)
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${monitor_domain})
 set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 300
   SKIP_RETURN_CODE 77)

@@ -23,7 +23,8 @@ TEST(AlignLive, GivenASerialDeviceThenAlignReturnsOnceAlignedWithinTheWindowPlus
   truth.duration_s = 0.0;
   truth.seed = 5;
   hal::sim::SimFrameGenerator generator(truth);
-  const std::filesystem::path dir = test::make_temp_dir("align-live");
+  const test::ScopedTempDir scoped("align-live");
+  const std::filesystem::path& dir = scoped.path();
   hal::test::FakeKvhDevice::Options options;
   options.rate_hz = 1000.0;
   options.frame_source = [&generator](std::uint64_t) { return generator.next(); };
@@ -36,7 +37,6 @@ TEST(AlignLive, GivenASerialDeviceThenAlignReturnsOnceAlignedWithinTheWindowPlus
       std::chrono::seconds(60));
   const double waited_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::filesystem::remove_all(dir);
   // THEN it prints the ALIGNED result and exits 0 within the window + 5 s
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LT(waited_s, 10.0) << r.err;

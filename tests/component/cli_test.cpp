@@ -129,15 +129,17 @@ TEST(CliUsage, SimulateNeedsAnOutputFile) {
 
 TEST_F(CliTest, UnknownSchemeListsTheKnownOnes) {
   expect_one_line_error(gyrocompass({"align", "--source", "xyz://a"}), 1, "file, sim");
-  expect_one_line_error(gyrocompass({"run", "--source", "xyz://a", "--domain", "161"}), 1,
-                        "file, sim");
+  expect_one_line_error(gyrocompass({"run", "--source", "xyz://a", "--domain",
+                                     std::to_string(gyrocompass::test::domains::kCliBadSource)}),
+                        1, "file, sim");
 }
 
 TEST_F(CliTest, MissingFileIsNamed) {
   const std::string missing = path("no-such-recording.kvh");
   expect_one_line_error(gyrocompass({"align", "--source", "file://" + missing}), 1, missing);
-  expect_one_line_error(gyrocompass({"run", "--source", "file://" + missing, "--domain", "161"}), 1,
-                        missing);
+  expect_one_line_error(gyrocompass({"run", "--source", "file://" + missing, "--domain",
+                                     std::to_string(gyrocompass::test::domains::kCliBadSource)}),
+                        1, missing);
 }
 
 TEST_F(CliTest, UnreadableFileIsAnError) {
@@ -167,7 +169,8 @@ TEST_F(CliTest, GarbageFileMakesRunFailToo) {
     std::ofstream out(garbage, std::ios::binary);
     for (int i = 0; i < 4096; ++i) out.put(static_cast<char>(i * 7));
   }
-  const ProcessResult r = gyrocompass({"run", "--source", "file://" + garbage, "--domain", "162"});
+  const ProcessResult r = gyrocompass({"run", "--source", "file://" + garbage, "--domain",
+                                       std::to_string(gyrocompass::test::domains::kCliGarbage)});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   // run logs while it works; the error is one line of its own, the last one.
   const auto pos = r.err.find("gyrocompass: error: no IMU samples decoded");
@@ -215,14 +218,20 @@ TEST_F(CliTest, BadSimulatorOptionIsNamed) {
 
 TEST_F(CliTest, EchoTopicIsCaseInsensitive) {
   const ProcessResult r =
-      gyrocompass({"echo", "--topic", "hEaLtH", "--domain", "163", "--timeout", "1"});
+      gyrocompass({"echo", "--topic", "hEaLtH", "--domain",
+                   std::to_string(gyrocompass::test::domains::kCliEmpty), "--timeout", "1"});
   expect_one_line_error(r, 1, "no sample on topic gyrocompass/Health");
 }
 
 TEST_F(CliTest, MonitorForADurationPrintsItsScreen) {
-  const ProcessResult r = gyrocompass({"monitor", "--domain", "163", "--duration", "1.2"});
+  const ProcessResult r =
+      gyrocompass({"monitor", "--domain", std::to_string(gyrocompass::test::domains::kCliEmpty),
+                   "--duration", "1.2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("gyrocompass monitor: DDS domain 163, 0 gyrocompass(es)"), std::string::npos)
+  EXPECT_NE(
+      r.out.find("gyrocompass monitor: DDS domain " +
+                 std::to_string(gyrocompass::test::domains::kCliEmpty) + ", 0 gyrocompass(es)"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("SENSOR_ID"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << "no ANSI codes when not a terminal";
@@ -230,7 +239,8 @@ TEST_F(CliTest, MonitorForADurationPrintsItsScreen) {
 
 TEST_F(CliTest, EchoTimesOutWhenNothingArrives) {
   const ProcessResult r =
-      gyrocompass({"echo", "--topic", "Heading", "--domain", "163", "--timeout", "1"});
+      gyrocompass({"echo", "--topic", "Heading", "--domain",
+                   std::to_string(gyrocompass::test::domains::kCliEmpty), "--timeout", "1"});
   expect_one_line_error(r, 1, "no sample");
   EXPECT_TRUE(r.out.empty()) << r.out;
 }

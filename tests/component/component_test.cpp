@@ -29,12 +29,12 @@ using namespace std::chrono_literals;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr std::int64_t kPeriodNs = 1'000'000;  // 1 kHz
 
-// Domain ids of this file: 154..159.
-constexpr std::uint32_t kPacingDomain = 154;
-constexpr std::uint32_t kHealthDomain = 155;
-constexpr std::uint32_t kStallDomain = 156;
-constexpr std::uint32_t kStopDomain = 157;
-constexpr std::uint32_t kDeterminismDomain = 158;
+// Domain ids: tests/component/support/dds_domains.hpp (one list, distinct ids).
+constexpr std::uint32_t kPacingDomain = gyrocompass::test::domains::kComponentPacing;
+constexpr std::uint32_t kHealthDomain = gyrocompass::test::domains::kComponentHealth;
+constexpr std::uint32_t kStallDomain = gyrocompass::test::domains::kComponentStall;
+constexpr std::uint32_t kStopDomain = gyrocompass::test::domains::kComponentStop;
+constexpr std::uint32_t kDeterminismDomain = gyrocompass::test::domains::kComponentDeterminism;
 
 /// A noise-free static IMU: `samples` samples at 1 kHz, optionally a wall-clock stall after
 /// `stall_after` samples, then the end of the stream (or never, with endless).

@@ -25,11 +25,11 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Domain ids of this file: 150..159 (other test files use other ranges).
-constexpr std::uint32_t kRoundTripDomain = 150;
-constexpr std::uint32_t kLateJoinerDomain = 151;
-constexpr std::uint32_t kEntityDomain = 152;
-constexpr std::uint32_t kTopicErrorDomain = 153;
+// Domain ids: tests/component/support/dds_domains.hpp (one list, distinct ids).
+constexpr std::uint32_t kRoundTripDomain = gyrocompass::test::domains::kWrapperRoundTrip;
+constexpr std::uint32_t kLateJoinerDomain = gyrocompass::test::domains::kWrapperLateJoiner;
+constexpr std::uint32_t kEntityDomain = gyrocompass::test::domains::kWrapperEntity;
+constexpr std::uint32_t kTopicErrorDomain = gyrocompass::test::domains::kWrapperTopicError;
 
 class DdsWrapperTest : public ::testing::Test {
  protected:

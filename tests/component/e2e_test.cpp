@@ -1,6 +1,6 @@
 // End to end: `gyrocompass simulate` writes a KVH recording, `gyrocompass run` plays it back as
 // a child process and publishes on DDS, and a Cyclone DDS reader in this test checks what
-// arrives. Every test has its own domain (160-169) and sensor_id.
+// arrives. Every test has its own domain (support/dds_domains.hpp) and sensor_id.
 
 #include <gtest/gtest.h>
 
@@ -40,14 +40,14 @@ using component::dds::Topic;
 const std::string kExe = GYROCOMPASS_EXE;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-constexpr std::uint32_t kRunDomain = 160;
-constexpr std::uint32_t kFilterDomain = 161;
-constexpr std::uint32_t kNorthFindingDomain = 162;
-constexpr std::uint32_t kEchoDomain = 164;
-constexpr std::uint32_t kSignalDomain = 165;
-constexpr std::uint32_t kLateJoinerDomain = 166;
-constexpr std::uint32_t kMaxAgeDomain = 168;
-constexpr std::uint32_t kEchoTableDomain = 169;
+constexpr std::uint32_t kRunDomain = gyrocompass::test::domains::kE2eRun;
+constexpr std::uint32_t kFilterDomain = gyrocompass::test::domains::kE2eFilter;
+constexpr std::uint32_t kNorthFindingDomain = gyrocompass::test::domains::kE2eNorthFinding;
+constexpr std::uint32_t kEchoDomain = gyrocompass::test::domains::kE2eEcho;
+constexpr std::uint32_t kSignalDomain = gyrocompass::test::domains::kE2eSignal;
+constexpr std::uint32_t kLateJoinerDomain = gyrocompass::test::domains::kE2eLateJoiner;
+constexpr std::uint32_t kMaxAgeDomain = gyrocompass::test::domains::kE2eMaxAge;
+constexpr std::uint32_t kEchoTableDomain = gyrocompass::test::domains::kE2eEchoTable;
 
 double angle_between_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   const double c = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
@@ -298,9 +298,11 @@ class SignalStop : public EndToEnd, public ::testing::WithParamInterface<int> {}
 
 TEST_P(SignalStop, RunStopsCleanlyAndExitsZero) {
   // An endless real-time simulator: only a signal ends the run.
-  test::ChildProcess run({kExe, "run", "--source", "sim://?duration=0", "--domain",
-                          std::to_string(kSignalDomain + (GetParam() == SIGINT ? 0 : 1)),
-                          "--sensor-id", test::unique_sensor_id("signal")});
+  test::ChildProcess run(
+      {kExe, "run", "--source", "sim://?duration=0", "--domain",
+       std::to_string(GetParam() == SIGINT ? kSignalDomain
+                                           : gyrocompass::test::domains::kE2eSignalTerm),
+       "--sensor-id", test::unique_sensor_id("signal")});
   std::this_thread::sleep_for(1500ms);
   ASSERT_TRUE(run.running()) << run.stderr_text();
   run.send_signal(GetParam());
@@ -318,7 +320,7 @@ INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, SignalStop, ::testing::Values(SIGINT,
 
 TEST_F(EndToEnd, ALateJoiningReaderGetsTheLatestHealth) {
   const std::string id = test::unique_sensor_id("late");
-  const std::uint32_t domain = kLateJoinerDomain + 1;  // 167: away from the signal tests
+  const std::uint32_t domain = gyrocompass::test::domains::kE2eLateJoinerEcho;
   test::ChildProcess run({kExe, "run", "--source", "sim://?duration=0", "--domain",
                           std::to_string(domain), "--sensor-id", id});
   std::this_thread::sleep_for(2500ms);

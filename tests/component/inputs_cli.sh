@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# `gyrocompass send` against `gyrocompass run` (child processes, DDS domain 194, loopback):
+# `gyrocompass send` against `gyrocompass run` (child processes, loopback DDS):
 # a Position and a set_position Command are applied, a bad one is refused locally and, sent as an
 # unknown kind, counted by the component; Health (echo) shows the counters; Calibration (echo)
-# reaches a late reader. Usage: inputs_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML
+# reaches a late reader. Every child's exit status is checked (the `run` one at the end, after
+# SIGTERM: 0), so a sanitizer report in any of them fails the test.
+# Usage: inputs_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DDS_DOMAIN
 set -euo pipefail
 bin=$1
 export CYCLONEDDS_URI="file://$2"
-domain=194
+domain=${3:?usage: inputs_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DDS_DOMAIN}
 id="inputs-cli-$$"
 work=$(mktemp -d)
 run_pid=
@@ -19,9 +21,9 @@ fail() { echo "FAIL: $*" >&2; [ -f "$work/run.err" ] && tail -20 "$work/run.err"
 run_pid=$!
 
 # Refused locally, before anything is sent: exit 1 with the reason.
-if "$bin" send --domain $domain --sensor-id "$id" --topic Position --lat 95 2>"$work/bad.err"; then
-  fail "latitude 95 accepted"
-fi
+bad_rc=0
+"$bin" send --domain $domain --sensor-id "$id" --topic Position --lat 95 2>"$work/bad.err" || bad_rc=$?
+[ "$bad_rc" -eq 1 ] || fail "latitude 95: exit $bad_rc, expected 1 (refused)"
 grep -q "Position: latitude_deg = 95: out of range, allowed \[-89, 89\] deg" "$work/bad.err" ||
   fail "local refusal text: $(cat "$work/bad.err")"
 
@@ -51,4 +53,11 @@ grep -q '"method":"config"' "$work/cal.json" || fail "calibration: $(cat "$work/
 grep -q '"gyro_bias_rad_s":\[1e-06,0.0,0.0\]' "$work/cal.json" ||
   grep -q '"gyro_bias_rad_s":\[1e-6,0,0\]' "$work/cal.json" ||
   grep -q '"gyro_bias_rad_s":\[1e-06,0,0\]' "$work/cal.json" || fail "biases: $(cat "$work/cal.json")"
+# The component itself: stopped by SIGTERM, it must exit 0 (a sanitizer report or a crash
+# would not).
+kill -TERM "$run_pid" 2>/dev/null || true
+run_rc=0
+wait "$run_pid" || run_rc=$?
+run_pid=
+[ "$run_rc" -eq 0 ] || fail "gyrocompass run exited $run_rc"
 echo "inputs cli ok"

@@ -38,12 +38,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRadSPerDegH = kDeg / 3600.0;
 constexpr double kM_S2PerMg = hal::kStandardGravity_m_s2 * 1e-3;  // the unit mg
 
-// Domain ids of this file: 190..194.
-constexpr std::uint32_t kLateJoinerDomain = 190;
-constexpr std::uint32_t kFileCalibrationDomain = 191;
-constexpr std::uint32_t kInputsDomain = 192;
-constexpr std::uint32_t kCampaignDomain = 193;
-constexpr std::uint32_t kNorthFindingDomain = 194;
+// Domain ids: tests/component/support/dds_domains.hpp (one list, distinct ids).
+constexpr std::uint32_t kLateJoinerDomain = gyrocompass::test::domains::kInputsLateJoiner;
+constexpr std::uint32_t kFileCalibrationDomain = gyrocompass::test::domains::kInputsFileCalibration;
+constexpr std::uint32_t kInputsDomain = gyrocompass::test::domains::kInputs;
+constexpr std::uint32_t kCampaignDomain = gyrocompass::test::domains::kInputsCampaign;
+constexpr std::uint32_t kNorthFindingDomain = gyrocompass::test::domains::kInputsNorthFinding;
 
 /// The component on its own thread, stopped and joined at the end of the scope.
 class RunningComponent {

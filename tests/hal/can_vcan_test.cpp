@@ -22,20 +22,26 @@ namespace {
 
 using std::chrono::milliseconds;
 
-constexpr const char* kInterface = "gyrovcan0";
+/// The test's own interface, named after its process (at most 15 characters, IFNAMSIZ - 1): no
+/// fixed host interface name, so the test never deletes or reuses one it did not make.
+const std::string& interface_name() {
+  static const std::string name = "gyvcan" + std::to_string(::getpid() % 1000000000);
+  return name;
+}
+const char* const kInterface = interface_name().c_str();
 
 /// Creates the vcan interface for the test and removes it afterwards.
 class VcanInterface {
  public:
   VcanInterface() {
     const std::string name = kInterface;
-    (void)std::system(("ip link del dev " + name + " >/dev/null 2>&1").c_str());
-    ok_ = std::system(("ip link add dev " + name + " type vcan >/dev/null 2>&1").c_str()) == 0 &&
+    added_ = std::system(("ip link add dev " + name + " type vcan >/dev/null 2>&1").c_str()) == 0;
+    ok_ = added_ &&
           std::system(("ip link set dev " + name + " mtu 72 >/dev/null 2>&1").c_str()) == 0 &&
           std::system(("ip link set up dev " + name + " >/dev/null 2>&1").c_str()) == 0;
   }
   ~VcanInterface() {
-    if (ok_)
+    if (added_)
       (void)std::system(
           (std::string("ip link del dev ") + kInterface + " >/dev/null 2>&1").c_str());
   }
@@ -44,6 +50,7 @@ class VcanInterface {
   [[nodiscard]] bool ok() const { return ok_; }
 
  private:
+  bool added_ = false;
   bool ok_ = false;
 };
 

@@ -40,8 +40,8 @@ const std::string kExe = GYROCOMPASS_EXE;
 constexpr double kPi = std::numbers::pi;
 constexpr double kRadPerDeg = kPi / 180.0;
 
-constexpr std::uint32_t kTopicsDomain = 180;
-constexpr std::uint32_t kRosMirrorDomain = 181;
+constexpr std::uint32_t kTopicsDomain = gyrocompass::test::domains::kInteropTopics;
+constexpr std::uint32_t kRosMirrorDomain = gyrocompass::test::domains::kInteropRosMirror;
 
 // The simulated IMU: static at heading 123.4, pitch 5, roll -3 deg, 49 deg N, no bias, run at
 // 4x real time with a 10 s window (predicted sigma 0.76 deg * sqrt(30 / 10) = 1.3 deg).

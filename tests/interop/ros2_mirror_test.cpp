@@ -31,7 +31,7 @@ namespace {
 using namespace std::chrono_literals;
 constexpr double kPi = std::numbers::pi;
 constexpr double kRadPerDeg = kPi / 180.0;
-constexpr std::uint32_t kMirrorDomain = 183;
+constexpr std::uint32_t kMirrorDomain = gyrocompass::test::domains::kRos2Mirror;
 
 gyrocompass_Attitude level_attitude(double heading_deg) {
   gyrocompass_Attitude a{};

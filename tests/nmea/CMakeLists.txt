@@ -1,6 +1,7 @@
 # NMEA 0183 output: sentence formatting against an independent parser, destinations, sinks
 # (UDP loopback, pty), the output policy; and the end-to-end UDP test of `gyrocompass run`
-# (DDS domains 170-171, the loopback configuration of tests/component).
+# (the loopback configuration of tests/component). DDS domains: every one from
+# tests/component/support/dds_domains.hpp.
 gyrocompass_add_gtest(nmea_test
   SOURCES sentences_test.cpp destination_test.cpp sinks_test.cpp output_test.cpp
   LIBS gyrocompass::nmea
@@ -22,15 +23,17 @@ target_compile_definitions(nmea_e2e_test PRIVATE
   GYROCOMPASS_EXE="$<TARGET_FILE:gyrocompass>")
 add_dependencies(nmea_e2e_test gyrocompass)
 
-# Real NMEA clients (docs/nmea.md): gpsd + gpspipe read `run`'s UDP output with talker IN (DDS
-# domain 210); pynmea2 parses every sentence (domains 211-212). Each exits 77 (skipped, with
+# Real NMEA clients (docs/nmea.md): gpsd + gpspipe read `run`'s UDP output with talker IN;
+# pynmea2 parses every sentence. Each exits 77 (skipped, with
 # the reason) only when its client is missing or gpsd cannot start for a reason it names.
 gyrocompass_test_program(gpsd gpsd "the gpsd client test (nmea_client.gpsd)")
 gyrocompass_test_program(gpspipe gpsd-clients "the gpsd client test (nmea_client.gpsd)")
+gyrocompass_test_domain(gpsd_domain NmeaGpsd)
+gyrocompass_test_domain(pynmea2_domain NmeaPynmea2)
 set(nmea_client_dds_xml "${PROJECT_SOURCE_DIR}/tests/component/cyclonedds-loopback.xml")
 add_test(NAME nmea_client.gpsd
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clients/gpsd_test.sh $<TARGET_FILE:gyrocompass>
-          ${nmea_client_dds_xml} 210)
+          ${nmea_client_dds_xml} ${gpsd_domain})
 set_tests_properties(nmea_client.gpsd PROPERTIES LABELS "nmea;e2e;clients" TIMEOUT 300
   SKIP_RETURN_CODE 77)
 # pynmea2 is a Debian package: the system interpreter, not one earlier on PATH (pyenv).
@@ -53,6 +56,6 @@ if(GYROCOMPASS_SYSTEM_PYTHON3)
 endif()
 add_test(NAME nmea_client.pynmea2
   COMMAND ${GYROCOMPASS_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/clients/pynmea2_test.py
-          $<TARGET_FILE:gyrocompass> ${nmea_client_dds_xml} 211)
+          $<TARGET_FILE:gyrocompass> ${nmea_client_dds_xml} ${pynmea2_domain})
 set_tests_properties(nmea_client.pynmea2 PROPERTIES LABELS "nmea;e2e;clients" TIMEOUT 300
   SKIP_RETURN_CODE 77)

@@ -1,6 +1,7 @@
 // End to end: `gyrocompass run` plays a simulated recording with NMEA output to a UDP port on
 // 127.0.0.1; the test receives the datagrams, checks every checksum with its own parser, and the
-// values before and after ALIGNED. DDS domains 170-171 (loopback configuration).
+// values before and after ALIGNED. DDS domains from tests/component/support/dds_domains.hpp
+// (loopback configuration).
 
 #include <gtest/gtest.h>
 
@@ -108,7 +109,8 @@ double signed_angle(const test::Parsed& phtro, std::size_t value, const char* po
 }
 
 TEST_F(NmeaRun, InvalidPolicySendsEmptyHeadingUntilAlignedThenTheTrueHeading) {
-  const std::vector<Group> groups = groups_of(run(170, "invalid"));
+  const std::vector<Group> groups =
+      groups_of(run(gyrocompass::test::domains::kNmeaRunInvalid, "invalid"));
   // 25 s of device time at 2 Hz: ~50 groups (+ the final state).
   ASSERT_GE(groups.size(), 45U);
   std::size_t before = 0;
@@ -142,7 +144,8 @@ TEST_F(NmeaRun, InvalidPolicySendsEmptyHeadingUntilAlignedThenTheTrueHeading) {
 }
 
 TEST_F(NmeaRun, SilentPolicySendsNoHeadingBeforeAligned) {
-  const std::vector<Group> groups = groups_of(run(171, "silent"));
+  const std::vector<Group> groups =
+      groups_of(run(gyrocompass::test::domains::kNmeaRunSilent, "silent"));
   ASSERT_GE(groups.size(), 45U);
   std::size_t before = 0;
   for (const Group& g : groups) {

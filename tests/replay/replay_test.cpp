@@ -161,7 +161,8 @@ TEST_F(ReplayTest, AlignJsonMatchesTheGoldenFile) {
 
 // The static detector and the bias calibration: 12 poses, `calibrate --json`.
 TEST(CalibrateReplay, CalibrateJsonMatchesTheGoldenFile) {
-  const std::filesystem::path dir = test::make_temp_dir("replay-cal");
+  const test::ScopedTempDir scoped("replay-cal");
+  const std::filesystem::path& dir = scoped.path();
   const std::string recording = (dir / "cal12.kvh").string();
   const test::ProcessResult sim = gyrocompass(
       {"simulate", "--out", recording, "--poses", "cal12", "--hold", "12", "--transition", "2",
@@ -169,7 +170,6 @@ TEST(CalibrateReplay, CalibrateJsonMatchesTheGoldenFile) {
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const test::ProcessResult r = gyrocompass(
       {"calibrate", "--source", "file://" + recording, "--lat", "49", "--json", "--min-pose", "5"});
-  std::filesystem::remove_all(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json actual = nlohmann::json::parse(without(r.out, dir.string()));
   if (updating()) {

@@ -31,7 +31,7 @@ namespace {
 using namespace std::chrono_literals;
 
 const std::string kExe = GYROCOMPASS_EXE;
-constexpr std::uint32_t kSecureDomain = 182;
+constexpr std::uint32_t kSecureDomain = gyrocompass::test::domains::kSecurity;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 config::SecurityConfig identity(const std::filesystem::path& pki, const std::string& name) {
@@ -46,7 +46,8 @@ config::SecurityConfig identity(const std::filesystem::path& pki, const std::str
 
 TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNothing) {
   // GIVEN a test PKI with identities "gyrocompass" and "topside"
-  const std::filesystem::path pki = test::make_temp_dir("security");
+  const test::ScopedTempDir pki_dir("security");
+  const std::filesystem::path& pki = pki_dir.path();
   const test::ProcessResult made =
       test::run_process({"/bin/bash", GYROCOMPASS_MAKE_SECURITY, pki.string()}, 60s);
   ASSERT_EQ(made.exit_code, 0) << made.err;
@@ -102,19 +103,19 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
   EXPECT_EQ(plain_echo.stdout_text(), "");
   EXPECT_NE(plain_echo.stderr_text().find("no sample"), std::string::npos)
       << plain_echo.stderr_text();
-  std::filesystem::remove_all(pki);
 }
 
 // `echo --security FILE` joins the secured domain with the security.* YAML that `run --config`
 // takes (DDS domain 213), and a file without security.enabled is refused naming it.
 TEST(DdsSecurity, EchoWithTheSecurityFileOfRunReceivesTheSecuredHeading) {
-  const std::filesystem::path pki = test::make_temp_dir("security-echo");
+  const test::ScopedTempDir pki_dir("security-echo");
+  const std::filesystem::path& pki = pki_dir.path();
   const test::ProcessResult made =
       test::run_process({"/bin/bash", GYROCOMPASS_MAKE_SECURITY, pki.string()}, 60s);
   ASSERT_EQ(made.exit_code, 0) << made.err;
   test::use_loopback_dds_config();
   const std::string id = test::unique_sensor_id("secure-echo");
-  constexpr std::uint32_t kDomain = 213;
+  constexpr std::uint32_t kDomain = gyrocompass::test::domains::kSecurityEchoFile;
   test::ChildProcess echo({kExe, "echo", "--topic", "heading", "--domain", std::to_string(kDomain),
                            "--security", (pki / "topside.yaml").string(), "--fields",
                            "sensor_id,state", "--count", "3", "--timeout", "60"});
@@ -142,7 +143,6 @@ TEST(DdsSecurity, EchoWithTheSecurityFileOfRunReceivesTheSecuredHeading) {
   EXPECT_EQ(refused.exit_code, 1) << refused.err;
   EXPECT_NE(refused.err.find(plain + ": security.enabled is false"), std::string::npos)
       << refused.err;
-  std::filesystem::remove_all(pki);
 }
 
 TEST(DdsSecurity, MissingSecurityFileFailsNamingTheKey) {

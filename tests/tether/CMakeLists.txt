@@ -2,7 +2,7 @@
 #   qos:        QoS per topic kind, writer listeners -> Health, the tether profile (in-process DDS)
 #   redundancy: two `gyrocompass run` with EXCLUSIVE ownership, failover time (child processes)
 #   tether:     two network namespaces, veth at 100 kbit/s (tc tbf), 0 % and 10 % loss (root)
-# Loopback DDS configuration of tests/component; domains 170-179.
+# Loopback DDS configuration of tests/component; domains from tests/component/support/dds_domains.hpp.
 
 gyrocompass_add_gtest(gyrocompass_qos_tests
   SOURCES qos_listener_test.cpp dds_profile_test.cpp dds_config_keys_test.cpp

@@ -1,7 +1,7 @@
 // QoS per topic kind (docs/qos.md) seen from a reader: what a refused reader does to the writer's
 // counters, that a missed deadline is counted when publishing stops, that lifespan keeps stale
 // Heading out of a reader that takes late, and the Health fields the counters end up in.
-// In-process DDS on the loopback configuration; domains 170-173.
+// In-process DDS on the loopback configuration; domains from support/dds_domains.hpp.
 
 #include <gtest/gtest.h>
 
@@ -33,9 +33,9 @@ using component::dds::Qos;
 using component::dds::Reader;
 using component::dds::Topic;
 
-constexpr std::uint32_t kIncompatibleDomain = 170;
-constexpr std::uint32_t kDeadlineDomain = 171;
-constexpr std::uint32_t kLifespanDomain = 172;
+constexpr std::uint32_t kIncompatibleDomain = gyrocompass::test::domains::kQosIncompatible;
+constexpr std::uint32_t kDeadlineDomain = gyrocompass::test::domains::kQosDeadline;
+constexpr std::uint32_t kLifespanDomain = gyrocompass::test::domains::kQosLifespan;
 
 /// Polls `done` every 20 ms until it holds or `limit` passed; returns its last value.
 bool eventually(const std::function<bool()>& done, std::chrono::milliseconds limit = 5s) {

@@ -40,8 +40,8 @@ using component::dds::Reader;
 using component::dds::Topic;
 
 const std::string kExe = GYROCOMPASS_EXE;
-constexpr std::uint32_t kStopDomain = 174;
-constexpr std::uint32_t kFreezeDomain = 175;
+constexpr std::uint32_t kStopDomain = gyrocompass::test::domains::kRedundancyStop;
+constexpr std::uint32_t kFreezeDomain = gyrocompass::test::domains::kRedundancyFreeze;
 constexpr double kStrongHeadingDeg = 10.0;
 constexpr double kWeakHeadingDeg = 50.0;
 // The sender is told by the latitude each process was given, not by its heading estimate: the
@@ -204,7 +204,17 @@ void expect_failover(std::uint32_t domain, int stop_signal, const char* tag) {
   reader.watch(1000ms);
   EXPECT_GE(reader.count(Sender::kWeak), 7);
   EXPECT_EQ(reader.count(Sender::kStrong), 0);
-  if (stop_signal == SIGSTOP) strong.send_signal(SIGCONT);
+  // AND both exit 0 once stopped: a crash or a sanitizer report in either fails the test
+  if (stop_signal == SIGSTOP) {
+    strong.send_signal(SIGCONT);
+    strong.send_signal(SIGTERM);
+  }
+  weak.send_signal(SIGTERM);
+  for (test::ChildProcess* child : {&strong, &weak}) {
+    const std::optional<int> code = child->wait_for(20s);
+    ASSERT_TRUE(code.has_value()) << "did not stop: " << child->stderr_text();
+    EXPECT_EQ(*code, 0) << child->stderr_text();
+  }
 }
 
 TEST(Redundancy, ReaderFollowsTheWeakerWhenTheStrongerStops) {

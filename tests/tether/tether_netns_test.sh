@@ -104,12 +104,21 @@ for loss in $losses; do
   sleep "$warm_up_s"
   txw=$(tx_bytes)
   tw_ns=$(date +%s%N)
-  wait "$topside" || true
+  topside_rc=0
+  wait "$topside" || topside_rc=$?
   tx1=$(tx_bytes)
   rx1=$(rx_bytes)
   t1_ns=$(date +%s%N)
-  kill "$vehicle" 2>/dev/null || true
-  wait "$vehicle" 2>/dev/null || true
+  kill -TERM "$vehicle" 2>/dev/null || true
+  vehicle_rc=0
+  wait "$vehicle" || vehicle_rc=$?
+  # Both children must exit 0 (the vehicle after SIGTERM): a crash or a sanitizer report fails.
+  if [[ $topside_rc -ne 0 || $vehicle_rc -ne 0 ]]; then
+    echo "FAIL loss ${loss}/1000: receiver exited $topside_rc, vehicle exited $vehicle_rc"
+    tail -5 "$workdir/receiver-$loss.err" "$workdir/vehicle-$loss.log"
+    failures=$((failures + 1))
+    continue
+  fi
 
   result=$(cat "$workdir/receiver-$loss.json")
   if [[ -z "$result" ]]; then

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace gyrocompass::test {
@@ -49,6 +50,23 @@ struct ProcessResult {
 
 /// A fresh directory under the system temp dir, unique per process and call.
 [[nodiscard]] std::filesystem::path make_temp_dir(const std::string& tag);
+
+/// make_temp_dir() that removes the directory when the scope ends, on every path out of a test
+/// (a failed ASSERT returns early): no test PKI or recording is left in /tmp.
+class ScopedTempDir {
+ public:
+  explicit ScopedTempDir(const std::string& tag) : path_(make_temp_dir(tag)) {}
+  ~ScopedTempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScopedTempDir(const ScopedTempDir&) = delete;
+  ScopedTempDir& operator=(const ScopedTempDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 /// Number of '\n'-terminated lines in `text` (a last line without '\n' counts too).
 [[nodiscard]] std::size_t line_count(const std::string& text);

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "support/dds_domains.hpp"
+
 namespace gyrocompass::test {
 
 /// Points Cyclone DDS (and every child process started afterwards) at
