@@ -1,7 +1,8 @@
 // Fuzzes the Format A stream decoder: arbitrary bytes, fed in chunks whose sizes come from the
-// input, with rate changes and gap hints. Invariants: bytes are conserved (every byte fed is in
-// exactly one of 36 * frames_ok, bytes_discarded, truncated_bytes after finish()), time never
-// runs backwards, values are converted without UB.
+// input, with rate changes and gap hints. Invariants: every byte of the input is taken, and
+// bytes are conserved (each input byte is in exactly one of 36 * frames_ok, bytes_discarded,
+// truncated_bytes after finish(): their sum is the input size), time never runs backwards,
+// values are converted without UB.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -21,7 +22,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   hal::KvhDecoder decoder(config);
   const std::span<const std::uint8_t> bytes(data + 2, size - 2);
 
-  std::uint64_t fed = 0;
   std::int64_t last_t_ns = -1;
   std::size_t offset = 0;
   hal::ImuSample sample;
@@ -29,18 +29,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t chunk = 1 + (bytes[offset] % 97);
     const auto piece = bytes.subspan(offset, std::min(chunk, bytes.size() - offset));
     const std::size_t taken = decoder.feed(piece);
-    fed += taken;
+    // The samples are drained after every feed, so the buffer always has room: every byte of the
+    // input is taken (and so counted below).
+    if (taken == 0 || taken > piece.size()) std::abort();
     offset += taken;
-    if (bytes[offset - 1] == 0x5A) decoder.set_rate_hz(900.0 + (offset % 200));
+    if (bytes[offset - 1] == 0x5A) decoder.set_rate_hz(900.0 + static_cast<double>(offset % 200));
     if (bytes[offset - 1] == 0xA5) decoder.hint_frames_elapsed(static_cast<double>(offset % 5000));
     while (decoder.next(sample)) {
       if (sample.t_ns < last_t_ns) std::abort();
       last_t_ns = sample.t_ns;
     }
-    if (taken == 0) break;
   }
   decoder.finish();
+  // Byte accounting against the input itself: 36 * frames + discarded + truncated = input.
   const auto& c = decoder.counters();
-  if (c.frames_ok * hal::kFormatASize + c.bytes_discarded + c.truncated_bytes != fed) std::abort();
+  if (c.frames_ok * hal::kFormatASize + c.bytes_discarded + c.truncated_bytes != bytes.size())
+    std::abort();
   return 0;
 }

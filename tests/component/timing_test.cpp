@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "gyrocompass/component/idl_time.hpp"
@@ -85,8 +87,13 @@ TEST(DeviceTimePacer, AGapSkipsMissedInstantsInsteadOfBursting) {
 TEST(DeviceTimePacer, SameSamplesSameDecisionsWhateverTheWallClock) {
   std::vector<std::int64_t> samples;
   for (std::int64_t i = 0; i < 5000; i += 3) samples.push_back(i * kMs);
-  EXPECT_EQ(due_times(1.0, samples), due_times(1.0, samples));
-  EXPECT_EQ(due_times(1.0, samples).size(), 5U);
+  // Samples every 3 ms from 0 to 4998 ms at 1 Hz: the first sample, then the first sample at or
+  // after each whole second (1002, 2001, 3000, 4002 ms), worked out by hand.
+  const std::vector<std::int64_t> expected{0, 1002 * kMs, 2001 * kMs, 3000 * kMs, 4002 * kMs};
+  EXPECT_EQ(due_times(1.0, samples), expected);
+  // and a second pacer, started later on the wall clock, decides the same
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(due_times(1.0, samples), expected);
 }
 
 TEST(RateMeter, SamplesPerHostSecondBetweenCalls) {

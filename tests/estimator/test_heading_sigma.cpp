@@ -104,7 +104,9 @@ TEST(HeadingSigma, GivenTheSeedPaperSetupOf20RunsAt30sThenPrintTheFigure) {
             << " deg (white noise only; the paper's 2.11 deg accuracy includes bias errors)\n";
   ::testing::Test::RecordProperty("rms_heading_deg_20_runs",
                                   std::to_string(sc.rms_heading_rad / kDeg));
-  EXPECT_NEAR(sc.mean_sigma_rad / sc.rms_heading_rad, 1.0, 0.5);
+  // No bound here: at 20 runs a 99.8 % interval of the ratio is [0.66, 1.84] (chi-square, 20
+  // degrees of freedom), too wide to test anything; the 200-run test above checks it to 20 %.
+  EXPECT_GT(sc.rms_heading_rad, 0.0);
 }
 
 }  // namespace

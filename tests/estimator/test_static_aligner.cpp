@@ -508,11 +508,10 @@ TEST(StaticAligner, GivenNewPositionThenSigmaAndGravityFollowAndTheAverageIsKept
 }
 
 TEST(StaticAligner, GivenStreamingThenAddNeverAllocates) {
-  {  // the counter itself works
+  {  // the counter itself works: one call of the global operator new (not elidable) is one count
     testing::AllocationCounter probe;
-    const std::vector<int> v(10, 1);
-    EXPECT_GE(probe.count(), 1);
-    EXPECT_EQ(v.size(), 10u);
+    ::operator delete(::operator new(64));
+    EXPECT_EQ(probe.count(), 1);
   }
   const EarthModel earth(49.0, 0.0);
   StaticAligner aligner(AlignerConfig{}, earth);

@@ -35,6 +35,11 @@ TEST(KvhDecoderAllocation, FeedNextAndFinishNeverAllocate) {
   ImuSample sample;
   std::size_t decoded = 0;
 
+  // AND the counter works: a call of the replaced global operator new (not elidable) counts
+  const std::size_t probe_before = g_allocations;
+  ::operator delete(::operator new(64));
+  ASSERT_EQ(g_allocations - probe_before, 1u) << "operator new is not counted; the check is void";
+
   // WHEN decoded in small chunks
   const std::size_t before = g_allocations;
   for (std::size_t offset = 0; offset < stream.size(); offset += 7) {

@@ -204,6 +204,11 @@ TEST(FilterAligner, AddDoesNotAllocateAfterConstruction) {
     m.gyro_rad_s = inc.dtheta_rad * 1000.0;
     m.accel_m_s2 = inc.dv_m_s * 1000.0;
   }
+  {  // the counter sees an allocation: a call of the global operator new (not elidable)
+    estimator::testing::AllocationCounter probe;
+    ::operator delete(::operator new(64));
+    EXPECT_EQ(probe.count(), 1) << "the allocation counter does not count; the check below is void";
+  }
   estimator::testing::AllocationCounter counter;
   for (const auto& m : samples) filter.add(m);
   EXPECT_EQ(counter.count(), 0);
