@@ -326,6 +326,7 @@ TEST_F(EndToEnd, ALateJoiningReaderGetsTheLatestHealth) {
   std::this_thread::sleep_for(2500ms);
   ASSERT_TRUE(run.running()) << run.stderr_text();
   // Created long after the last report was written: TRANSIENT_LOCAL delivers it on matching.
+  const std::int64_t reader_created_ns = runtime::wall_clock_ns();
   Participant participant(domain);
   Topic<gyrocompass_Health> topic(participant, component::kHealthTopic);
   Reader<gyrocompass_Health> reader(participant, topic, component::status_reader_qos());
@@ -339,7 +340,12 @@ TEST_F(EndToEnd, ALateJoiningReaderGetsTheLatestHealth) {
   ASSERT_FALSE(reports.empty());
   EXPECT_EQ(reports.front().source_state, gyrocompass_SOURCE_OK);
   EXPECT_GT(reports.front().frames_ok, 1000U);
-  EXPECT_LT(waited, 900ms) << "the stored report, not the next 1 Hz one";
+  // The stored report, not the next 1 Hz one: it was made (host wall clock, its stamp) before
+  // this reader existed. A condition, not a time limit: discovery on a loaded machine may take
+  // longer than the 1 s period, and the report is still the stored one.
+  EXPECT_LT(component::from_idl_time(reports.front().stamp), reader_created_ns)
+      << "waited " << std::chrono::duration_cast<std::chrono::milliseconds>(waited).count()
+      << " ms";
   EXPECT_EQ(run.wait_for(10s).value_or(-1), 0) << run.stderr_text();
 }
 
