@@ -19,7 +19,7 @@ endfunction()
 function(gyrocompass_test_domain var name)
   file(STRINGS "${PROJECT_SOURCE_DIR}/tests/component/support/dds_domains.hpp" line
     REGEX "std::uint32_t k${name} = [0-9]+;")
-  if(NOT line MATCHES "= ([0-9]+);")
+  if(NOT line MATCHES "= ([0-9]+)")
     message(FATAL_ERROR "no DDS domain k${name} in tests/component/support/dds_domains.hpp")
   endif()
   set(${var} ${CMAKE_MATCH_1} PARENT_SCOPE)
