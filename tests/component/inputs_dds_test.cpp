@@ -359,7 +359,11 @@ TEST_F(InputsDds, GivenCommandsAndPositionsThenValidOnesActAndBadOnesAreCountedA
 
   // WHEN bad inputs arrive: NaN latitude, height out of range, an unknown command, bad poses
   peer.send_position(id, std::nan(""), 20.0, 100.0);
-  std::this_thread::sleep_for(300ms);  // KEEP_LAST 1 per instance: one at a time
+  // KEEP_LAST 1 per instance: one at a time; the next only once this one was counted (a
+  // condition, where a 300 ms sleep could be too short on a loaded machine)
+  ASSERT_TRUE(peer.health_until(
+      id, 10s, [](const HealthSeen& s) { return s.positions_rejected == 1; }, &h))
+      << "positions_rejected " << h.positions_rejected;
   peer.send_position(id, 10.0, 20.0, 30000.0);
   peer.send_command(id, "self_destruct");
   peer.send_command(id, "start_calibration", 0.0, 0.0, 0.0, 3);
