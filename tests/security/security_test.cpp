@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -60,7 +62,7 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
   test::ChildProcess plain_echo({kExe, "echo", "--topic", "Heading", "--domain",
                                  std::to_string(kSecureDomain), "--timeout", "9"});
   test::ChildProcess run({kExe, "run", "--source",
-                          "sim://?heading=77&lat=49&seed=3&duration=8&speed=4", "--domain",
+                          "sim://?heading=77&lat=49&seed=3&duration=120&speed=4", "--domain",
                           std::to_string(kSecureDomain), "--window", "5", "--sensor-id", id,
                           "--config", (pki / "gyrocompass.yaml").string()});
   // and this process joins the domain as "topside" (children were started with the plain
@@ -80,11 +82,19 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
       headings.push_back(copy);
     });
   };
-  while (run.running() && std::chrono::steady_clock::now() < deadline) {
+  // Until five ALIGNED headings arrived (a condition: the secured handshake may take seconds on
+  // a loaded machine; the run lasts up to 30 s of wall time), then the run is stopped.
+  const auto aligned_count = [&] {
+    return std::count_if(headings.begin(), headings.end(), [](const gyrocompass_Heading& h) {
+      return h.state == gyrocompass_ALIGNED;
+    });
+  };
+  while (run.running() && std::chrono::steady_clock::now() < deadline && aligned_count() < 5) {
     static_cast<void>(reader.wait(50ms));
     drain();
   }
-  const std::optional<int> run_code = run.wait_for(5s);
+  run.send_signal(SIGTERM);
+  const std::optional<int> run_code = run.wait_for(10s);
   drain();
   const std::optional<int> echo_code = plain_echo.wait_for(15s);
 
