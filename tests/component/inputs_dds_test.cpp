@@ -38,12 +38,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRadSPerDegH = kDeg / 3600.0;
 constexpr double kM_S2PerMg = hal::kStandardGravity_m_s2 * 1e-3;  // the unit mg
 
-// Domain ids of this file: 190..194.
-constexpr std::uint32_t kLateJoinerDomain = 190;
-constexpr std::uint32_t kFileCalibrationDomain = 191;
-constexpr std::uint32_t kInputsDomain = 192;
-constexpr std::uint32_t kCampaignDomain = 193;
-constexpr std::uint32_t kNorthFindingDomain = 194;
+// Domain ids: tests/component/support/dds_domains.hpp (one list, distinct ids).
+constexpr std::uint32_t kLateJoinerDomain = gyrocompass::test::domains::kInputsLateJoiner;
+constexpr std::uint32_t kFileCalibrationDomain = gyrocompass::test::domains::kInputsFileCalibration;
+constexpr std::uint32_t kInputsDomain = gyrocompass::test::domains::kInputs;
+constexpr std::uint32_t kCampaignDomain = gyrocompass::test::domains::kInputsCampaign;
+constexpr std::uint32_t kNorthFindingDomain = gyrocompass::test::domains::kInputsNorthFinding;
 
 /// The component on its own thread, stopped and joined at the end of the scope.
 class RunningComponent {
@@ -362,7 +362,11 @@ TEST_F(InputsDds, GivenCommandsAndPositionsThenValidOnesActAndBadOnesAreCountedA
 
   // WHEN bad inputs arrive: NaN latitude, height out of range, an unknown command, bad poses
   peer.send_position(id, std::nan(""), 20.0, 100.0);
-  std::this_thread::sleep_for(300ms);  // KEEP_LAST 1 per instance: one at a time
+  // KEEP_LAST 1 per instance: one at a time; the next only once this one was counted (a
+  // condition, where a 300 ms sleep could be too short on a loaded machine)
+  ASSERT_TRUE(peer.health_until(
+      id, 10s, [](const HealthSeen& s) { return s.positions_rejected == 1; }, &h))
+      << "positions_rejected " << h.positions_rejected;
   peer.send_position(id, 10.0, 20.0, 30000.0);
   peer.send_command(id, "self_destruct");
   peer.send_command(id, "start_calibration", 0.0, 0.0, 0.0, 3);

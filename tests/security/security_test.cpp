@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -31,7 +33,7 @@ namespace {
 using namespace std::chrono_literals;
 
 const std::string kExe = GYROCOMPASS_EXE;
-constexpr std::uint32_t kSecureDomain = 182;
+constexpr std::uint32_t kSecureDomain = gyrocompass::test::domains::kSecurity;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 config::SecurityConfig identity(const std::filesystem::path& pki, const std::string& name) {
@@ -46,7 +48,8 @@ config::SecurityConfig identity(const std::filesystem::path& pki, const std::str
 
 TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNothing) {
   // GIVEN a test PKI with identities "gyrocompass" and "topside"
-  const std::filesystem::path pki = test::make_temp_dir("security");
+  const test::ScopedTempDir pki_dir("security");
+  const std::filesystem::path& pki = pki_dir.path();
   const test::ProcessResult made =
       test::run_process({"/bin/bash", GYROCOMPASS_MAKE_SECURITY, pki.string()}, 60s);
   ASSERT_EQ(made.exit_code, 0) << made.err;
@@ -59,7 +62,7 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
   test::ChildProcess plain_echo({kExe, "echo", "--topic", "Heading", "--domain",
                                  std::to_string(kSecureDomain), "--timeout", "9"});
   test::ChildProcess run({kExe, "run", "--source",
-                          "sim://?heading=77&lat=49&seed=3&duration=8&speed=4", "--domain",
+                          "sim://?heading=77&lat=49&seed=3&duration=120&speed=4", "--domain",
                           std::to_string(kSecureDomain), "--window", "5", "--sensor-id", id,
                           "--config", (pki / "gyrocompass.yaml").string()});
   // and this process joins the domain as "topside" (children were started with the plain
@@ -79,11 +82,19 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
       headings.push_back(copy);
     });
   };
-  while (run.running() && std::chrono::steady_clock::now() < deadline) {
+  // Until five ALIGNED headings arrived (a condition: the secured handshake may take seconds on
+  // a loaded machine; the run lasts up to 30 s of wall time), then the run is stopped.
+  const auto aligned_count = [&] {
+    return std::count_if(headings.begin(), headings.end(), [](const gyrocompass_Heading& h) {
+      return h.state == gyrocompass_ALIGNED;
+    });
+  };
+  while (run.running() && std::chrono::steady_clock::now() < deadline && aligned_count() < 5) {
     static_cast<void>(reader.wait(50ms));
     drain();
   }
-  const std::optional<int> run_code = run.wait_for(5s);
+  run.send_signal(SIGTERM);
+  const std::optional<int> run_code = run.wait_for(10s);
   drain();
   const std::optional<int> echo_code = plain_echo.wait_for(15s);
 
@@ -102,19 +113,19 @@ TEST(DdsSecurity, AuthenticatedReaderReceivesHeadingAndUnauthenticatedReceivesNo
   EXPECT_EQ(plain_echo.stdout_text(), "");
   EXPECT_NE(plain_echo.stderr_text().find("no sample"), std::string::npos)
       << plain_echo.stderr_text();
-  std::filesystem::remove_all(pki);
 }
 
 // `echo --security FILE` joins the secured domain with the security.* YAML that `run --config`
 // takes (DDS domain 213), and a file without security.enabled is refused naming it.
 TEST(DdsSecurity, EchoWithTheSecurityFileOfRunReceivesTheSecuredHeading) {
-  const std::filesystem::path pki = test::make_temp_dir("security-echo");
+  const test::ScopedTempDir pki_dir("security-echo");
+  const std::filesystem::path& pki = pki_dir.path();
   const test::ProcessResult made =
       test::run_process({"/bin/bash", GYROCOMPASS_MAKE_SECURITY, pki.string()}, 60s);
   ASSERT_EQ(made.exit_code, 0) << made.err;
   test::use_loopback_dds_config();
   const std::string id = test::unique_sensor_id("secure-echo");
-  constexpr std::uint32_t kDomain = 213;
+  constexpr std::uint32_t kDomain = gyrocompass::test::domains::kSecurityEchoFile;
   test::ChildProcess echo({kExe, "echo", "--topic", "heading", "--domain", std::to_string(kDomain),
                            "--security", (pki / "topside.yaml").string(), "--fields",
                            "sensor_id,state", "--count", "3", "--timeout", "60"});
@@ -142,7 +153,6 @@ TEST(DdsSecurity, EchoWithTheSecurityFileOfRunReceivesTheSecuredHeading) {
   EXPECT_EQ(refused.exit_code, 1) << refused.err;
   EXPECT_NE(refused.err.find(plain + ": security.enabled is false"), std::string::npos)
       << refused.err;
-  std::filesystem::remove_all(pki);
 }
 
 TEST(DdsSecurity, MissingSecurityFileFailsNamingTheKey) {

@@ -2,7 +2,7 @@
 #   qos:        QoS per topic kind, writer listeners -> Health, the tether profile (in-process DDS)
 #   redundancy: two `gyrocompass run` with EXCLUSIVE ownership, failover time (child processes)
 #   tether:     two network namespaces, veth at 100 kbit/s (tc tbf), 0 % and 10 % loss (root)
-# Loopback DDS configuration of tests/component; domains 170-179.
+# Loopback DDS configuration of tests/component; domains from tests/component/support/dds_domains.hpp.
 
 gyrocompass_add_gtest(gyrocompass_qos_tests
   SOURCES qos_listener_test.cpp dds_profile_test.cpp dds_config_keys_test.cpp
@@ -24,6 +24,9 @@ add_executable(gyrocompass_tether_receiver tether_receiver.cpp)
 target_link_libraries(gyrocompass_tether_receiver PRIVATE gyrocompass::component)
 gyrocompass_warnings(gyrocompass_tether_receiver)
 
+gyrocompass_test_program(ip iproute2 "the tether test (tether.netns_100kbit)")
+gyrocompass_test_program(tc iproute2 "the tether test (tether.netns_100kbit)")
+gyrocompass_test_program(python3 python3 "the tether test (tether.netns_100kbit)")
 set(GYROCOMPASS_TETHER_SKIP 77)
 add_test(NAME tether.netns_100kbit
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tether_netns_test.sh"
