@@ -127,9 +127,10 @@ TEST_F(FastDdsInputs, PositionAndCommandsFromFastDdsAreCarriedOutAsHealthAndHead
   EXPECT_EQ(command_writer.type_name(), "gyrocompass::Command");
   // GIVEN gyrocompass running on a static simulated IMU at 49 deg N, at 2x real time (10 s
   // window: ALIGNED after ~5 s of wall time), for longer than the test needs
-  test::ChildProcess child(
-      {kExe, "run", "--source", "sim://?heading=30&lat=49&seed=3&duration=900&speed=2", "--domain",
-       std::to_string(kInputsDomain), "--sensor-id", id, "--lat", "49", "--window", "10"});
+  test::ChildProcess child({kExe, "run", "--method", "triad", "--source",
+                            "sim://?heading=30&lat=49&seed=3&duration=900&speed=2", "--domain",
+                            std::to_string(kInputsDomain), "--sensor-id", id, "--lat", "49",
+                            "--window", "10"});
   // and both Fast DDS writers matched by its Cyclone readers
   ASSERT_TRUE(test::poll_until(child, kTimeout, [&] {
     std::this_thread::sleep_for(50ms);

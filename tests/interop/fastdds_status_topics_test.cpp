@@ -260,9 +260,10 @@ TEST_F(FastDdsStatusTopics, HealthImuSampleAndCalibrationDecodeFieldByFieldAsCyc
     calibration_reader.drain(calibrations, 0ms);
     heading_reader.drain(headings, 0ms);
   };
-  test::ChildProcess run({kExe, "run", "--source", kSimSource, "--domain", domain, "--sensor-id",
-                          id, "--lat", "49", "--window", "10", "--calibration",
-                          calibration_file.string(), "--set", "publish.imu_rate_hz=50"});
+  test::ChildProcess run({kExe, "run", "--method", "triad", "--source", kSimSource, "--domain",
+                          domain, "--sensor-id", id, "--lat", "49", "--window", "10",
+                          "--calibration", calibration_file.string(), "--set",
+                          "publish.imu_rate_hz=50"});
   const auto until = std::chrono::steady_clock::now() + 120s;
   while (run.running() && std::chrono::steady_clock::now() < until) drain();
   const std::optional<int> code = run.wait_for(10s);

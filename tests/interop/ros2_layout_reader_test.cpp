@@ -112,7 +112,7 @@ TEST_F(Ros2LayoutReader, ReadsTheMirrorWithTypesWrittenFromTheRosMessageDefiniti
     attitude_reader.drain(attitudes, 0ms);
     heading_reader.drain(headings, 0ms);
   };
-  test::ChildProcess run({kExe, "run", "--source", kSimSource, "--domain",
+  test::ChildProcess run({kExe, "run", "--method", "triad", "--source", kSimSource, "--domain",
                           std::to_string(kRosLayoutDomain), "--sensor-id", id, "--lat", "49",
                           "--window", "10", "--set", "ros2.enabled=true", "--set",
                           "ros2.namespace=" + kRosNamespace});
