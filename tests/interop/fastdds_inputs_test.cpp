@@ -209,14 +209,15 @@ TEST_F(FastDdsInputs, PositionAndCommandsFromFastDdsAreCarriedOutAsHealthAndHead
   })) << child.stderr_text();
   EXPECT_EQ(heading.latitude_deg(), -20.5);
   send_command(id, "start_alignment");
-  // THEN it is counted, the average starts again (younger than 3 s, not ALIGNED) and aligns
-  // again after a full window
+  // THEN the average starts again (not ALIGNED, younger than the 10 s window: about 4.5 s of
+  // wall time at 2x in which to see it, whatever the load), it is counted, and it aligns again
+  // after a full window. The Heading is looked at first: Health comes once a second.
+  ASSERT_TRUE(heading_until(child, heading, [](const Heading& s) {
+    return s.state() != ::gyrocompass::ALIGNED && s.averaging_time_s() < 9.0;
+  })) << child.stderr_text();
   ASSERT_TRUE(health_until(child, h, [](const Health& s) { return s.commands_accepted() >= 2; }))
       << child.stderr_text();
   EXPECT_EQ(h.commands_accepted(), 2U);
-  ASSERT_TRUE(heading_until(child, heading, [](const Heading& s) {
-    return s.state() != ::gyrocompass::ALIGNED && s.averaging_time_s() < 3.0;
-  })) << child.stderr_text();
   ASSERT_TRUE(heading_until(child, heading, [](const Heading& s) {
     return s.state() == ::gyrocompass::ALIGNED;
   })) << child.stderr_text();
