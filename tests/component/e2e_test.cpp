@@ -45,7 +45,6 @@ constexpr std::uint32_t kFilterDomain = gyrocompass::test::domains::kE2eFilter;
 constexpr std::uint32_t kNorthFindingDomain = gyrocompass::test::domains::kE2eNorthFinding;
 constexpr std::uint32_t kEchoDomain = gyrocompass::test::domains::kE2eEcho;
 constexpr std::uint32_t kSignalDomain = gyrocompass::test::domains::kE2eSignal;
-constexpr std::uint32_t kLateJoinerDomain = gyrocompass::test::domains::kE2eLateJoiner;
 constexpr std::uint32_t kMaxAgeDomain = gyrocompass::test::domains::kE2eMaxAge;
 constexpr std::uint32_t kEchoTableDomain = gyrocompass::test::domains::kE2eEchoTable;
 
