@@ -50,6 +50,21 @@ const FilterStatus* Aligner::filter_status() const noexcept {
   return filter != nullptr ? &filter->status() : nullptr;
 }
 
+bool Aligner::add_velocity(const VelocityMeasurement& v) noexcept {
+  auto* filter = std::get_if<FilterAligner>(&impl_);
+  return filter != nullptr && filter->add_velocity(v);
+}
+
+bool Aligner::add_depth(const DepthMeasurement& d) noexcept {
+  auto* filter = std::get_if<FilterAligner>(&impl_);
+  return filter != nullptr && filter->add_depth(d);
+}
+
+const NavigationSolution* Aligner::navigation() const noexcept {
+  const auto* filter = std::get_if<FilterAligner>(&impl_);
+  return filter != nullptr ? &filter->navigation() : nullptr;
+}
+
 void Aligner::restart() noexcept {
   if (auto* f = std::get_if<FilterAligner>(&impl_)) {
     f->restart();

@@ -738,4 +738,31 @@ void FilterAligner::update_solution() noexcept {
   status_.accel_noise_scale = std::max(1.0, accel_nis_ewma_ / 3.0);
 }
 
+bool FilterAligner::add_velocity(const VelocityMeasurement& v) noexcept {
+  ++navigation_.velocity.received;
+  if (!v.valid || !v.velocity_d_m_s.allFinite() || !v.sigma_m_s.allFinite() ||
+      !(v.sigma_m_s.minCoeff() > 0.0)) {
+    ++navigation_.velocity.invalid;
+    return false;
+  }
+  if (have_pending_velocity_) ++navigation_.velocity.stale;
+  pending_velocity_ = v;
+  have_pending_velocity_ = true;
+  last_speed_m_s_ = v.velocity_d_m_s.norm();
+  last_speed_sigma_m_s_ = v.sigma_m_s.maxCoeff();
+  return true;
+}
+
+bool FilterAligner::add_depth(const DepthMeasurement& d) noexcept {
+  ++navigation_.depth.received;
+  if (!d.valid || !std::isfinite(d.depth_m) || !std::isfinite(d.sigma_m) || !(d.sigma_m > 0.0)) {
+    ++navigation_.depth.invalid;
+    return false;
+  }
+  if (have_pending_depth_) ++navigation_.depth.stale;
+  pending_depth_ = d;
+  have_pending_depth_ = true;
+  return true;
+}
+
 }  // namespace gyrocompass::estimator

@@ -33,6 +33,11 @@ class Aligner {
   [[nodiscard]] const AlignmentSolution& solution() const noexcept;
   /// The filter's status; nullptr for triad.
   [[nodiscard]] const FilterStatus* filter_status() const noexcept;
+  /// Aiding (filter only): false, and ignored, with triad.
+  bool add_velocity(const VelocityMeasurement& v) noexcept;
+  bool add_depth(const DepthMeasurement& d) noexcept;
+  /// The filter's navigation output; nullptr for triad.
+  [[nodiscard]] const NavigationSolution* navigation() const noexcept;
   void restart() noexcept;
   void set_earth(const EarthModel& earth) noexcept;
   [[nodiscard]] const EarthModel& earth() const noexcept;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gyrocompass/estimator/aiding.hpp"
 #include "gyrocompass/estimator/alignment/error_state_filter.hpp"
 #include "gyrocompass/estimator/alignment/inertial_coarse.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
@@ -61,6 +62,8 @@ struct FilterConfig {
   double lever_arm_prior_m = 2.0;
   Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();  ///< calibration, subtracted
   Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();  ///< calibration, subtracted
+  /// DVL and depth sensor mounting and trust (add_velocity, add_depth).
+  AidingConfig aiding;
 };
 
 /// What the base is doing, as the filter sees it.
@@ -127,6 +130,13 @@ class FilterAligner {
   void set_earth(const EarthModel& earth) noexcept;
   [[nodiscard]] const FilterConfig& config() const noexcept { return config_; }
   [[nodiscard]] const EarthModel& earth() const noexcept { return earth_; }
+  /// Queues a DVL ping for the block being filled (the newest ping wins). Returns false, and
+  /// counts it, when it is flagged invalid, not finite or its sigma is not > 0. noexcept.
+  bool add_velocity(const VelocityMeasurement& v) noexcept;
+  /// Queues a depth reading likewise.
+  bool add_depth(const DepthMeasurement& d) noexcept;
+  /// Velocity and dead-reckoned position (valid once the fine filter runs).
+  [[nodiscard]] const NavigationSolution& navigation() const noexcept { return navigation_; }
   /// Error-state covariance (for tests and diagnostics).
   [[nodiscard]] const StateMatrix& covariance() const noexcept { return kf_.covariance(); }
 
@@ -207,6 +217,21 @@ class FilterAligner {
   std::int64_t last_t_ns_ = 0;
   std::uint32_t samples_per_step_ = 1;
   double elapsed_s_ = 0.0;  // data time since the (re)start [s]
+
+  // Aiding: the newest ping / reading waiting for the next block, and the navigation output.
+  VelocityMeasurement pending_velocity_;
+  bool have_pending_velocity_ = false;
+  DepthMeasurement pending_depth_;
+  bool have_pending_depth_ = false;
+  double since_velocity_s_ = 1e9;  // data time since a ping was used [s]
+  double since_depth_s_ = 1e9;
+  double last_speed_m_s_ = 1e9;    // speed of the newest valid ping [m/s]
+  double last_speed_sigma_m_s_ = 0.0;
+  bool have_depth_reference_ = false;
+  double depth_reference_m_ = 0.0;  // depth - down position at the first reading [m]
+  Eigen::Vector3d position_offset_n_m_ = Eigen::Vector3d::Zero();  // start -> current anchor
+  double position_offset_var_m2_ = 0.0;
+  NavigationSolution navigation_;
 
   AlignmentSolution solution_;
   FilterStatus status_;
