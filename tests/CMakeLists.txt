@@ -26,6 +26,6 @@ function(gyrocompass_test_domain var name)
 endfunction()
 
 foreach(dir hal estimator moving_base component acceptance calibration accuracy bench install nmea interop tether
-    security replay faults soak fuzz)
+    security replay faults soak fuzz aiding)
   add_subdirectory(${dir})
 endforeach()
