@@ -1,8 +1,11 @@
 #include <spdlog/fmt/fmt.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "calibration_option.hpp"
@@ -13,8 +16,10 @@
 #include "gyrocompass/hal/source_uri.hpp"
 #include "gyrocompass/runtime/signal_stopper.hpp"
 #include "gyrocompass/runtime/stop_flag.hpp"
+#include "gyrocompass/tools/aiding_replay.hpp"
 #include "gyrocompass/tools/alignment_plot.hpp"
 #include "gyrocompass/tools/alignment_report.hpp"
+#include "gyrocompass/tools/navigation_csv.hpp"
 #include "gyrocompass/tools/offline_alignment.hpp"
 
 namespace gyrocompass::app {
@@ -44,7 +49,23 @@ void print_progress(const tools::AlignmentSnapshot& s) {
   std::fprintf(stderr, "%s\n", line.c_str());
 }
 
+Eigen::Vector3d vector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
 }  // namespace
+
+void AlignCommand::apply_aiding_options(estimator::FilterConfig& filter) const {
+  if (dvl_mount_rpy_deg_.size() == 3) {
+    const Eigen::Vector3d rpy_rad = vector3(dvl_mount_rpy_deg_) * common::kRadPerDeg;
+    filter.aiding.dvl_R_bd = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+                                 .toRotationMatrix();
+  }
+  if (dvl_lever_arm_m_.size() == 3) filter.aiding.dvl_lever_arm_b_m = vector3(dvl_lever_arm_m_);
+  if (depth_lever_arm_m_.size() == 3) {
+    filter.aiding.depth_lever_arm_b_m = vector3(depth_lever_arm_m_);
+  }
+}
 
 AlignCommand::AlignCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
@@ -68,11 +89,50 @@ AlignCommand::AlignCommand(CLI::App& parent) {
                    "stop after S seconds of device time (a live source otherwise stops once "
                    "ALIGNED) [s]")
       ->check(CLI::PositiveNumber);
+  // Aiding data (filter only): docs/align.md#aiding-data.
+  command_->add_option(
+      "--velocity", velocity_,
+      "DVL CSV t_s,vx_m_s,vy_m_s,vz_m_s,sigma_m_s[,valid] (DVL frame; simulate --dvl) replayed "
+      "into the filter by time");
+  command_->add_option(
+      "--depth", depth_,
+      "depth CSV t_s,depth_m,sigma_m[,valid] (simulate --depth) replayed likewise");
+  command_->add_option("--navigation", navigation_,
+                       "write the navigation solution (velocity and position NED, sigmas, "
+                       "counters) as CSV, one row per second of device time");
+  command_
+      ->add_option("--aiding-t0-s", aiding_t0_s_,
+                   "aiding time of the start of the first IMU interval (the aiding files' t_s "
+                   "minus this is the simulator's time base) [s]")
+      ->capture_default_str();
+  command_
+      ->add_option("--dvl-mount-rpy-deg", dvl_mount_rpy_deg_,
+                   "DVL -> body rotation R_bd as roll,pitch,yaw (ZYX) [deg], each [-180, 180]")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::Range(-180.0, 180.0));
+  command_->add_option("--dvl-lever-arm-m", dvl_lever_arm_m_, "IMU -> DVL, body axes X,Y,Z [m]")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::Range(-1000.0, 1000.0));
+  command_
+      ->add_option("--depth-lever-arm-m", depth_lever_arm_m_,
+                   "IMU -> depth sensor, body axes X,Y,Z [m]")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::Range(-1000.0, 1000.0));
 }
 
 int AlignCommand::execute() {
   config::Config config = overrides_.build();
   (void)apply_configured_calibration(config);
+  const bool aided = !velocity_.empty() || !depth_.empty();
+  if ((aided || !navigation_.empty()) &&
+      config.alignment_method != estimator::AlignmentMethod::kFilter) {
+    throw std::invalid_argument(
+        "--velocity, --depth and --navigation need --method filter (the triad method has no "
+        "navigation solution)");
+  }
   const std::vector<tools::TruthRow> truth =
       truth_.empty() ? std::vector<tools::TruthRow>{} : tools::read_truth_csv(truth_);
   const bool live = live_source(config.source);
@@ -93,8 +153,29 @@ int AlignCommand::execute() {
     };
   }
   if (live) options.on_progress = &print_progress;
+  options.adjust_filter = [this](estimator::FilterConfig& filter) { apply_aiding_options(filter); };
+  // Device time (0 at the first IMU sample) = aiding t_s - t0 - one IMU interval (simulator:
+  // sample k ends its interval at t = (k + 1) / rate).
+  const double device_offset_s = aiding_t0_s_ + 1.0 / source->nominal_rate_hz();
+  std::optional<tools::AidingReplay> aiding;
+  if (aided) {
+    aiding.emplace(velocity_, depth_, device_offset_s);
+    options.aiding = &*aiding;
+  }
+  std::optional<tools::NavigationCsv> navigation;
+  if (!navigation_.empty()) {
+    navigation.emplace(navigation_);
+    options.navigation_every_s = 1.0;
+    options.on_navigation = [&](std::int64_t t_ns, estimator::AlignmentState state,
+                                const estimator::NavigationSolution& n) {
+      const std::int64_t at_ns = n.valid ? n.t_ns : t_ns;
+      navigation->add(static_cast<double>(at_ns) / common::kNsPerS + device_offset_s,
+                      static_cast<double>(at_ns) / common::kNsPerS, state, n);
+    };
+  }
   const tools::OfflineAlignment result =
       tools::align_recording(*source, config, &stop.requested, std::chrono::seconds(10), options);
+  if (navigation) navigation->commit();
   if (json_ || every_s_ > 0.0) {
     std::cout << tools::alignment_json(result).dump() << '\n';
   } else {

@@ -35,13 +35,23 @@ class AlignCommand {
   int execute();
 
  private:
+  /// The --dvl-mount-rpy-deg / --dvl-lever-arm-m / --depth-lever-arm-m values given.
+  void apply_aiding_options(estimator::FilterConfig& filter) const;
+
   CLI::App* command_;
   ConfigOverrides overrides_;
   bool json_ = false;
-  double every_s_ = 0.0;     // --every: one JSON line per S seconds of device time
-  std::string plot_;         // --plot FILE.png
-  std::string truth_;        // --truth FILE (the simulator's truth CSV)
-  double duration_s_ = 0.0;  // --duration: a live source stops after S seconds
+  double every_s_ = 0.0;                   // --every: one JSON line per S seconds of device time
+  std::string plot_;                       // --plot FILE.png
+  std::string truth_;                      // --truth FILE (the simulator's truth CSV)
+  double duration_s_ = 0.0;                // --duration: a live source stops after S seconds
+  std::string velocity_;                   // --velocity FILE: DVL CSV
+  std::string depth_;                      // --depth FILE: depth CSV
+  std::string navigation_;                 // --navigation FILE: navigation CSV out
+  double aiding_t0_s_ = 0.0;               // --aiding-t0-s
+  std::vector<double> dvl_mount_rpy_deg_;  // --dvl-mount-rpy-deg R,P,Y
+  std::vector<double> dvl_lever_arm_m_;    // --dvl-lever-arm-m X,Y,Z
+  std::vector<double> depth_lever_arm_m_;  // --depth-lever-arm-m X,Y,Z
 };
 
 /// `gyrocompass echo`: prints the samples of one topic as JSON lines.

@@ -2,6 +2,9 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "gyrocompass/common/units.hpp"
 #include "gyrocompass/tools/sample_loop.hpp"
 
@@ -29,6 +32,52 @@ constexpr double kMgPerMs2 = 1000.0 / common::kStandardGravity_m_s2;
 
 nlohmann::json xyz(const Eigen::Vector3d& v, double scale) {
   return nlohmann::json::array({v.x() * scale, v.y() * scale, v.z() * scale});
+}
+
+double std_of(const Eigen::Matrix3d& cov, int i) { return std::sqrt(std::max(0.0, cov(i, i))); }
+
+nlohmann::json diagonal_std(const Eigen::Matrix3d& cov) {
+  return nlohmann::json::array({std_of(cov, 0), std_of(cov, 1), std_of(cov, 2)});
+}
+
+nlohmann::json aiding_json(const estimator::AidingCounters& c, bool has_file,
+                           const AidingFileCounters& file) {
+  nlohmann::json j = {{"received", c.received},
+                      {"used", c.used},
+                      {"rejected", c.rejected},
+                      {"invalid", c.invalid},
+                      {"stale", c.stale}};
+  if (has_file) {
+    j["file_rows"] = file.rows;
+    j["handed"] = file.handed;
+    j["after_end"] = file.after_end;
+  }
+  return j;
+}
+
+nlohmann::json navigation_json(const OfflineAlignment& r) {
+  const estimator::NavigationSolution& n = r.navigation;
+  return {{"valid", n.valid},
+          {"velocity_aided", n.velocity_aided},
+          {"depth_aided", n.depth_aided},
+          {"device_t_s", static_cast<double>(n.t_ns) / common::kNsPerS},
+          {"velocity_ned_m_s", xyz(n.velocity_n_m_s, 1.0)},
+          {"velocity_std_m_s", diagonal_std(n.velocity_cov_m2_s2)},
+          {"position_ned_m", xyz(n.position_n_m, 1.0)},
+          {"position_std_m", diagonal_std(n.position_cov_m2)},
+          {"distance_m", n.distance_m},
+          {"velocity", aiding_json(n.velocity, r.has_velocity_file, r.velocity_file)},
+          {"depth", aiding_json(n.depth, r.has_depth_file, r.depth_file)}};
+}
+
+std::string counters_line(const char* name, const estimator::AidingCounters& c, bool has_file,
+                          const AidingFileCounters& file) {
+  std::string line = fmt::format("{:<10} received {}, used {}, rejected {}, invalid {}, stale {}",
+                                 name, c.received, c.used, c.rejected, c.invalid, c.stale);
+  if (has_file) {
+    line += fmt::format(" ({} rows, {} after the IMU data)", file.rows, file.after_end);
+  }
+  return line + "\n";
 }
 
 }  // namespace
@@ -96,6 +145,10 @@ nlohmann::json alignment_json(const OfflineAlignment& r) {
     j["accel_bias_mg"] = xyz(r.filter.accel_bias_m_s2, kMgPerMs2);
     j["accel_bias_std_mg"] = xyz(r.filter.accel_bias_std_m_s2, kMgPerMs2);
   }
+  // Only with aiding files, so that the output of an unaided align stays as it was.
+  if (r.has_navigation && (r.has_velocity_file || r.has_depth_file)) {
+    j["navigation"] = navigation_json(r);
+  }
   return j;
 }
 
@@ -140,6 +193,18 @@ std::string alignment_text(const OfflineAlignment& r) {
     text +=
         fmt::format("acc. bias  x {:.4f} +/- {:.4f}, y {:.4f} +/- {:.4f}, z {:.4f} +/- {:.4f} mg\n",
                     a.x(), as.x(), a.y(), as.y(), a.z(), as.z());
+  }
+  if (r.has_navigation && (r.has_velocity_file || r.has_depth_file)) {
+    const estimator::NavigationSolution& n = r.navigation;
+    const Eigen::Vector3d& p = n.position_n_m;
+    text += fmt::format(
+        "navigation {} position N {:.2f} E {:.2f} D {:.2f} m (+/- {:.2f} {:.2f} {:.2f} m), "
+        "travelled {:.1f} m\n",
+        n.valid ? (n.velocity_aided ? "DVL-aided" : "unaided") : "not running", p.x(), p.y(), p.z(),
+        std_of(n.position_cov_m2, 0), std_of(n.position_cov_m2, 1), std_of(n.position_cov_m2, 2),
+        n.distance_m);
+    text += counters_line("velocity", n.velocity, r.has_velocity_file, r.velocity_file);
+    text += counters_line("depth", n.depth, r.has_depth_file, r.depth_file);
   }
   text += fmt::format("decoder    {}\n", counters_text(r.source_health));
   return text;

@@ -1,6 +1,7 @@
 #include "gyrocompass/tools/offline_alignment.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "gyrocompass/common/units.hpp"
 #include "gyrocompass/runtime/imu_measurement.hpp"
@@ -26,8 +27,19 @@ OfflineAlignment align_recording(hal::ImuSource& source, const config::Config& c
                                  const std::atomic<bool>* stop,
                                  std::chrono::milliseconds stall_timeout,
                                  const AlignOptions& options) {
-  estimator::Aligner aligner =
-      config::make_aligner(config, estimator::EarthModel(config.latitude_deg, config.height_m));
+  const estimator::EarthModel earth(config.latitude_deg, config.height_m);
+  estimator::Aligner aligner = [&] {
+    if (config.alignment_method != estimator::AlignmentMethod::kFilter) {
+      if (options.aiding != nullptr) {
+        throw std::invalid_argument(
+            "aiding data (--velocity, --depth) needs the filter method, not triad");
+      }
+      return config::make_aligner(config, earth);
+    }
+    estimator::FilterConfig filter = config::filter_config(config);
+    if (options.adjust_filter) options.adjust_filter(filter);
+    return estimator::Aligner(filter, earth);
+  }();
   OfflineAlignment result;
   result.method = aligner.method();
   result.source_description = source.describe();
@@ -41,6 +53,15 @@ OfflineAlignment align_recording(hal::ImuSource& source, const config::Config& c
   std::int64_t first_t_ns = 0;
   double next_every_s = options.every_s;
   double next_progress_s = 1.0;
+  double next_navigation_s = 0.0;
+  std::int64_t last_t_ns = 0;
+  std::int64_t navigation_written_t_ns = -1;
+  const auto navigate = [&](std::int64_t t_ns, estimator::AlignmentState state) {
+    const estimator::NavigationSolution* navigation = aligner.navigation();
+    if (navigation == nullptr || !options.on_navigation) return;
+    options.on_navigation(t_ns, state, *navigation);
+    navigation_written_t_ns = t_ns;
+  };
   AlignmentSnapshot snapshot;
   const auto snap = [&](double t_s) -> const AlignmentSnapshot& {
     snapshot.t_s = t_s;
@@ -58,7 +79,14 @@ OfflineAlignment align_recording(hal::ImuSource& source, const config::Config& c
           first_t_ns = s.t_ns;
         }
         const estimator::AlignmentState state = aligner.add(runtime::to_measurement(s));
+        if (options.aiding != nullptr) options.aiding->feed_until(s.t_ns, aligner);
+        last_t_ns = s.t_ns;
         const double t_s = static_cast<double>(s.t_ns - first_t_ns) / common::kNsPerS;
+        if (options.navigation_every_s > 0.0 && t_s >= next_navigation_s) {
+          navigate(s.t_ns, state);
+          next_navigation_s =
+              (std::floor(t_s / options.navigation_every_s) + 1.0) * options.navigation_every_s;
+        }
         if (options.every_s > 0.0 && options.on_every) {
           while (t_s >= next_every_s) {
             options.on_every(snap(next_every_s));
@@ -81,6 +109,20 @@ OfflineAlignment align_recording(hal::ImuSource& source, const config::Config& c
         }
       },
       &halt, 0, stall_timeout);
+  if (options.navigation_every_s > 0.0 && navigation_written_t_ns != last_t_ns) {
+    navigate(last_t_ns, aligner.solution().state);
+  }
+  if (options.aiding != nullptr) {
+    options.aiding->finish();
+    result.has_velocity_file = options.aiding->has_velocity();
+    result.has_depth_file = options.aiding->has_depth();
+    result.velocity_file = options.aiding->velocity_counters();
+    result.depth_file = options.aiding->depth_counters();
+  }
+  if (const estimator::NavigationSolution* navigation = aligner.navigation()) {
+    result.has_navigation = true;
+    result.navigation = *navigation;
+  }
   result.samples_read = summary.samples;
   result.duration_s = static_cast<double>(summary.last_t_ns - summary.first_t_ns) / common::kNsPerS;
   result.stopped = result.end == AlignEnd::kStopped;

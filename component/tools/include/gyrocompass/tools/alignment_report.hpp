@@ -12,7 +12,11 @@ namespace gyrocompass::tools {
 /// samples_invalid, window_s, averaging_s, progress, latitude_deg, height_m, motion_restarts,
 /// fault_reason, source, source_health {decoder counters}, method ("triad"|"filter"), end
 /// ("end of stream", "aligned", "duration", "stopped") and, for the filter, motion,
-/// gyro_bias_deg_h, gyro_bias_std_deg_h, accel_bias_mg, accel_bias_std_mg ([x, y, z]).
+/// gyro_bias_deg_h, gyro_bias_std_deg_h, accel_bias_mg, accel_bias_std_mg ([x, y, z]) and,
+/// with aiding files (--velocity, --depth), navigation {valid, velocity_aided, depth_aided,
+/// device_t_s, velocity_ned_m_s, velocity_std_m_s, position_ned_m, position_std_m, distance_m,
+/// velocity {received, used, rejected, invalid, stale[, file_rows, handed, after_end]}, depth
+/// {...}}.
 [[nodiscard]] nlohmann::json alignment_json(const OfflineAlignment& result);
 
 /// One `align --every` line: t_s, state, heading_deg, heading_std_deg, pitch_deg, roll_deg

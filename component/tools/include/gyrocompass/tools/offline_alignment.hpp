@@ -9,6 +9,7 @@
 #include "gyrocompass/config/config.hpp"
 #include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/hal/imu_source.hpp"
+#include "gyrocompass/tools/aiding_replay.hpp"
 
 namespace gyrocompass::tools {
 
@@ -40,6 +41,17 @@ struct AlignOptions {
   double duration_s = 0.0;
   /// Called once per second of device time (progress while a live source is read).
   std::function<void(const AlignmentSnapshot&)> on_progress;
+  /// DVL / depth logs merged by time into the replay (filter only; nullptr = none). Its rows
+  /// are handed after the IMU sample whose device time reaches them.
+  AidingReplay* aiding = nullptr;
+  /// Changes the filter settings after config::filter_config() (align's DVL mount options).
+  std::function<void(estimator::FilterConfig&)> adjust_filter;
+  /// Calls on_navigation every navigation_every_s of device time (0 = never) and once after
+  /// the last sample, with the device time of the sample [ns], the state and the filter's
+  /// navigation solution (filter only).
+  double navigation_every_s = 0.0;
+  std::function<void(std::int64_t, estimator::AlignmentState, const estimator::NavigationSolution&)>
+      on_navigation;
 };
 
 /// Result of north seeking over a recording or a live source (`gyrocompass align`).
@@ -57,11 +69,19 @@ struct OfflineAlignment {
   double duration_s = 0.0;         ///< device time from the first to the last sample [s]
   bool stopped = false;            ///< interrupted before the end of the stream
   AlignEnd end = AlignEnd::kEndOfStream;
+  bool has_navigation = false;  ///< method filter: `navigation` holds its last solution
+  estimator::NavigationSolution navigation;
+  bool has_velocity_file = false;  ///< --velocity was replayed: velocity_file is meaningful
+  bool has_depth_file = false;
+  AidingFileCounters velocity_file;
+  AidingFileCounters depth_file;
 };
 
 /// Reads `source` to its end (read_all()) and feeds the aligner that config.alignment_method
 /// selects (config::make_aligner: latitude, height, alignment, filter keys). No DDS. Stops early
 /// when `stop` becomes true, or as `options` say.
+/// @throws std::invalid_argument for options.aiding with the triad method;
+///         AidingCsvError for a bad aiding row.
 /// @throws std::runtime_error when the source delivered no sample at all (the message names the
 ///         source and the decoder counters), or when it delivered nothing for `stall_timeout`
 ///         (a device that sends nothing); std::invalid_argument for bad earth/aligner settings.
