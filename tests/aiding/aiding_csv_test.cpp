@@ -124,8 +124,6 @@ TEST_P(AidingCsvBadDvl, IsRefusedNamingLineColumnValueAndWhatIsAllowed) {
   expect_contains(error, bad.needle);
 }
 
-constexpr const char* kHeader = "t_s,vx_m_s,vy_m_s,vz_m_s,sigma_m_s,valid\n";
-
 INSTANTIATE_TEST_SUITE_P(
     Refusals, AidingCsvBadDvl,
     ::testing::Values(
