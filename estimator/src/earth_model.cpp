@@ -2,6 +2,7 @@
 
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/NormalGravity.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -42,6 +43,22 @@ EarthModel::EarthModel(double latitude_deg, double height_m)
 
   const double lat_rad = latitude_deg * std::numbers::pi / 180.0;
   omega_ie_n_ = earth_rate_rad_s() * Eigen::Vector3d(std::cos(lat_rad), 0.0, -std::sin(lat_rad));
+
+  const double a = GeographicLib::Constants::WGS84_a<double>();
+  const double f = GeographicLib::Constants::WGS84_f<double>();
+  const double e2 = f * (2.0 - f);
+  const double s = std::sin(lat_rad);
+  const double w = 1.0 - e2 * s * s;
+  prime_radius_m_ = a / std::sqrt(w) + height_m;
+  meridian_radius_m_ = a * (1.0 - e2) / (w * std::sqrt(w)) + height_m;
+  // At a pole the east-west direction is undefined; tan(lat) is capped (transport rate about
+  // the vertical there is meaningless anyway).
+  tan_latitude_ = std::clamp(std::tan(lat_rad), -1e6, 1e6);
+}
+
+Eigen::Vector3d EarthModel::transport_rate_n_rad_s(const Eigen::Vector3d& v_n_m_s) const noexcept {
+  return {v_n_m_s.y() / prime_radius_m_, -v_n_m_s.x() / meridian_radius_m_,
+          -v_n_m_s.y() * tan_latitude_ / prime_radius_m_};
 }
 
 double EarthModel::earth_rate_rad_s() const noexcept {

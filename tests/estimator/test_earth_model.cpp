@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <GeographicLib/Geodesic.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -98,6 +99,41 @@ INSTANTIATE_TEST_SUITE_P(
                                   "[-90, 90] deg"},
                       BadPosition{49.0, -12500.0, "height_m = -12500", "[-12000, 20000] m"},
                       BadPosition{49.0, 1e6, "height_m = 1000000", "[-12000, 20000] m"}));
+
+// Radii of curvature against GeographicLib's geodesics: a short step along the meridian is
+// R_M dlat, along the parallel R_N cos(lat) dlon (independent of the closed forms used).
+TEST(EarthModelRadii, GivenLatitudesThenRadiiMatchGeodesicDistancesOfSmallSteps) {
+  const GeographicLib::Geodesic& geod = GeographicLib::Geodesic::WGS84();
+  for (const double lat_deg : {0.0, 30.0, 49.0, -60.0, 80.0}) {
+    const EarthModel earth(lat_deg, 0.0);
+    const double step_deg = 1e-4;
+    double north_m = 0.0;
+    geod.Inverse(lat_deg - step_deg / 2, 0.0, lat_deg + step_deg / 2, 0.0, north_m);
+    double east_m = 0.0;
+    geod.Inverse(lat_deg, 0.0, lat_deg, step_deg, east_m);
+    EXPECT_NEAR(earth.meridian_radius_m(), north_m / (step_deg * kDeg), 1.0) << lat_deg;
+    EXPECT_NEAR(earth.prime_vertical_radius_m() * std::cos(lat_deg * kDeg),
+                east_m / (step_deg * kDeg), 1.0)
+        << lat_deg;
+  }
+}
+
+TEST(EarthModelRadii, GivenNorthAndEastSpeedThenTransportRateTurnsTheLocalFrame) {
+  // 1 m/s north tilts the frame about east (-v_N / R_M); 1 m/s east about north and, by
+  // tan(lat), about down.
+  const EarthModel earth(49.0, 0.0);
+  const Eigen::Vector3d north = earth.transport_rate_n_rad_s({1.0, 0.0, 0.0});
+  EXPECT_NEAR(north.x(), 0.0, 1e-15);
+  EXPECT_NEAR(north.y(), -1.0 / earth.meridian_radius_m(), 1e-15);
+  EXPECT_NEAR(north.z(), 0.0, 1e-15);
+  const Eigen::Vector3d east = earth.transport_rate_n_rad_s({0.0, 1.0, 0.0});
+  EXPECT_NEAR(east.x(), 1.0 / earth.prime_vertical_radius_m(), 1e-15);
+  EXPECT_NEAR(east.z(), -std::tan(49.0 * kDeg) / earth.prime_vertical_radius_m(), 1e-15);
+  // A height raises both radii by itself.
+  const EarthModel high(49.0, 1000.0);
+  EXPECT_NEAR(high.meridian_radius_m() - earth.meridian_radius_m(), 1000.0, 1e-6);
+  EXPECT_NEAR(high.prime_vertical_radius_m() - earth.prime_vertical_radius_m(), 1000.0, 1e-6);
+}
 
 }  // namespace
 }  // namespace gyrocompass::estimator

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "navigation_campaigns.hpp"
 #include "scenarios.hpp"
 
 namespace mb = gyrocompass::moving_base;
@@ -316,5 +317,20 @@ int main(int argc, char** argv) {
   }
   if (wanted(names, "tilt")) tilt_campaign(seeds);
   if (wanted(names, "maneuvers")) maneuvers_campaign(seeds);
+  if (wanted(names, "survey")) {
+    const mb::SurveyFigures f =
+        mb::survey_campaign(seeds, 120.0, std::getenv("VERBOSE") != nullptr);
+    const bool ok = f.rms_15min_deg <= 0.25 && f.rms_after_15min_deg <= 0.25 &&
+                    f.rms_1h_deg <= 0.17 && f.worst_position_share <= 0.005;
+    std::printf(
+        "| DVL survey: 120 s still, 6 x 10 min legs at 1 m/s, 180 deg turns, 1 deg/h bias | "
+        "filter | 15 min / 1 h | %d | %.3f / %.3f |  |  |  |  | RMS <= 0.25 at 15 min (%.3f over "
+        "15-60 min), <= 0.17 at 1 h; position %.3f %% of distance (<= 0.5 %%), max %.1f sigma; "
+        "%.1f %% within 3 sigma; %llu of %llu pings rejected | - | %s |\n",
+        f.seeds, f.rms_15min_deg, f.rms_1h_deg, f.rms_after_15min_deg,
+        100.0 * f.worst_position_share, f.worst_position_sigma_ratio, 100.0 * f.within_3sigma_share,
+        static_cast<unsigned long long>(f.outliers_rejected),
+        static_cast<unsigned long long>(f.outliers_rejected + f.pings_used), ok ? "pass" : "fail");
+  }
   return 0;
 }

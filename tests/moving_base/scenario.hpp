@@ -10,11 +10,14 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gyrocompass/estimator/alignment/filter_aligner.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
+#include "gyrocompass/hal/sim/depth_simulator.hpp"
+#include "gyrocompass/hal/sim/dvl_simulator.hpp"
 #include "gyrocompass/hal/sim/increment_generator.hpp"
 
 namespace gyrocompass::moving_base {
@@ -32,6 +35,10 @@ struct Scenario {
   double duration_s = 60.0;
   bool float32 = true;  ///< round rates to float32 (the Format A wire type)
   estimator::FilterConfig filter;
+  /// Aiding sensors (filter only): pings handed to add_velocity / add_depth as the IMU time
+  /// passes theirs.
+  std::optional<hal::sim::DvlModel> dvl;
+  std::optional<hal::sim::DepthSensorModel> depth;
 };
 
 /// What a run saw at one check time.
@@ -44,6 +51,11 @@ struct Check {
   double attitude_nees = 0.0;
   estimator::AlignmentState state = estimator::AlignmentState::kWaiting;
   bool valid = false;
+  /// Navigation (FilterAligner only): horizontal position error [m], its reported 1-sigma
+  /// (largest horizontal axis) [m] and the true horizontal distance travelled [m].
+  double position_error_m = 0.0;
+  double position_std_m = 0.0;
+  double distance_m = 0.0;
 };
 
 /// Wrapped difference a - b in degrees, in (-180, 180].
@@ -63,6 +75,22 @@ std::vector<Check> run(const Scenario& s, Aligner& aligner,
                        const std::function<void(double, const Aligner&,
                                                 const hal::sim::TrajectoryModel&)>& every = {}) {
   hal::sim::IncrementGenerator gen(s.trajectory, s.lat_deg, s.height_m, s.rate_hz, s.errors);
+  std::optional<hal::sim::DvlSimulator> dvl;
+  std::optional<hal::sim::DvlSample> ping;
+  if (s.dvl) {
+    dvl.emplace(gen.model(), s.lat_deg, s.height_m, *s.dvl, s.errors.seed);
+    ping = dvl->next();
+  }
+  std::optional<hal::sim::DepthSimulator> depth;
+  std::optional<hal::sim::DepthSample> reading;
+  if (s.depth) {
+    depth.emplace(gen.model(), s.height_m, *s.depth, s.errors.seed);
+    reading = depth->next();
+  }
+  double distance_m = 0.0;
+  Eigen::Vector2d last_p = Eigen::Vector2d::Zero();
+  Eigen::Vector3d start_p = Eigen::Vector3d::Zero();
+  bool have_start = false;
   const auto n = static_cast<std::uint64_t>(std::llround(s.duration_s * s.rate_hz));
   const double dt = 1.0 / s.rate_hz;
   std::vector<Check> checks;
@@ -82,6 +110,34 @@ std::vector<Check> run(const Scenario& s, Aligner& aligner,
       m.accel_m_s2[a] = f;
     }
     aligner.add(m);
+    if constexpr (requires { aligner.add_velocity(estimator::VelocityMeasurement{}); }) {
+      while (ping && ping->t_s <= inc.t_s + 1e-9) {
+        estimator::VelocityMeasurement v;
+        v.t_ns = static_cast<std::int64_t>(std::llround(ping->t_s * 1e9));
+        v.velocity_d_m_s = ping->velocity_d_m_s;
+        v.sigma_m_s = Eigen::Vector3d::Constant(ping->sigma_m_s);
+        v.valid = ping->valid;
+        aligner.add_velocity(v);
+        ping = dvl->next();
+      }
+      while (reading && reading->t_s <= inc.t_s + 1e-9) {
+        aligner.add_depth({static_cast<std::int64_t>(std::llround(reading->t_s * 1e9)),
+                           reading->depth_m, reading->sigma_m, true});
+        reading = depth->next();
+      }
+      // The navigation start: where the fine filter began (the IMU point then).
+      if (!have_start && aligner.navigation().valid) {
+        have_start = true;
+        const double t0 = static_cast<double>(aligner.navigation().t_ns) * 1e-9;
+        start_p = gen.model().at(t0).position_n_m;
+        last_p = start_p.head<2>();
+      }
+      if (have_start && i % 100 == 0) {
+        const Eigen::Vector2d p = gen.model().at(inc.t_s).position_n_m.head<2>();
+        distance_m += (p - last_p).norm();
+        last_p = p;
+      }
+    }
     if (every) every(inc.t_s, aligner, gen.model());
     while (next < check_times_s.size() && inc.t_s + 1e-9 >= check_times_s[next]) {
       const auto& sol = aligner.solution();
@@ -102,6 +158,15 @@ std::vector<Check> run(const Scenario& s, Aligner& aligner,
       const Eigen::LLT<Eigen::Matrix3d> llt(sol.uncertainty.covariance_rpy_rad2);
       c.attitude_nees = llt.info() == Eigen::Success ? e_rad.dot(llt.solve(e_rad))
                                                      : std::numeric_limits<double>::quiet_NaN();
+      if constexpr (requires { aligner.navigation(); }) {
+        const estimator::NavigationSolution& nav = aligner.navigation();
+        const Eigen::Vector3d truth_p =
+            gen.model().at(static_cast<double>(nav.t_ns) * 1e-9).position_n_m - start_p;
+        c.position_error_m = (nav.position_n_m - truth_p).head<2>().norm();
+        c.position_std_m =
+            std::sqrt(std::max(nav.position_cov_m2(0, 0), nav.position_cov_m2(1, 1)));
+        c.distance_m = distance_m;
+      }
       checks.push_back(c);
       ++next;
     }

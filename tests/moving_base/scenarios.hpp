@@ -175,4 +175,48 @@ inline Scenario tilt_change(std::uint64_t seed, double duration_s = 60.0) {
   return s;
 }
 
+/// DVL-aided survey (issue 12): `still_s` still, then legs of `leg_s` at 1 m/s joined by
+/// 180-degree turns of 40 s (speed kept), a 20 m dive in the first leg, random heading; gyro
+/// bias `bias_deg_h` per axis (random sign), not calibrated (the filter's prior says so);
+/// DVL 5 Hz, 1 cm/s noise, 0.2 % scale error, 0.05 deg misalignment, a 30 s loss of bottom lock
+/// in the second leg and 1 % outliers; depth sensor 10 Hz, 1 cm.
+inline Scenario survey(std::uint64_t seed, double still_s = 120.0, double leg_s = 600.0,
+                       int legs = 6, double bias_deg_h = 1.0) {
+  std::mt19937_64 rng(seed * 31337 + 7);
+  Scenario s;
+  s.name = "dvl-survey";
+  std::uniform_real_distribution<double> heading(0.0, 360.0);
+  std::uniform_real_distribution<double> tilt(-3.0, 3.0);
+  std::bernoulli_distribution negative(0.5);
+  auto& t = s.trajectory;
+  t.heading_deg = heading(rng);
+  t.pitch_deg = tilt(rng);
+  t.roll_deg = tilt(rng);
+  t.speed_changes.push_back({still_s, 20.0, 1.0});
+  t.depth_changes.push_back({still_s + 30.0, 60.0, 20.0});
+  constexpr double kTurn_s = 40.0;
+  double start = still_s + leg_s;
+  for (int leg = 1; leg < legs; ++leg) {
+    t.maneuvers.push_back({start, kTurn_s, leg % 2 == 1 ? 180.0 : -180.0, 0.0, 0.0});
+    start += kTurn_s + leg_s;
+  }
+  for (double& b : s.errors.gyro_bias_deg_h) b = negative(rng) ? -bias_deg_h : bias_deg_h;
+  s.errors.seed = seed;
+  s.duration_s = start;
+  s.filter = filter_config(bias_deg_h, 30.0);
+  hal::sim::DvlModel dvl;
+  dvl.noise_m_s = 0.01;
+  dvl.scale_error = 0.002;
+  dvl.misalignment_deg = Eigen::Vector3d(0.05, -0.05, 0.05);
+  dvl.lever_arm_b_m = Eigen::Vector3d(-0.5, 0.0, 0.3);
+  dvl.dropouts.push_back({still_s + leg_s + kTurn_s + 200.0, 30.0});
+  dvl.outlier_fraction = 0.01;
+  s.dvl = dvl;
+  s.filter.aiding.dvl_lever_arm_b_m = dvl.lever_arm_b_m;
+  hal::sim::DepthSensorModel depth;
+  depth.noise_m = 0.01;
+  s.depth = depth;
+  return s;
+}
+
 }  // namespace gyrocompass::moving_base

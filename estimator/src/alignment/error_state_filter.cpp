@@ -34,4 +34,20 @@ bool ErrorStateFilter::update(const Eigen::Vector3d& z, const Matrix3x15& H,
   return true;
 }
 
+bool ErrorStateFilter::update(double z, const Eigen::Matrix<double, 1, ErrorState::kSize>& h,
+                              double r, double gate) noexcept {
+  const double innovation = z - h.dot(x_);
+  const StateVector Pht = p_ * h.transpose();
+  const double s = h.dot(Pht) + r;
+  if (!(s > 0.0) || !std::isfinite(s)) return false;
+  last_nis_ = innovation * innovation / s;
+  if (!std::isfinite(last_nis_) || (gate > 0.0 && last_nis_ > gate)) return false;
+  const StateVector k = Pht / s;
+  x_ += k * innovation;
+  const StateMatrix I_KH = StateMatrix::Identity() - k * h;
+  p_ = I_KH * p_ * I_KH.transpose() + (k * k.transpose()) * r;
+  p_ = 0.5 * (p_ + p_.transpose()).eval();
+  return true;
+}
+
 }  // namespace gyrocompass::estimator

@@ -19,8 +19,19 @@ using Matrix3x15 = ErrorStateFilter::Matrix3x15;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kNsPerS = 1e9;
-// Chi-square, 3 degrees of freedom, 0.1 % false alarm.
+// Chi-square, 3 degrees of freedom and 1, 0.1 % false alarm.
 constexpr double kGate3Dof = 16.27;
+constexpr double kGate1Dof = 10.83;
+// This many pings in a row refused by the gate (2 s at 5 Hz) mean the filter's velocity, not
+// the DVL, is wrong (after a long loss of bottom lock): the velocity restarts from the DVL.
+constexpr std::uint32_t kMaxRejectedPings = 10;
+// Time constant of the mean DVL velocity that decides whether the vehicle travels [s], and
+// how far a ping may stray from it before it is left out as an outlier [sigma] (three in a
+// row are taken: the vehicle changed its speed).
+constexpr double kDvlMeanTau_s = 1.0;
+constexpr double kDvlMeanOutlierSigma = 10.0;
+// Velocity sigma added when it restarts from a ping [m/s].
+constexpr double kVelocityRestartSigma_m_s = 0.05;
 // A NIS above this (per update) counts as this much in the noise-scale average (outliers).
 constexpr double kNisCap = 60.0;
 // Time constants of the noise-scale average and of the position residual statistics [s].
@@ -98,6 +109,24 @@ void validate(const FilterConfig& c) {
           "lever_arm_b_m", c.lever_arm_b_m.cwiseAbs().maxCoeff(), "[-100, 100] m per axis");
   require(c.lever_arm_prior_m >= 0.0 && c.lever_arm_prior_m <= 100.0, "lever_arm_prior_m",
           c.lever_arm_prior_m, "[0, 100] m");
+  const AidingConfig& a = c.aiding;
+  const double orthogonality =
+      (a.dvl_R_bd.transpose() * a.dvl_R_bd - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  require(a.dvl_R_bd.allFinite() && orthogonality < 1e-6 && a.dvl_R_bd.determinant() > 0.0,
+          "aiding.dvl_R_bd", orthogonality, "a rotation matrix (R^T R = I within 1e-6, det +1)");
+  require(a.dvl_lever_arm_b_m.allFinite() && a.dvl_lever_arm_b_m.cwiseAbs().maxCoeff() <= 100.0,
+          "aiding.dvl_lever_arm_b_m", a.dvl_lever_arm_b_m.cwiseAbs().maxCoeff(),
+          "[-100, 100] m per axis");
+  require(a.depth_lever_arm_b_m.allFinite() && a.depth_lever_arm_b_m.cwiseAbs().maxCoeff() <= 100.0,
+          "aiding.depth_lever_arm_b_m", a.depth_lever_arm_b_m.cwiseAbs().maxCoeff(),
+          "[-100, 100] m per axis");
+  require(a.dvl_scale_sigma >= 0.0 && a.dvl_scale_sigma <= 0.1, "aiding.dvl_scale_sigma",
+          a.dvl_scale_sigma, "[0, 0.1]");
+  require(a.max_age_s > 0.0 && a.max_age_s <= 5.0, "aiding.max_age_s", a.max_age_s, "(0, 5] s");
+  require(a.dvl_timeout_s > 0.0 && a.dvl_timeout_s <= 600.0, "aiding.dvl_timeout_s",
+          a.dvl_timeout_s, "(0, 600] s");
+  require(a.still_speed_m_s >= 0.0 && a.still_speed_m_s <= 1.0, "aiding.still_speed_m_s",
+          a.still_speed_m_s, "[0, 1] m/s");
   require(c.gyro_bias_rad_s.allFinite(), "gyro_bias_rad_s", c.gyro_bias_rad_s.norm(), "finite");
   require(c.accel_bias_m_s2.allFinite(), "accel_bias_m_s2", c.accel_bias_m_s2.norm(), "finite");
 }
@@ -170,6 +199,25 @@ void FilterAligner::restart() noexcept {
   solution_.samples_total = total;
   solution_.invalid_samples = invalid;
   solution_.motion_restarts = restarts;
+  have_pending_velocity_ = false;
+  have_pending_depth_ = false;
+  since_velocity_s_ = 1e9;
+  since_depth_s_ = 1e9;
+  dvl_seen_ = false;
+  dvl_mean_velocity_d_m_s_.setZero();
+  dvl_mean_sigma_m_s_ = 0.0;
+  dvl_mean_skipped_ = 0;
+  rejected_in_a_row_ = 0;
+  have_depth_reference_ = false;
+  position_offset_n_m_.setZero();
+  position_offset_var_m2_ = 0.0;
+  const AidingCounters velocity_counters = navigation_.velocity;
+  const AidingCounters depth_counters = navigation_.depth;
+  const std::uint32_t velocity_restarts = navigation_.velocity_restarts;
+  navigation_ = NavigationSolution{};
+  navigation_.velocity_restarts = velocity_restarts;
+  navigation_.velocity = velocity_counters;
+  navigation_.depth = depth_counters;
   const std::uint32_t status_restarts = status_.restarts;
   const std::uint64_t rejected = status_.rejected_updates;
   status_ = FilterStatus{};
@@ -358,6 +406,11 @@ void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
   nav_.q_nb = Eigen::Quaterniond(C0);
   nav_.q_nb.normalize();
   reset_fine_state();
+  // Navigation counts from here (again, after a re-linearisation).
+  position_offset_n_m_.setZero();
+  position_offset_var_m2_ = 0.0;
+  navigation_.distance_m = 0.0;
+  have_depth_reference_ = false;
   status_.still_s = 0.0;
   status_.moving_s = 0.0;
 
@@ -486,7 +539,9 @@ void FilterAligner::process_block() noexcept {
 
   if (!gravity_ok(accel_sum, T, t_end_ns)) return;
 
-  const bool still = block_is_still(gyro_mean, accel_mean, T);
+  // A DVL that sees the vehicle travel overrules an IMU that cannot tell a steady straight run
+  // from standing still.
+  const bool still = !travelling() && block_is_still(gyro_mean, accel_mean, T);
   if (still && prev_block_still_) {
     static_block(gyro_mean, accel_mean, T);
     status_.motion = BaseMotion::kStill;
@@ -496,6 +551,9 @@ void FilterAligner::process_block() noexcept {
     moving_block(T, false);
     status_.moving_s += T;
   }
+  since_velocity_s_ += T;
+  since_depth_s_ += T;
+  aiding_updates(t_end_ns, gyro_mean);
   prev_block_still_ = still;
   prev_accel_mean_ = accel_mean;
   have_prev_accel_ = true;
@@ -563,17 +621,26 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
     // The base starts to move from still: velocity zero and position the anchor, both known.
     in_static_mode_ = false;
     nav_.v_n_m_s.setZero();
-    reset_group(P, S::kVel, kFromStillVelocitySigma_m_s);
+    // With a DVL, "still" means below its travel threshold: the vehicle may already creep.
+    reset_group(P, S::kVel,
+                dvl_seen_ ? std::max(kFromStillVelocitySigma_m_s, config_.aiding.still_speed_m_s)
+                          : kFromStillVelocitySigma_m_s);
     anchor_position(kFromStillPositionSigma_m);
     since_position_update_s_ = 0.0;
   }
   const Eigen::Matrix3d C_start = nav_.q_nb.toRotationMatrix();
   Eigen::Vector3d f_n_integral = Eigen::Vector3d::Zero();
+  // The transport rate only when the velocity is known: from an unaided velocity it would add
+  // the velocity's error to the attitude.
+  const Eigen::Vector3d w_en =
+      velocity_aided() ? earth_.transport_rate_n_rad_s(nav_.v_n_m_s) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p_before = nav_.p_n_m;
   for (const StepIncrement& step : block_) {
     f_n_integral += nav_.propagate(step, gyro_bias_rad_s_, accel_bias_m_s2_,
-                                   earth_.omega_ie_n_rad_s(), earth_.gravity_n_m_s2()) *
+                                   earth_.omega_ie_n_rad_s(), earth_.gravity_n_m_s2(), w_en) *
                     step.dt_s;
   }
+  navigation_.distance_m += (nav_.p_n_m - p_before).head<2>().norm();
   const Eigen::Matrix3d C_end = nav_.q_nb.toRotationMatrix();
   const Eigen::Vector3d f_n = f_n_integral / T;
   const Eigen::Matrix3d C_mid = 0.5 * (C_start + C_end);
@@ -590,7 +657,7 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
 
   const Eigen::Vector3d& w_ie = earth_.omega_ie_n_rad_s();
   StateMatrix F = StateMatrix::Zero();
-  F.block<3, 3>(S::kPhi, S::kPhi) = -skew(w_ie);
+  F.block<3, 3>(S::kPhi, S::kPhi) = -skew(w_ie + w_en);
   F.block<3, 3>(S::kPhi, S::kGyroBias) = -C_mid;
   F.block<3, 3>(S::kVel, S::kPhi) = skew(f_n);
   F.block<3, 3>(S::kVel, S::kVel) = -2.0 * skew(w_ie);
@@ -615,6 +682,11 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
       I3 * config_.accel_bias_walk_m_s2_sqrt_s * config_.accel_bias_walk_m_s2_sqrt_s * T;
   kf_.propagate(Phi, Qd);
 
+  if (velocity_aided() || travelling()) {
+    // The vehicle may travel: the DVL aids instead of the position hold (aiding_updates).
+    anchored_ = false;
+    return;
+  }
   if (maneuvering) {
     anchored_ = false;
     return;
@@ -682,6 +754,10 @@ void FilterAligner::feed_back() noexcept {
 void FilterAligner::anchor_position(double sigma_m) noexcept {
   // The anchor is where the IMU is now; the centre of rotation is held from here on, so the IMU
   // moves by (C_nb - C_anchor) l as the base turns about it.
+  // The navigation output keeps counting from the start: the anchor's offset and its sigma.
+  const StateMatrix& P = kf_.covariance();
+  position_offset_n_m_ += nav_.p_n_m;
+  position_offset_var_m2_ += P.block<3, 3>(S::kPos, S::kPos).trace() / 3.0;
   nav_.p_n_m.setZero();
   anchor_attitude_ = nav_.q_nb.toRotationMatrix();
   reset_group(kf_.covariance(), S::kPos, sigma_m);
@@ -734,8 +810,135 @@ void FilterAligner::update_solution() noexcept {
     status_.accel_bias_std_m_s2[i] = std::sqrt(P(S::kAccelBias + i, S::kAccelBias + i));
     status_.lever_arm_std_m[i] = std::sqrt(P(S::kLever + i, S::kLever + i));
   }
+  update_navigation();
   status_.gyro_noise_scale = std::max(1.0, gyro_nis_ewma_ / 3.0);
   status_.accel_noise_scale = std::max(1.0, accel_nis_ewma_ / 3.0);
+}
+
+bool FilterAligner::travelling() const noexcept {
+  // The newest valid ping's word holds through a loss of bottom lock: a vehicle that was
+  // moving is taken to move on until a ping says otherwise.
+  return dvl_seen_ && dvl_mean_velocity_d_m_s_.norm() >
+                          std::max(config_.aiding.still_speed_m_s, 3.0 * dvl_mean_sigma_m_s_);
+}
+
+void FilterAligner::aiding_updates(std::int64_t t_end_ns,
+                                   const Eigen::Vector3d& gyro_mean) noexcept {
+  // A ping from after the block (a replay of older steps, or a clock ahead) waits for its
+  // block; one that is too old is dropped.
+  const auto age_s = [t_end_ns](std::int64_t t_ns) {
+    return static_cast<double>(t_end_ns - t_ns) / kNsPerS;
+  };
+  bool updated = false;
+  if (have_pending_velocity_ && age_s(pending_velocity_.t_ns) >= -1e-3) {
+    have_pending_velocity_ = false;
+    if (age_s(pending_velocity_.t_ns) > config_.aiding.max_age_s) {
+      ++navigation_.velocity.stale;
+    } else {
+      velocity_update(gyro_mean);
+      updated = true;
+    }
+  }
+  if (have_pending_depth_ && age_s(pending_depth_.t_ns) >= -1e-3) {
+    have_pending_depth_ = false;
+    if (age_s(pending_depth_.t_ns) > config_.aiding.max_age_s) {
+      ++navigation_.depth.stale;
+    } else {
+      depth_update();
+      updated = true;
+    }
+  }
+  if (updated) {
+    feed_back();
+    if (in_static_mode_) nav_.v_n_m_s.setZero();
+  }
+}
+
+void FilterAligner::velocity_update(const Eigen::Vector3d& gyro_mean) noexcept {
+  // Predicted DVL velocity: R_db (C_bn v_n + omega_eb x l_dvl). With C_bn_est = C_bn (I +
+  // [phi x]) and dv = v_est - v: z = predicted - measured = R_db C_bn (dv - [v_n x] phi).
+  const VelocityMeasurement& m = pending_velocity_;
+  const AidingConfig& a = config_.aiding;
+  const Eigen::Matrix3d C_bn = nav_.q_nb.toRotationMatrix().transpose();
+  const Eigen::Matrix3d R_db = a.dvl_R_bd.transpose();
+  const Eigen::Vector3d omega_eb_b =
+      gyro_mean - gyro_bias_rad_s_ - C_bn * earth_.omega_ie_n_rad_s();
+  const Eigen::Vector3d predicted =
+      R_db * (C_bn * nav_.v_n_m_s + omega_eb_b.cross(a.dvl_lever_arm_b_m));
+  const Eigen::Vector3d z = predicted - m.velocity_d_m_s;
+  Matrix3x15 H = Matrix3x15::Zero();
+  H.block<3, 3>(0, S::kVel) = R_db * C_bn;
+  H.block<3, 3>(0, S::kPhi) = -R_db * C_bn * skew(nav_.v_n_m_s);
+  // The scale uncertainty as noise keeps the gate honest; its effect on position is carried
+  // separately (update_navigation).
+  const double scale_m_s = a.dvl_scale_sigma * m.velocity_d_m_s.norm();
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  R.diagonal() = m.sigma_m_s.cwiseAbs2().array() + scale_m_s * scale_m_s;
+  if (kf_.update(z, H, R, kGate3Dof)) {
+    ++navigation_.velocity.used;
+    since_velocity_s_ = 0.0;
+    rejected_in_a_row_ = 0;
+    return;
+  }
+  ++navigation_.velocity.rejected;
+  ++status_.rejected_updates;
+  if (++rejected_in_a_row_ < kMaxRejectedPings) return;
+  // The filter lost the velocity (unaided too long): restart it from this ping, its
+  // covariance from the ping's noise plus a margin, decoupled from the rest.
+  rejected_in_a_row_ = 0;
+  nav_.v_n_m_s =
+      C_bn.transpose() * (a.dvl_R_bd * m.velocity_d_m_s - omega_eb_b.cross(a.dvl_lever_arm_b_m));
+  const double sigma = std::hypot(m.sigma_m_s.maxCoeff(), kVelocityRestartSigma_m_s);
+  reset_group(kf_.covariance(), S::kVel, sigma);
+  ++navigation_.velocity_restarts;
+  since_velocity_s_ = 0.0;
+}
+
+void FilterAligner::depth_update() noexcept {
+  // Down position of the sensor (from the start) against the measured depth; the first
+  // reading sets the reference. (C_est l)_D = (C l)_D + ([(C l) x] phi)_D.
+  const DepthMeasurement& m = pending_depth_;
+  const Eigen::Vector3d lever_n = nav_.q_nb.toRotationMatrix() * config_.aiding.depth_lever_arm_b_m;
+  const double down_m = position_offset_n_m_.z() + nav_.p_n_m.z() + lever_n.z();
+  if (!have_depth_reference_) {
+    have_depth_reference_ = true;
+    depth_reference_m_ = m.depth_m - down_m;
+    ++navigation_.depth.used;
+    since_depth_s_ = 0.0;
+    return;
+  }
+  const double z = down_m - (m.depth_m - depth_reference_m_);
+  Eigen::Matrix<double, 1, S::kSize> h = Eigen::Matrix<double, 1, S::kSize>::Zero();
+  h(0, S::kPos + 2) = 1.0;
+  h.segment<3>(S::kPhi) = skew(lever_n).row(2);
+  if (kf_.update(z, h, m.sigma_m * m.sigma_m, kGate1Dof)) {
+    ++navigation_.depth.used;
+    since_depth_s_ = 0.0;
+  } else {
+    ++navigation_.depth.rejected;
+    ++status_.rejected_updates;
+  }
+}
+
+void FilterAligner::update_navigation() noexcept {
+  const StateMatrix& P = kf_.covariance();
+  NavigationSolution& n = navigation_;
+  n.t_ns = solution_.t_ns;
+  n.valid = coarse_done_;
+  n.velocity_aided = velocity_aided();
+  n.depth_aided = since_depth_s_ < config_.aiding.dvl_timeout_s;
+  n.velocity_n_m_s = nav_.v_n_m_s;
+  n.velocity_cov_m2_s2 = P.block<3, 3>(S::kVel, S::kVel);
+  n.position_n_m = position_offset_n_m_ + nav_.p_n_m;
+  n.position_cov_m2 = P.block<3, 3>(S::kPos, S::kPos);
+  n.position_cov_m2.diagonal().array() += position_offset_var_m2_;
+  // A DVL scale error moves the position along the track by scale x distance, not as a random
+  // walk: added horizontally.
+  const double along_m = config_.aiding.dvl_scale_sigma * n.distance_m;
+  if (dvl_seen_) {
+    n.position_cov_m2(0, 0) += along_m * along_m;
+    n.position_cov_m2(1, 1) += along_m * along_m;
+  }
 }
 
 bool FilterAligner::add_velocity(const VelocityMeasurement& v) noexcept {
@@ -748,8 +951,22 @@ bool FilterAligner::add_velocity(const VelocityMeasurement& v) noexcept {
   if (have_pending_velocity_) ++navigation_.velocity.stale;
   pending_velocity_ = v;
   have_pending_velocity_ = true;
-  last_speed_m_s_ = v.velocity_d_m_s.norm();
-  last_speed_sigma_m_s_ = v.sigma_m_s.maxCoeff();
+  // The mean ping velocity (outliers left out) decides whether the vehicle travels.
+  const double sigma = v.sigma_m_s.maxCoeff();
+  const double a =
+      dvl_seen_
+          ? std::clamp(static_cast<double>(v.t_ns - last_ping_t_ns_) / kNsPerS / kDvlMeanTau_s, 0.0,
+                       1.0)
+          : 1.0;
+  const double deviation = (v.velocity_d_m_s - dvl_mean_velocity_d_m_s_).norm();
+  if (!dvl_seen_ || deviation <= kDvlMeanOutlierSigma * sigma || ++dvl_mean_skipped_ >= 3) {
+    dvl_mean_skipped_ = 0;
+    dvl_mean_velocity_d_m_s_ += a * (v.velocity_d_m_s - dvl_mean_velocity_d_m_s_);
+    // Noise of an exponential mean of white samples: sigma sqrt(a / (2 - a)).
+    dvl_mean_sigma_m_s_ = sigma * std::sqrt(a / std::max(2.0 - a, 1.0));
+  }
+  last_ping_t_ns_ = v.t_ns;
+  dvl_seen_ = true;
   return true;
 }
 

@@ -63,19 +63,22 @@ Eigen::Vector3d StrapdownState::propagate(const StepIncrement& step,
                                           const Eigen::Vector3d& gyro_bias_rad_s,
                                           const Eigen::Vector3d& accel_bias_m_s2,
                                           const Eigen::Vector3d& omega_ie_n_rad_s,
-                                          const Eigen::Vector3d& gravity_n_m_s2) noexcept {
+                                          const Eigen::Vector3d& gravity_n_m_s2,
+                                          const Eigen::Vector3d& omega_en_n_rad_s) noexcept {
   const double dt = step.dt_s;
   const Eigen::Matrix3d C_nb = q_nb.toRotationMatrix();
   const Eigen::Vector3d dv_b = step.dv_m_s - accel_bias_m_s2 * dt;
-  // NED turns by zeta = omega_ie dt during the step: the increment is resolved at mid-step.
-  const Eigen::Vector3d zeta = omega_ie_n_rad_s * dt;
+  const Eigen::Vector3d omega_in = omega_ie_n_rad_s + omega_en_n_rad_s;
+  // NED turns by zeta = omega_in dt during the step: the increment is resolved at mid-step.
+  const Eigen::Vector3d zeta = omega_in * dt;
   const Eigen::Vector3d dv_start_n = C_nb * dv_b;
   const Eigen::Vector3d dv_f_n = dv_start_n - 0.5 * zeta.cross(dv_start_n);
   const Eigen::Vector3d v_old = v_n_m_s;
-  v_n_m_s += dv_f_n + (gravity_n_m_s2 - 2.0 * omega_ie_n_rad_s.cross(v_n_m_s)) * dt;
+  v_n_m_s +=
+      dv_f_n + (gravity_n_m_s2 - (2.0 * omega_ie_n_rad_s + omega_en_n_rad_s).cross(v_n_m_s)) * dt;
   p_n_m += 0.5 * (v_old + v_n_m_s) * dt;
   const Eigen::Quaterniond dq = step.dq * quaternion_from_rotation_vector(-gyro_bias_rad_s * dt);
-  q_nb = quaternion_from_rotation_vector(-omega_ie_n_rad_s * dt) * q_nb * dq;
+  q_nb = quaternion_from_rotation_vector(-omega_in * dt) * q_nb * dq;
   q_nb.normalize();
   return dt > 0.0 ? Eigen::Vector3d(dv_f_n / dt) : Eigen::Vector3d::Zero();
 }

@@ -51,10 +51,10 @@ struct AidingCounters {
 /// The filter's navigation output (the Navigation topic): velocity and the dead-reckoned
 /// position relative to where the fine filter started, NED.
 struct NavigationSolution {
-  std::int64_t t_ns = 0;          ///< time of the last closed block [ns]
-  bool valid = false;             ///< the fine filter runs
-  bool velocity_aided = false;    ///< a DVL ping was used within dvl_timeout_s
-  bool depth_aided = false;       ///< a depth reading was used within dvl_timeout_s
+  std::int64_t t_ns = 0;        ///< time of the last closed block [ns]
+  bool valid = false;           ///< the fine filter runs
+  bool velocity_aided = false;  ///< a DVL ping was used within dvl_timeout_s
+  bool depth_aided = false;     ///< a depth reading was used within dvl_timeout_s
   Eigen::Vector3d velocity_n_m_s = Eigen::Vector3d::Zero();
   Eigen::Matrix3d velocity_cov_m2_s2 = Eigen::Matrix3d::Zero();
   Eigen::Vector3d position_n_m = Eigen::Vector3d::Zero();  ///< from the start [m]
@@ -62,6 +62,8 @@ struct NavigationSolution {
   double distance_m = 0.0;  ///< horizontal distance travelled since the start [m]
   AidingCounters velocity;
   AidingCounters depth;
+  /// Times the velocity restarted from a ping after the gate refused a run of them.
+  std::uint32_t velocity_restarts = 0;
 };
 
 }  // namespace gyrocompass::estimator

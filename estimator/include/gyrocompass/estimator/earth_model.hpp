@@ -24,12 +24,23 @@ class EarthModel {
   [[nodiscard]] const Eigen::Vector3d& gravity_n_m_s2() const noexcept { return g_n_m_s2_; }
   /// Earth rate in NED [rad/s]: Omega_e * (cos(lat), 0, -sin(lat)).
   [[nodiscard]] const Eigen::Vector3d& omega_ie_n_rad_s() const noexcept { return omega_ie_n_; }
+  /// WGS84 radii of curvature at this latitude plus the height [m]: meridian (north-south) and
+  /// prime vertical (east-west).
+  [[nodiscard]] double meridian_radius_m() const noexcept { return meridian_radius_m_; }
+  [[nodiscard]] double prime_vertical_radius_m() const noexcept { return prime_radius_m_; }
+  /// Transport rate of the NED frame for a NED velocity over the ellipsoid [rad/s]:
+  /// (v_E / R_N, -v_N / R_M, -v_E tan(lat) / R_N).
+  [[nodiscard]] Eigen::Vector3d transport_rate_n_rad_s(
+      const Eigen::Vector3d& v_n_m_s) const noexcept;
 
  private:
   double latitude_deg_;
   double height_m_;
   Eigen::Vector3d g_n_m_s2_;
   Eigen::Vector3d omega_ie_n_;
+  double meridian_radius_m_ = 0.0;
+  double prime_radius_m_ = 0.0;
+  double tan_latitude_ = 0.0;
 };
 
 }  // namespace gyrocompass::estimator

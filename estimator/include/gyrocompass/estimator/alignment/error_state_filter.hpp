@@ -37,6 +37,9 @@ class ErrorStateFilter {
   /// normalised innovation squared exceeds `gate` (0 = no gate) or S is not positive.
   bool update(const Eigen::Vector3d& z, const Matrix3x15& H, const Eigen::Matrix3d& R,
               double gate) noexcept;
+  /// Scalar update: residual z = h x + noise(r), same gate rule (1 degree of freedom).
+  bool update(double z, const Eigen::Matrix<double, 1, ErrorState::kSize>& h, double r,
+              double gate) noexcept;
   [[nodiscard]] const StateVector& estimate() const noexcept { return x_; }
   [[nodiscard]] const StateMatrix& covariance() const noexcept { return p_; }
   StateMatrix& covariance() noexcept { return p_; }

@@ -156,6 +156,16 @@ class FilterAligner {
                     double T) noexcept;
   void moving_block(double T, bool maneuvering) noexcept;
   void position_update() noexcept;
+  /// The queued DVL ping and depth reading, if the block that just closed can use them.
+  void aiding_updates(std::int64_t t_end_ns, const Eigen::Vector3d& gyro_mean) noexcept;
+  void velocity_update(const Eigen::Vector3d& gyro_mean) noexcept;
+  void depth_update() noexcept;
+  [[nodiscard]] bool velocity_aided() const noexcept {
+    return since_velocity_s_ < config_.aiding.dvl_timeout_s;
+  }
+  /// The newest valid ping says the vehicle travels: no still blocks, no position hold.
+  [[nodiscard]] bool travelling() const noexcept;
+  void update_navigation() noexcept;
   void feed_back() noexcept;
   /// The IMU's position now becomes the anchor (position 0, error sigma_m).
   void anchor_position(double sigma_m) noexcept;
@@ -225,8 +235,12 @@ class FilterAligner {
   bool have_pending_depth_ = false;
   double since_velocity_s_ = 1e9;  // data time since a ping was used [s]
   double since_depth_s_ = 1e9;
-  double last_speed_m_s_ = 1e9;    // speed of the newest valid ping [m/s]
-  double last_speed_sigma_m_s_ = 0.0;
+  Eigen::Vector3d dvl_mean_velocity_d_m_s_ = Eigen::Vector3d::Zero();  // mean of the pings
+  double dvl_mean_sigma_m_s_ = 0.0;                                    // its noise [m/s]
+  std::uint32_t dvl_mean_skipped_ = 0;  // pings in a row left out of the mean
+  std::int64_t last_ping_t_ns_ = 0;
+  bool dvl_seen_ = false;  // a valid ping was received since the (re)start
+  std::uint32_t rejected_in_a_row_ = 0;
   bool have_depth_reference_ = false;
   double depth_reference_m_ = 0.0;  // depth - down position at the first reading [m]
   Eigen::Vector3d position_offset_n_m_ = Eigen::Vector3d::Zero();  // start -> current anchor

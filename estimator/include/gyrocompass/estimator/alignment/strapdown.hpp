@@ -52,22 +52,26 @@ class StepAccumulator {
   bool have_prev_ = false;
 };
 
-/// Attitude, velocity and position of a strapdown navigator at a fixed geodetic position, in
-/// the local NED frame (transport rate neglected: the base does not travel), driven by steps
-/// with the biases taken off.
+/// Attitude, velocity and position of a strapdown navigator in the local NED frame, driven by
+/// steps with the biases taken off. The navigation frame turns at omega_in = omega_ie +
+/// omega_en: the transport rate omega_en is given when the velocity is known (DVL aiding) and
+/// zero for a base that does not travel. Position is relative to a start point [m]; the
+/// latitude of the earth model is not moved with it (1 km changes the earth rate by 1e-4 of
+/// itself at 49 deg).
 struct StrapdownState {
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  ///< body -> NED
   Eigen::Vector3d v_n_m_s = Eigen::Vector3d::Zero();         ///< velocity, NED [m/s]
   Eigen::Vector3d p_n_m = Eigen::Vector3d::Zero();           ///< position from the anchor [m]
 
-  /// One step: q_nb <- exp(-omega_ie dt) q_nb dq; v += (I - [zeta x] / 2) C_nb dv +
-  /// (g - 2 omega_ie x v) dt with zeta = omega_ie dt;
+  /// One step: q_nb <- exp(-omega_in dt) q_nb dq; v += (I - [zeta x] / 2) C_nb dv +
+  /// (g - (2 omega_ie + omega_en) x v) dt with zeta = omega_in dt;
   /// p += mean v dt. The biases are removed first (dq * exp(-b_g dt), dv - b_a dt).
   /// Returns the specific force in NED over the step [m/s^2] (for the error model).
-  Eigen::Vector3d propagate(const StepIncrement& step, const Eigen::Vector3d& gyro_bias_rad_s,
-                            const Eigen::Vector3d& accel_bias_m_s2,
-                            const Eigen::Vector3d& omega_ie_n_rad_s,
-                            const Eigen::Vector3d& gravity_n_m_s2) noexcept;
+  Eigen::Vector3d propagate(
+      const StepIncrement& step, const Eigen::Vector3d& gyro_bias_rad_s,
+      const Eigen::Vector3d& accel_bias_m_s2, const Eigen::Vector3d& omega_ie_n_rad_s,
+      const Eigen::Vector3d& gravity_n_m_s2,
+      const Eigen::Vector3d& omega_en_n_rad_s = Eigen::Vector3d::Zero()) noexcept;
 };
 
 }  // namespace gyrocompass::estimator

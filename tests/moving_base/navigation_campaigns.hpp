@@ -1,0 +1,73 @@
+#pragma once
+// Navigation campaigns of the Monte Carlo report (issue 12): the DVL-aided survey, the hour of
+// unaided navigation and coning. Each prints one markdown row per figure with its limit.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "scenarios.hpp"
+
+namespace gyrocompass::moving_base {
+
+struct SurveyFigures {
+  double rms_15min_deg = 0.0;   ///< over seeds, at 15 min into the survey
+  double rms_after_15min_deg = 0.0;  ///< over seeds and every 10 s from 15 min to the end
+  double rms_1h_deg = 0.0;      ///< over seeds, at 1 h into the survey
+  double worst_position_share = 0.0;  ///< max over seeds of |position error| / distance, end
+  double worst_position_sigma_ratio = 0.0;  ///< max |position error| / reported sigma, end
+  double within_3sigma_share = 0.0;  ///< heading errors within 3 sigma, every 10 s after 15 min
+  std::uint64_t outliers_rejected = 0;
+  std::uint64_t pings_used = 0;
+  int seeds = 0;
+};
+
+inline SurveyFigures survey_campaign(int seeds, double still_s = 120.0, bool verbose = false) {
+  SurveyFigures f;
+  double sum15 = 0.0;
+  double sum1h = 0.0;
+  double sum_after = 0.0;
+  long n_after = 0;
+  long within = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Scenario s = survey(static_cast<std::uint64_t>(seed), still_s);
+    estimator::FilterAligner filter(s.filter, estimator::EarthModel(s.lat_deg, s.height_m));
+    std::vector<double> times;
+    for (double t = still_s + 900.0; t <= s.duration_s; t += 10.0) times.push_back(t);
+    const auto checks = run(s, filter, times);
+    for (const Check& c : checks) {
+      sum_after += c.heading_error_deg * c.heading_error_deg;
+      within += std::abs(c.heading_error_deg) <= 3.0 * c.heading_std_deg ? 1 : 0;
+      ++n_after;
+    }
+    const Check& at15 = checks.front();
+    const Check& at1h = checks[static_cast<std::size_t>((3600.0 - 900.0) / 10.0)];
+    const Check& end = checks.back();
+    sum15 += at15.heading_error_deg * at15.heading_error_deg;
+    sum1h += at1h.heading_error_deg * at1h.heading_error_deg;
+    f.worst_position_share =
+        std::max(f.worst_position_share, end.position_error_m / std::max(end.distance_m, 1.0));
+    f.worst_position_sigma_ratio = std::max(f.worst_position_sigma_ratio,
+                                            end.position_error_m / std::max(end.position_std_m, 1e-9));
+    f.outliers_rejected += filter.navigation().velocity.rejected;
+    f.pings_used += filter.navigation().velocity.used;
+    if (verbose) {
+      std::fprintf(stderr,
+                   "seed %d: 15 min %.3f (sigma %.3f), 1 h %.3f (sigma %.3f), end position %.2f m "
+                   "of %.0f m (sigma %.2f), pings used %llu rejected %llu stale %llu\n",
+                   seed, at15.heading_error_deg, at15.heading_std_deg, at1h.heading_error_deg,
+                   at1h.heading_std_deg, end.position_error_m, end.distance_m, end.position_std_m,
+                   static_cast<unsigned long long>(filter.navigation().velocity.used),
+                   static_cast<unsigned long long>(filter.navigation().velocity.rejected),
+                   static_cast<unsigned long long>(filter.navigation().velocity.stale));
+    }
+    ++f.seeds;
+  }
+  f.rms_15min_deg = std::sqrt(sum15 / f.seeds);
+  f.rms_1h_deg = std::sqrt(sum1h / f.seeds);
+  f.rms_after_15min_deg = std::sqrt(sum_after / static_cast<double>(n_after));
+  f.within_3sigma_share = static_cast<double>(within) / static_cast<double>(n_after);
+  return f;
+}
+
+}  // namespace gyrocompass::moving_base
