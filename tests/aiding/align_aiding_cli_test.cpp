@@ -138,10 +138,13 @@ TEST_F(AlignAiding, DvlAndDepthAidedNavigationFollowsTheTruth) {
     EXPECT_GT(c.at("used").get<std::uint64_t>(), received / 2);
   }
   EXPECT_EQ(nav.at("velocity").at("invalid").get<std::uint64_t>(), dvl_invalid_rows);
+  // 1 % of the valid pings are 0.5 m/s outliers (50 sigma): the gate catches some of them
+  EXPECT_GT(nav.at("velocity").at("rejected").get<std::uint64_t>(), 0U);
   EXPECT_TRUE(nav.at("valid").get<bool>());
   EXPECT_TRUE(nav.at("velocity_aided").get<bool>());
 
-  // The navigation CSV: one row a second, positions against the truth's from the start.
+  // The navigation CSV: one row a second, positions against the truth's from the start and
+  // velocities against its NED velocity.
   const auto rows = read_csv(path("nav.csv"));
   ASSERT_GE(rows.size(), 230U);
   ASSERT_LE(rows.size(), 245U);
@@ -170,6 +173,14 @@ TEST_F(AlignAiding, DvlAndDepthAidedNavigationFollowsTheTruth) {
       EXPECT_LT(error_m, 4.0 * sigma_m + 0.05) << axis[0] << " at " << t_s << " s";
       EXPECT_LT(error_m, 5.0) << axis[0] << " at " << t_s << " s";
       worst_m = std::max(worst_m, error_m);
+    }
+    const char* velocity_axes[3][2] = {{"v_north_m_s", "v_north_std_m_s"},
+                                       {"v_east_m_s", "v_east_std_m_s"},
+                                       {"v_down_m_s", "v_down_std_m_s"}};
+    for (const auto& axis : velocity_axes) {
+      const double error_m_s = std::abs(num(row, axis[0]) - num(at, axis[0]));
+      // 4 sigma plus 2 cm/s for the time grid (0.1 m/s^2 at most over 50 ms)
+      EXPECT_LT(error_m_s, 4.0 * num(row, axis[1]) + 0.02) << axis[0] << " at " << t_s << " s";
     }
     ++compared;
   }
