@@ -213,5 +213,32 @@ TEST_F(AlignAiding, ABadAidingRowIsNamedWithItsFileAndLine) {
       << r.err;
 }
 
+TEST_F(AlignAiding, TheTextSummaryShowsTheNavigationAndTheCounters) {
+  // GIVEN a still simulated IMU (50 s, 100 Hz) and a depth log of 10 m at 1 Hz on its time base
+  std::ofstream depth(path("depth.csv"));
+  depth << "t_s,depth_m,sigma_m,valid\n";
+  for (int k = 0; k <= 60; ++k)
+    depth << k << ",10," << (k == 3 ? "nan" : "0.05") << ',' << (k == 3 ? 0 : 1) << "\n";
+  depth.close();
+  // WHEN aligned with the depth log (10 rows after the end of the IMU data)
+  const ProcessResult r =
+      gyrocompass({"align", "--source", "sim://?duration=50&rate=100&speed=max", "--depth",
+                   path("depth.csv"), "--depth-lever-arm-m", "0,0,0.5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // THEN the summary has the navigation line and the counters of both inputs
+  EXPECT_NE(r.out.find("navigation "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("depth      received 51, used "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", invalid 1, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(61 rows, 10 after the IMU data)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("velocity   received 0, used 0"), std::string::npos) << r.out;
+}
+
+TEST_F(AlignAiding, AMountNeedsThreeAngles) {
+  const ProcessResult r = gyrocompass(
+      {"align", "--source", "sim://?duration=1&speed=max", "--dvl-mount-rpy-deg", "1,2"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--dvl-mount-rpy-deg"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace gyrocompass
