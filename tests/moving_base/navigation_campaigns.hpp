@@ -11,10 +11,10 @@
 namespace gyrocompass::moving_base {
 
 struct SurveyFigures {
-  double rms_15min_deg = 0.0;   ///< over seeds, at 15 min into the survey
-  double rms_after_15min_deg = 0.0;  ///< over seeds and every 10 s from 15 min to the end
-  double rms_1h_deg = 0.0;      ///< over seeds, at 1 h into the survey
-  double worst_position_share = 0.0;  ///< max over seeds of |position error| / distance, end
+  double rms_15min_deg = 0.0;               ///< over seeds, at 15 min into the survey
+  double rms_after_15min_deg = 0.0;         ///< over seeds and every 10 s from 15 min to the end
+  double rms_1h_deg = 0.0;                  ///< over seeds, at 1 h into the survey
+  double worst_position_share = 0.0;        ///< max over seeds of |position error| / distance, end
   double worst_position_sigma_ratio = 0.0;  ///< max |position error| / reported sigma, end
   double within_3sigma_share = 0.0;  ///< heading errors within 3 sigma, every 10 s after 15 min
   std::uint64_t outliers_rejected = 0;
@@ -47,8 +47,8 @@ inline SurveyFigures survey_campaign(int seeds, double still_s = 120.0, bool ver
     sum1h += at1h.heading_error_deg * at1h.heading_error_deg;
     f.worst_position_share =
         std::max(f.worst_position_share, end.position_error_m / std::max(end.distance_m, 1.0));
-    f.worst_position_sigma_ratio = std::max(f.worst_position_sigma_ratio,
-                                            end.position_error_m / std::max(end.position_std_m, 1e-9));
+    f.worst_position_sigma_ratio = std::max(
+        f.worst_position_sigma_ratio, end.position_error_m / std::max(end.position_std_m, 1e-9));
     f.outliers_rejected += filter.navigation().velocity.rejected;
     f.pings_used += filter.navigation().velocity.used;
     if (verbose) {

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gyrocompass/estimator/alignment/filter_aligner.hpp"
@@ -110,7 +111,7 @@ std::vector<Check> run(const Scenario& s, Aligner& aligner,
       m.accel_m_s2[a] = f;
     }
     aligner.add(m);
-    if constexpr (requires { aligner.add_velocity(estimator::VelocityMeasurement{}); }) {
+    if constexpr (std::is_same_v<Aligner, estimator::FilterAligner>) {
       while (ping && ping->t_s <= inc.t_s + 1e-9) {
         estimator::VelocityMeasurement v;
         v.t_ns = static_cast<std::int64_t>(std::llround(ping->t_s * 1e9));
@@ -158,7 +159,7 @@ std::vector<Check> run(const Scenario& s, Aligner& aligner,
       const Eigen::LLT<Eigen::Matrix3d> llt(sol.uncertainty.covariance_rpy_rad2);
       c.attitude_nees = llt.info() == Eigen::Success ? e_rad.dot(llt.solve(e_rad))
                                                      : std::numeric_limits<double>::quiet_NaN();
-      if constexpr (requires { aligner.navigation(); }) {
+      if constexpr (std::is_same_v<Aligner, estimator::FilterAligner>) {
         const estimator::NavigationSolution& nav = aligner.navigation();
         const Eigen::Vector3d truth_p =
             gen.model().at(static_cast<double>(nav.t_ns) * 1e-9).position_n_m - start_p;

@@ -844,7 +844,7 @@ void FilterAligner::aiding_updates(std::int64_t t_end_ns,
     if (age_s(pending_depth_.t_ns) > config_.aiding.max_age_s) {
       ++navigation_.depth.stale;
     } else {
-      depth_update();
+      depth_update(age_s(pending_depth_.t_ns));
       updated = true;
     }
   }
@@ -894,12 +894,15 @@ void FilterAligner::velocity_update(const Eigen::Vector3d& gyro_mean) noexcept {
   since_velocity_s_ = 0.0;
 }
 
-void FilterAligner::depth_update() noexcept {
+void FilterAligner::depth_update(double age_s) noexcept {
   // Down position of the sensor (from the start) against the measured depth; the first
   // reading sets the reference. (C_est l)_D = (C l)_D + ([(C l) x] phi)_D.
   const DepthMeasurement& m = pending_depth_;
   const Eigen::Vector3d lever_n = nav_.q_nb.toRotationMatrix() * config_.aiding.depth_lever_arm_b_m;
-  const double down_m = position_offset_n_m_.z() + nav_.p_n_m.z() + lever_n.z();
+  // Carried back to the reading's time with the down velocity (a dive at 0.5 m/s moves 5 cm
+  // in a 0.1 s block).
+  const double down_m = position_offset_n_m_.z() + nav_.p_n_m.z() + lever_n.z() -
+                        nav_.v_n_m_s.z() * std::max(age_s, 0.0);
   if (!have_depth_reference_) {
     have_depth_reference_ = true;
     depth_reference_m_ = m.depth_m - down_m;

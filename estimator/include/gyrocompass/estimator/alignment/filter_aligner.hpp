@@ -159,7 +159,7 @@ class FilterAligner {
   /// The queued DVL ping and depth reading, if the block that just closed can use them.
   void aiding_updates(std::int64_t t_end_ns, const Eigen::Vector3d& gyro_mean) noexcept;
   void velocity_update(const Eigen::Vector3d& gyro_mean) noexcept;
-  void depth_update() noexcept;
+  void depth_update(double age_s) noexcept;
   [[nodiscard]] bool velocity_aided() const noexcept {
     return since_velocity_s_ < config_.aiding.dvl_timeout_s;
   }
