@@ -70,4 +70,45 @@ inline SurveyFigures survey_campaign(int seeds, double still_s = 120.0, bool ver
   return f;
 }
 
+struct DriftFigures {
+  double rms_drift_1h_deg = 0.0;  ///< heading error at 1 h minus that at the end of alignment
+  /// Largest growth of |heading error| beyond its size at the end of alignment, over seeds and
+  /// minutes: max |e(t)| - |e(300 s)| (the turns keep north finding going, so the error often
+  /// shrinks; this is what the vehicle would see as drift).
+  double max_excess_deg = 0.0;
+  double max_ratio = 0.0;  ///< max over seeds and minutes of |error| / sigma
+  long beyond_3sigma = 0;  ///< minute checks with |error| > 3 sigma
+  long checks = 0;
+  int seeds = 0;
+};
+
+/// An hour of maneuvers (the maneuvers scenario, turns every minute with roll sway) after a
+/// 300 s still alignment, no aiding, gyro bias drawn from a 0.05 deg/h prior.
+inline DriftFigures drift_campaign(int seeds) {
+  DriftFigures f;
+  double sum = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Scenario s = maneuvers(static_cast<std::uint64_t>(seed), 300.0, 3600.0, 0.05);
+    estimator::FilterAligner filter(s.filter, estimator::EarthModel(s.lat_deg, s.height_m));
+    std::vector<double> times;
+    for (double t = 300.0; t <= 3900.0 + 1e-9; t += 60.0) times.push_back(t);
+    const auto checks = run(s, filter, times);
+    for (const Check& c : checks) {
+      const double ratio = std::abs(c.heading_error_deg) / c.heading_std_deg;
+      f.max_ratio = std::max(f.max_ratio, ratio);
+      f.beyond_3sigma += ratio > 3.0 ? 1 : 0;
+      ++f.checks;
+    }
+    const double drift = checks.back().heading_error_deg - checks.front().heading_error_deg;
+    sum += drift * drift;
+    for (const Check& c : checks) {
+      f.max_excess_deg = std::max(f.max_excess_deg, std::abs(c.heading_error_deg) -
+                                                        std::abs(checks.front().heading_error_deg));
+    }
+    ++f.seeds;
+  }
+  f.rms_drift_1h_deg = std::sqrt(sum / f.seeds);
+  return f;
+}
+
 }  // namespace gyrocompass::moving_base

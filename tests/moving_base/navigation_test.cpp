@@ -47,9 +47,8 @@ double travel_attitude_error_deg(bool transport_rate, double* position_error_m) 
     if (acc.samples() == 2) {
       const Eigen::Vector3d w_en =
           transport_rate ? earth.transport_rate_n_rad_s(nav.v_n_m_s) : Eigen::Vector3d::Zero();
-      static_cast<void>(nav.propagate(acc.take(), Eigen::Vector3d::Zero(),
-                                      Eigen::Vector3d::Zero(), earth.omega_ie_n_rad_s(),
-                                      earth.gravity_n_m_s2(), w_en));
+      static_cast<void>(nav.propagate(acc.take(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                      earth.omega_ie_n_rad_s(), earth.gravity_n_m_s2(), w_en));
     }
     t_end = inc.t_s;
   }
@@ -140,15 +139,14 @@ TEST(Navigation, DepthAidingHoldsTheVerticalPositionOfADive) {
   const Scenario s = short_survey(3);
   FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));
   double worst_down_m = 0.0;
-  run<FilterAligner>(s, filter, {},
-                     [&](double t_s, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
-                       const NavigationSolution& nav = f.navigation();
-                       if (t_s < 30.0 || !nav.valid) return;
-                       const double truth =
-                           m.at(static_cast<double>(nav.t_ns) * 1e-9).position_n_m.z() -
-                           m.at(0.0).position_n_m.z();
-                       worst_down_m = std::max(worst_down_m, std::abs(nav.position_n_m.z() - truth));
-                     });
+  run<FilterAligner>(
+      s, filter, {}, [&](double t_s, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
+        const NavigationSolution& nav = f.navigation();
+        if (t_s < 30.0 || !nav.valid) return;
+        const double truth = m.at(static_cast<double>(nav.t_ns) * 1e-9).position_n_m.z() -
+                             m.at(0.0).position_n_m.z();
+        worst_down_m = std::max(worst_down_m, std::abs(nav.position_n_m.z() - truth));
+      });
   // A 20 m dive measured at 1 cm: the down position follows within centimetres.
   EXPECT_LT(worst_down_m, 0.1);
   EXPECT_GT(filter.navigation().depth.used, 3000U);

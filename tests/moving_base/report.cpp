@@ -190,6 +190,7 @@ void tilt_campaign(int seeds) {
 void maneuvers_campaign(int seeds) {
   double sum_e2 = 0.0;
   double worst_deg = 0.0;
+  double worst_growth_deg = 0.0;  // max over seeds of |e(t)| - |e(300 s)|
   long within = 0;
   long total = 0;
   long without_heading = 0;
@@ -198,6 +199,7 @@ void maneuvers_campaign(int seeds) {
     const mb::Scenario s = mb::maneuvers(static_cast<std::uint64_t>(seed));
     est::FilterAligner filter(s.filter, est::EarthModel(s.lat_deg, s.height_m));
     std::int64_t last_t_ns = -1;
+    double first_abs_deg = -1.0;  // |error| of the first solution after the still start
     mb::run<est::FilterAligner>(
         s, filter, {}, [&](double t_s, const est::FilterAligner& f, const auto& model) {
           const auto& sol = f.solution();
@@ -209,6 +211,8 @@ void maneuvers_campaign(int seeds) {
           const double e = mb::wrap_deg(sol.attitude.heading_rad / mb::kDeg - truth);
           sum_e2 += e * e;
           worst_deg = std::max(worst_deg, std::abs(e));
+          if (first_abs_deg < 0.0) first_abs_deg = std::abs(e);
+          worst_growth_deg = std::max(worst_growth_deg, std::abs(e) - first_abs_deg);
           within += std::abs(e) <= 3.0 * sol.uncertainty.heading_std_rad / mb::kDeg ? 1 : 0;
           ++total;
         });
@@ -218,9 +222,10 @@ void maneuvers_campaign(int seeds) {
   const bool ok = without_heading == 0 && rms <= 0.4 && worst_deg <= 0.6 && share >= 95.0;
   std::printf(
       "| maneuvers 300 s still + 600 s turns, unaided | filter | every 0.1 s | %d | %.3f |  |  |  "
-      "|  | RMS <= 0.4, max %.3f (<= 0.6), %.1f %% within 3 sigma (>= 95 %%), %ld of %ld "
+      "|  | RMS <= 0.4, max %.3f (<= 0.6; of which at most %.3f grew while moving, the rest is "
+      "the 300 s still alignment), %.1f %% within 3 sigma (>= 95 %%), %ld of %ld "
       "without heading (0), %.0f %% NAVIGATING | - | %s |\n",
-      seeds, rms, worst_deg, share, without_heading, total,
+      seeds, rms, worst_deg, worst_growth_deg, share, without_heading, total,
       100.0 * static_cast<double>(navigating) / static_cast<double>(total), ok ? "pass" : "fail");
 }
 
@@ -317,6 +322,18 @@ int main(int argc, char** argv) {
   }
   if (wanted(names, "tilt")) tilt_campaign(seeds);
   if (wanted(names, "maneuvers")) maneuvers_campaign(seeds);
+  if (wanted(names, "drift")) {
+    // An hour of 1 kHz data per seed: 30 seeds (the minimum) unless fewer are asked.
+    const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 30));
+    const bool ok = f.max_excess_deg <= 0.1 && f.beyond_3sigma == 0;
+    std::printf(
+        "| 1 h unaided maneuvers after 300 s still, bias 0.05 deg/h | filter | every minute | %d | "
+        "- |  |  | %.2f |  | abs(error) beyond its size at 300 s: max %.3f (<= 0.1); e(1 h) - "
+        "e(300 s) RMS %.3f (north finding goes on in the turns); %ld of %ld minute checks "
+        "beyond 3 sigma (0) | - | %s |\n",
+        f.seeds, f.max_ratio, f.max_excess_deg, f.rms_drift_1h_deg, f.beyond_3sigma, f.checks,
+        ok ? "pass" : "fail");
+  }
   if (wanted(names, "survey")) {
     const mb::SurveyFigures f =
         mb::survey_campaign(seeds, 120.0, std::getenv("VERBOSE") != nullptr);

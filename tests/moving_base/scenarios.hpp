@@ -140,8 +140,9 @@ inline Scenario vibration(std::uint64_t seed, double duration_s) {
 /// one every 60 s) with a roll sway of 1 deg at 7 s made of smooth +/-2 deg roll swings, the
 /// IMU 1.1 m from the centre of rotation. Calibrated gyro (prior 0.01 deg/h).
 /// Not simulated: the surge oscillation (the simulator's translation cannot start late).
-inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double moving_s = 600.0) {
-  Scenario s = still(seed, still_s + moving_s);
+inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double moving_s = 600.0,
+                          double prior_deg_h = 0.01) {
+  Scenario s = still(seed, still_s + moving_s, prior_deg_h);
   s.name = "maneuvers";
   std::mt19937_64 rng(seed * 9973 + 17);
   std::uniform_real_distribution<double> turn(45.0, 180.0);
