@@ -139,16 +139,22 @@ TEST(Navigation, DepthAidingHoldsTheVerticalPositionOfADive) {
   const Scenario s = short_survey(3);
   FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));
   double worst_down_m = 0.0;
+  double worst_ratio = 0.0;
   run<FilterAligner>(
       s, filter, {}, [&](double t_s, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
         const NavigationSolution& nav = f.navigation();
         if (t_s < 30.0 || !nav.valid) return;
         const double truth = m.at(static_cast<double>(nav.t_ns) * 1e-9).position_n_m.z() -
                              m.at(0.0).position_n_m.z();
-        worst_down_m = std::max(worst_down_m, std::abs(nav.position_n_m.z() - truth));
+        const double e = std::abs(nav.position_n_m.z() - truth);
+        worst_down_m = std::max(worst_down_m, e);
+        worst_ratio = std::max(worst_ratio, e / std::sqrt(nav.position_cov_m2(2, 2)));
       });
   // A 20 m dive measured at 1 cm: the down position follows within centimetres.
   EXPECT_LT(worst_down_m, 0.1);
+  // The sigma covers it, the first reading's noise in the reference included (a still vehicle
+  // averages the later readings down to millimetres, not the reference).
+  EXPECT_LT(worst_ratio, 4.5);
   EXPECT_GT(filter.navigation().depth.used, 3000U);
 }
 

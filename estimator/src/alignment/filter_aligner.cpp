@@ -906,6 +906,9 @@ void FilterAligner::depth_update(double age_s) noexcept {
   if (!have_depth_reference_) {
     have_depth_reference_ = true;
     depth_reference_m_ = m.depth_m - down_m;
+    // The reference carries the first reading's noise: the down position from the start is
+    // known no better than that.
+    depth_reference_var_m2_ = m.sigma_m * m.sigma_m;
     ++navigation_.depth.used;
     since_depth_s_ = 0.0;
     return;
@@ -937,6 +940,7 @@ void FilterAligner::update_navigation() noexcept {
   n.position_cov_m2.diagonal().array() += position_offset_var_m2_;
   // A DVL scale error moves the position along the track by scale x distance, not as a random
   // walk: added horizontally.
+  if (have_depth_reference_) n.position_cov_m2(2, 2) += depth_reference_var_m2_;
   const double along_m = config_.aiding.dvl_scale_sigma * n.distance_m;
   if (dvl_seen_) {
     n.position_cov_m2(0, 0) += along_m * along_m;
