@@ -40,6 +40,27 @@ alignment:
   # filter: 1-sigma uncertainty of the lever arm per axis; 0 = known; [0, 100] m
   lever_arm_sigma_m: 2.0
 
+# filter aiding by the Velocity (DVL) and Depth inputs: mounting and trust
+aiding:
+  # filter: a Velocity or Depth older than this when a filter block closes is not used; (0, 5] s
+  max_age_s: 0.5
+  # filter: a DVL ping slower than this (and 3 sigma) lets a still-looking block hold zero velocity; [0, 1] m/s
+  still_speed_m_s: 0.02
+  # Doppler velocity log: mount rotation, lever arm, scale, timeout
+  dvl:
+    # DVL mount: ZYX angles (roll, pitch, yaw) of the DVL frame in the body frame, R_bd = Rz(yaw) Ry(pitch) Rx(roll), v_body = R_bd v_dvl; each in [-180, 180] deg
+    mount_rpy_deg: [0.0, 0.0, 0.0]
+    # lever arm (x, y, z) from the IMU to the DVL, body axes; each in [-100, 100] m
+    lever_arm_m: [0.0, 0.0, 0.0]
+    # 1-sigma DVL scale error; grows the position sigma with the distance travelled; [0, 0.1]
+    scale_sigma: 0.002
+    # no DVL ping (or depth) used for this long: Navigation is unaided again; (0, 600] s
+    timeout_s: 5.0
+  # pressure depth sensor
+  depth:
+    # lever arm (x, y, z) from the IMU to the depth sensor, body axes; each in [-100, 100] m
+    lever_arm_m: [0.0, 0.0, 0.0]
+
 # IMU white noise, in datasheet units (KVH 1750 defaults)
 noise:
   # gyro angle random walk (datasheet units; stored in rad/sqrt(s)); (0, 10] deg/sqrt(h)
@@ -62,6 +83,8 @@ publish:
   heading_rate_hz: 10.0
   # Health publish rate; [0.01, 10] Hz
   health_rate_hz: 1.0
+  # Navigation rate (device time) while the filter runs; 0 = not published; [0, 100] Hz
+  navigation_rate_hz: 10.0
   # Attitude rate (device time), plus every state change; 0 = with every Heading; 1 on a slow tether (docs/tether.md); [0, 100] Hz
   attitude_rate_hz: 0.0
   # raw ImuSample rate, decimated on the writer by device time, in the onboard partition; 0 = not published; [0, 1000] Hz

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -555,6 +556,18 @@ estimator::FilterConfig filter_config(const Config& config) {
   f.accel_bias_prior_m_s2 = config.filter.accel_bias_prior_mg * kMs2PerMg;
   f.lever_arm_b_m = config.filter.lever_arm_m;
   f.lever_arm_prior_m = config.filter.lever_arm_sigma_m;
+  const AidingSettings& a = config.aiding;
+  const Eigen::Vector3d rpy_rad = a.dvl_mount_rpy_deg * common::kRadPerDeg;
+  f.aiding.dvl_R_bd = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+  f.aiding.dvl_lever_arm_b_m = a.dvl_lever_arm_m;
+  f.aiding.dvl_scale_sigma = a.dvl_scale_sigma;
+  f.aiding.max_age_s = a.max_age_s;
+  f.aiding.dvl_timeout_s = a.dvl_timeout_s;
+  f.aiding.depth_lever_arm_b_m = a.depth_lever_arm_m;
+  f.aiding.still_speed_m_s = a.still_speed_m_s;
   return f;
 }
 
@@ -582,15 +595,23 @@ bool operator==(const Config& a, const Config& b) noexcept {
          a.filter.accel_bias_prior_mg == b.filter.accel_bias_prior_mg &&
          a.filter.lever_arm_m == b.filter.lever_arm_m &&
          a.filter.lever_arm_sigma_m == b.filter.lever_arm_sigma_m &&
-         a.calibration_file == b.calibration_file && a.heading_rate_hz == b.heading_rate_hz &&
-         a.health_rate_hz == b.health_rate_hz && a.domain_id == b.domain_id &&
-         a.dds_profile == b.dds_profile && a.ownership == b.ownership &&
-         a.ownership_strength == b.ownership_strength && a.imu_rate_hz == b.imu_rate_hz &&
-         a.attitude_rate_hz == b.attitude_rate_hz && a.nmea.enabled == b.nmea.enabled &&
-         a.nmea.destination == b.nmea.destination && a.nmea.rate_hz == b.nmea.rate_hz &&
-         a.nmea.when_not_aligned == b.nmea.when_not_aligned && a.nmea.talker == b.nmea.talker &&
-         a.nmea.sentences == b.nmea.sentences && a.ros2.enabled == b.ros2.enabled &&
-         a.ros2.ros_namespace == b.ros2.ros_namespace && a.security.enabled == b.security.enabled &&
+         a.aiding.dvl_mount_rpy_deg == b.aiding.dvl_mount_rpy_deg &&
+         a.aiding.dvl_lever_arm_m == b.aiding.dvl_lever_arm_m &&
+         a.aiding.dvl_scale_sigma == b.aiding.dvl_scale_sigma &&
+         a.aiding.dvl_timeout_s == b.aiding.dvl_timeout_s &&
+         a.aiding.depth_lever_arm_m == b.aiding.depth_lever_arm_m &&
+         a.aiding.max_age_s == b.aiding.max_age_s &&
+         a.aiding.still_speed_m_s == b.aiding.still_speed_m_s &&
+         a.navigation_rate_hz == b.navigation_rate_hz && a.calibration_file == b.calibration_file &&
+         a.heading_rate_hz == b.heading_rate_hz && a.health_rate_hz == b.health_rate_hz &&
+         a.domain_id == b.domain_id && a.dds_profile == b.dds_profile &&
+         a.ownership == b.ownership && a.ownership_strength == b.ownership_strength &&
+         a.imu_rate_hz == b.imu_rate_hz && a.attitude_rate_hz == b.attitude_rate_hz &&
+         a.nmea.enabled == b.nmea.enabled && a.nmea.destination == b.nmea.destination &&
+         a.nmea.rate_hz == b.nmea.rate_hz && a.nmea.when_not_aligned == b.nmea.when_not_aligned &&
+         a.nmea.talker == b.nmea.talker && a.nmea.sentences == b.nmea.sentences &&
+         a.ros2.enabled == b.ros2.enabled && a.ros2.ros_namespace == b.ros2.ros_namespace &&
+         a.security.enabled == b.security.enabled &&
          a.security.identity_ca == b.security.identity_ca &&
          a.security.identity_certificate == b.security.identity_certificate &&
          a.security.private_key == b.security.private_key &&

@@ -253,6 +253,75 @@ TEST_F(ConfigFileTest, GivenABadFilterKeyThenTheKeyValueAndRangeAreNamed) {
               AllOf(HasSubstr("alignment.lever_arm_m"), HasSubstr("101")));
 }
 
+TEST_F(ConfigFileTest, GivenTheAidingKeysThenTheyMapToTheFilterAidingConfig) {
+  const Config c = load_config(write(R"(aiding:
+  max_age_s: 0.25
+  still_speed_m_s: 0.05
+  dvl:
+    mount_rpy_deg: [0, 0, 45]
+    lever_arm_m: [0.5, -0.1, 0.8]
+    scale_sigma: 0.004
+    timeout_s: 12
+  depth:
+    lever_arm_m: [-0.3, 0, 0.2]
+publish:
+  navigation_rate_hz: 5
+)"));
+  EXPECT_EQ(c.navigation_rate_hz, 5.0);
+  const estimator::AidingConfig a = filter_config(c).aiding;
+  // R_bd = Rz(45 deg): the DVL's x axis lies along body (cos 45, sin 45, 0)
+  const Eigen::Vector3d dvl_x_in_body = a.dvl_R_bd * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(dvl_x_in_body.x(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(dvl_x_in_body.y(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(dvl_x_in_body.z(), 0.0, 1e-15);
+  EXPECT_EQ(a.dvl_lever_arm_b_m, Eigen::Vector3d(0.5, -0.1, 0.8));
+  EXPECT_EQ(a.dvl_scale_sigma, 0.004);
+  EXPECT_EQ(a.dvl_timeout_s, 12.0);
+  EXPECT_EQ(a.depth_lever_arm_b_m, Eigen::Vector3d(-0.3, 0.0, 0.2));
+  EXPECT_EQ(a.max_age_s, 0.25);
+  EXPECT_EQ(a.still_speed_m_s, 0.05);
+  // The defaults are the estimator's.
+  const estimator::AidingConfig d = filter_config(Config{}).aiding;
+  const estimator::AidingConfig e;
+  EXPECT_EQ(d.dvl_R_bd, e.dvl_R_bd);
+  EXPECT_EQ(d.dvl_scale_sigma, e.dvl_scale_sigma);
+  EXPECT_EQ(d.dvl_timeout_s, e.dvl_timeout_s);
+  EXPECT_EQ(d.max_age_s, e.max_age_s);
+  EXPECT_EQ(d.still_speed_m_s, e.still_speed_m_s);
+}
+
+TEST_F(ConfigFileTest, GivenAMountWithRollPitchAndYawThenItIsTheZyxRotation) {
+  Config c;
+  c.aiding.dvl_mount_rpy_deg = Eigen::Vector3d(10.0, -20.0, 135.0);
+  const Eigen::Matrix3d R = filter_config(c).aiding.dvl_R_bd;
+  const double r = 10.0 * std::numbers::pi / 180.0;
+  const double p = -20.0 * std::numbers::pi / 180.0;
+  const double y = 135.0 * std::numbers::pi / 180.0;
+  Eigen::Matrix3d Rx;
+  Rx << 1, 0, 0, 0, std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r);
+  Eigen::Matrix3d Ry;
+  Ry << std::cos(p), 0, std::sin(p), 0, 1, 0, -std::sin(p), 0, std::cos(p);
+  Eigen::Matrix3d Rz;
+  Rz << std::cos(y), -std::sin(y), 0, std::sin(y), std::cos(y), 0, 0, 0, 1;
+  EXPECT_LT((R - Rz * Ry * Rx).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST_F(ConfigFileTest, GivenABadAidingKeyThenTheKeyValueAndRangeAreNamed) {
+  EXPECT_THAT(load_error("aiding:\n  max_age_s: 0\n"),
+              HasSubstr("aiding.max_age_s = 0: out of range, allowed (0, 5] s"));
+  EXPECT_THAT(load_error("aiding:\n  dvl:\n    scale_sigma: 0.5\n"),
+              HasSubstr("aiding.dvl.scale_sigma = 0.5: out of range, allowed [0, 0.1]"));
+  EXPECT_THAT(load_error("aiding:\n  dvl:\n    timeout_s: 601\n"),
+              HasSubstr("aiding.dvl.timeout_s = 601: out of range, allowed (0, 600] s"));
+  EXPECT_THAT(
+      load_error("aiding:\n  dvl:\n    mount_rpy_deg: [0, 0, 200]\n"),
+      HasSubstr("aiding.dvl.mount_rpy_deg[2] = 200: out of range, allowed [-180, 180] deg"));
+  EXPECT_THAT(load_error("aiding:\n  depth:\n    lever_arm_m: [0, 0]\n"),
+              AllOf(HasSubstr("aiding.depth.lever_arm_m"), HasSubstr("got 2 items")));
+  EXPECT_THAT(load_error("publish:\n  navigation_rate_hz: 101\n"),
+              HasSubstr("publish.navigation_rate_hz = 101: out of range, allowed [0, 100] Hz"));
+}
+
 TEST_F(ConfigFileTest, GivenAMisspeltKeyThenTheNearestKeyAndTheSiblingsAreSuggested) {
   EXPECT_THAT(load_error("alignment:\n  windw_s: 30\n"),
               AllOf(HasSubstr("site.yaml: unknown key 'alignment.windw_s' (did you mean "
@@ -268,8 +337,8 @@ TEST_F(ConfigFileTest, GivenAMisspeltKeyThenTheNearestKeyAndTheSiblingsAreSugges
   // Right name, wrong section.
   EXPECT_THAT(load_error("window_s: 30\n"),
               HasSubstr("unknown key 'window_s' (did you mean 'alignment.window_s'? known "
-                        "top-level keys: sensor_id, source, position, alignment, noise, bias, "
-                        "publish, dds, nmea, ros2, security)"));
+                        "top-level keys: sensor_id, source, position, alignment, aiding, noise, "
+                        "bias, publish, dds, nmea, ros2, security)"));
   EXPECT_THAT(load_error("positon:\n  latitude_deg: 3\n"),
               HasSubstr("unknown key 'positon' (did you mean 'position'?"));
   // Nothing close: no guess, but the list.
@@ -588,7 +657,7 @@ TEST(ConfigGenerated, GivenTheConfigurationDocThenItHoldsTheSchemaTable) {
 
 TEST(ConfigSchema, GivenTheSchemaThenKeysAreUniqueAndComplete) {
   const std::vector<KeyInfo> keys = schema();
-  ASSERT_EQ(keys.size(), 43U);
+  ASSERT_EQ(keys.size(), 51U);
   std::set<std::string> seen;
   for (const KeyInfo& k : keys) {
     EXPECT_TRUE(seen.insert(k.key).second) << "duplicate " << k.key;

@@ -65,6 +65,20 @@ struct FilterSettings {
   double lever_arm_sigma_m = 2.0;  ///< 1-sigma of the lever arm per axis [m], [0, 100]
 };
 
+/// Where the aiding sensors of the filter sit and how far their data is trusted (aiding.*), in
+/// the units of the YAML keys; filter_config() turns them into estimator::AidingConfig.
+struct AidingSettings {
+  /// DVL mount: ZYX angles [roll, pitch, yaw] of the DVL frame in the body [deg], each
+  /// [-180, 180]: R_bd = Rz(yaw) Ry(pitch) Rx(roll), v_b = R_bd v_d.
+  Eigen::Vector3d dvl_mount_rpy_deg = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dvl_lever_arm_m = Eigen::Vector3d::Zero();  ///< IMU -> DVL, body [m]
+  double dvl_scale_sigma = 0.002;  ///< 1-sigma DVL scale error [1], [0, 0.1]
+  double dvl_timeout_s = 5.0;      ///< no ping used this long: unaided [s], (0, 600]
+  Eigen::Vector3d depth_lever_arm_m = Eigen::Vector3d::Zero();  ///< IMU -> depth sensor [m]
+  double max_age_s = 0.5;         ///< older inputs at a block's close are not used [s], (0, 5]
+  double still_speed_m_s = 0.02;  ///< a ping below this lets a still block hold zero velocity
+};
+
 /// Everything `gyrocompass run` and `align` need. Defaults are the embedded defaults.
 struct Config {
   /// Key of every published sample; 1..64 chars of [A-Za-z0-9_.-].
@@ -77,14 +91,17 @@ struct Config {
   /// alignment.method: triad (StaticAligner) or filter (FilterAligner).
   estimator::AlignmentMethod alignment_method = estimator::AlignmentMethod::kFilter;
   FilterSettings filter;  ///< the filter's keys (alignment.*_prior_*, alignment.lever_arm_*)
+  AidingSettings aiding;  ///< the filter's DVL and depth aiding (aiding.*)
   /// Calibration YAML (`gyrocompass calibrate --out`, tools/calibration_file.hpp); when set,
   /// its biases replace alignment.gyro_bias_rad_s / accel_bias_m_s2 (applied by the executable,
   /// which reads the file). "" = none; 0..4096 chars.
   std::string calibration_file;
   double heading_rate_hz = 10.0;  ///< Heading + Attitude publish rate [Hz], [0.1, 100]
   double health_rate_hz = 1.0;    ///< Health publish rate [Hz], [0.01, 10]
-  std::uint32_t domain_id = 0;    ///< DDS domain, [0, 232]
-  NmeaConfig nmea;                ///< NMEA 0183 output (off by default)
+  /// Navigation publish rate [Hz] by device time, [0, 100]; 0 = not published (filter only).
+  double navigation_rate_hz = 10.0;
+  std::uint32_t domain_id = 0;  ///< DDS domain, [0, 232]
+  NmeaConfig nmea;              ///< NMEA 0183 output (off by default)
   // DDS tether profile, ownership and the raw stream (docs/qos.md, docs/tether.md).
   /// Transport profile: "default" (CYCLONEDDS_URI as given) or "tether" (the shipped tether
   /// profile, packaging/cyclonedds-tether.xml, ahead of CYCLONEDDS_URI).
@@ -133,7 +150,8 @@ void apply_override(Config& config, const std::string& assignment,
 [[nodiscard]] std::string default_config_yaml();
 
 /// The FilterAligner settings of `config`: window_s, noise and calibration biases from
-/// config.alignment, priors and lever arm from config.filter (converted to SI units).
+/// config.alignment, priors and lever arm from config.filter, aiding from config.aiding
+/// (converted to SI units; the DVL mount to R_bd = Rz(yaw) Ry(pitch) Rx(roll)).
 [[nodiscard]] estimator::FilterConfig filter_config(const Config& config);
 
 /// The aligner that config.alignment_method selects, built from the config.
