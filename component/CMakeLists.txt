@@ -21,6 +21,8 @@ add_library(gyrocompass_component STATIC
   src/dds/error.cpp
   src/dds/participant.cpp
   src/dds/qos.cpp
+  src/aiding_input.cpp
+  src/aiding_validation.cpp
   src/alignment_state.cpp
   src/attitude_message.cpp
   src/calibration_message.cpp
@@ -37,11 +39,13 @@ add_library(gyrocompass_component STATIC
   src/message_json.cpp
   src/message_table.cpp
   src/monitor.cpp
+  src/navigation_message.cpp
   src/publisher.cpp
   src/topic_qos.cpp
   src/dds_security.cpp
   src/ros2_imu_message.cpp
   src/ros2_mirror.cpp
+  src/ros2_odometry_message.cpp
   src/writer_status.cpp
   src/dds_profile.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/tether_profile_xml.cpp")

@@ -12,6 +12,7 @@
 #include "gyrocompass/component/dds/topic.hpp"
 #include "gyrocompass/component/dds_profile.hpp"
 #include "gyrocompass/component/dds_security.hpp"
+#include "gyrocompass/component/input_subscriber.hpp"
 #include "gyrocompass/component/message_json.hpp"
 #include "gyrocompass/component/message_table.hpp"
 #include "gyrocompass/component/topic_qos.hpp"
@@ -38,8 +39,9 @@ struct EchoOutput {
 };
 
 const std::vector<std::string>& topic_names() {
-  static const std::vector<std::string> names = {"Heading", "Attitude", "Health", "ImuSample",
-                                                 "Calibration"};
+  static const std::vector<std::string> names = {"Heading",   "Attitude",    "Health",
+                                                 "ImuSample", "Calibration", "Navigation",
+                                                 "Velocity",  "Depth"};
   return names;
 }
 
@@ -49,6 +51,9 @@ std::vector<std::string> fields_of(const std::string& topic) {
   if (topic == "Attitude") return topic_fields<gyrocompass_Attitude>();
   if (topic == "Health") return topic_fields<gyrocompass_Health>();
   if (topic == "ImuSample") return topic_fields<gyrocompass_ImuSample>();
+  if (topic == "Navigation") return topic_fields<gyrocompass_Navigation>();
+  if (topic == "Velocity") return topic_fields<gyrocompass_Velocity>();
+  if (topic == "Depth") return topic_fields<gyrocompass_Depth>();
   return topic_fields<gyrocompass_Calibration>();
 }
 
@@ -218,6 +223,18 @@ int EchoCommand::execute() {
   if (topic_ == "ImuSample") {
     return echo_topic<gyrocompass_ImuSample>(domain_id_, kImuSampleTopic, sensor_stream_qos(),
                                              limits, output);
+  }
+  if (topic_ == "Navigation") {
+    return echo_topic<gyrocompass_Navigation>(
+        domain_id_, kNavigationTopic, latest_value_reader_qos(16, ownership), limits, output);
+  }
+  if (topic_ == "Velocity") {
+    return echo_topic<gyrocompass_Velocity>(domain_id_, kVelocityTopic, aiding_reader_qos(), limits,
+                                            output);
+  }
+  if (topic_ == "Depth") {
+    return echo_topic<gyrocompass_Depth>(domain_id_, kDepthTopic, aiding_reader_qos(), limits,
+                                         output);
   }
   return echo_topic<gyrocompass_Calibration>(domain_id_, kCalibrationTopic, status_reader_qos(),
                                              limits, output);

@@ -14,6 +14,7 @@
 #include "gyrocompass/component/idl_time.hpp"
 #include "gyrocompass/component/imu_measurement.hpp"
 #include "gyrocompass/component/input_controller.hpp"
+#include "gyrocompass/component/navigation_message.hpp"
 #include "gyrocompass/component/ros2_mirror.hpp"
 #include "gyrocompass/runtime/imu_measurement.hpp"
 #include "gyrocompass/runtime/nmea_output.hpp"
@@ -35,7 +36,8 @@ PublisherSettings publisher_settings(const config::Config& c) {
                          .ownership = c.ownership == "exclusive" ? Ownership::kExclusive
                                                                  : Ownership::kShared,
                          .ownership_strength = c.ownership_strength},
-          .imu_samples = c.imu_rate_hz > 0.0};
+          .imu_samples = c.imu_rate_hz > 0.0,
+          .navigation_rate_hz = c.navigation_rate_hz};
 }
 
 }  // namespace
@@ -73,12 +75,16 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
   // THS says S (simulator) instead of A for a heading that comes from the simulated IMU.
   nmea_ = runtime::make_nmea_output(config_.nmea, config_.source.rfind("sim:", 0) == 0);
   if (config_.ros2.enabled) {
-    ros2_ = std::make_unique<Ros2Mirror>(publisher_.participant(), config_.ros2.ros_namespace,
-                                         config_.alignment.gyro_bias_rad_s,
-                                         config_.alignment.accel_bias_m_s2);
+    // White rate noise averaged over one Heading period: variance arw^2 / T (Odometry twist).
+    const double arw = config_.alignment.noise.gyro_arw_rad_sqrt_s;
+    ros2_ = std::make_unique<Ros2Mirror>(
+        publisher_.participant(), config_.ros2.ros_namespace, config_.alignment.gyro_bias_rad_s,
+        config_.alignment.accel_bias_m_s2, arw * arw * config_.heading_rate_hz);
   }
   if (config_.imu_rate_hz > 0.0) imu_pacer_.emplace(config_.imu_rate_hz);
-  inputs_ = std::make_unique<InputController>(publisher_.participant(), config_, aligner_);
+  if (config_.navigation_rate_hz > 0.0) navigation_pacer_.emplace(config_.navigation_rate_hz);
+  inputs_ =
+      std::make_unique<InputController>(publisher_.participant(), config_, aligner_, stamp_clock_);
   spdlog::info("DDS profile {}; Heading/Attitude ownership {} (strength {}); ImuSample {}",
                config_.dds_profile, config_.ownership, config_.ownership_strength,
                imu_pacer_
@@ -110,6 +116,16 @@ void Component::publish_solution(bool source_fault) {
   attitude_due_ = false;
   if (ros2_) ros2_->publish(heading, attitude);
   console_->update(solution, last_t_ns_);
+}
+
+void Component::publish_navigation() {
+  const estimator::NavigationSolution* navigation = aligner_.navigation();
+  if (navigation == nullptr || !navigation->valid) return;  // triad, or the filter not running
+  const gyrocompass_Navigation msg =
+      make_navigation(*navigation, aligner_.solution().state, config_.sensor_id,
+                      to_idl_time(stamp_clock_.host_ns(navigation->t_ns)));
+  publisher_.publish(msg);
+  if (ros2_) ros2_->publish(msg);
 }
 
 void Component::publish_health(gyrocompass_SourceState source_state) {
@@ -196,6 +212,7 @@ void Component::on_sample(const hal::ImuSample& sample) {
       attitude_pacer_.due(interval_end_ns) || attitude_due_ || config_.attitude_rate_hz == 0.0;
   const bool health_due = health_pacer_.due(sample.t_ns);
   if (heading_due || after != before) publish_solution();
+  if (navigation_pacer_ && navigation_pacer_->due(interval_end_ns)) publish_navigation();
   if (health_due) publish_health(gyrocompass_SOURCE_OK);
   if (imu_pacer_ && imu_pacer_->due(sample.t_ns)) {
     publisher_.publish(

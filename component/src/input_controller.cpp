@@ -15,19 +15,31 @@ namespace gyrocompass::component {
 namespace {
 
 const char* topic_name(InputEvent::Topic topic) noexcept {
-  return topic == InputEvent::Topic::kCommand ? "Command" : "Position";
+  switch (topic) {
+    case InputEvent::Topic::kCommand:
+      return "Command";
+    case InputEvent::Topic::kPosition:
+      return "Position";
+    case InputEvent::Topic::kVelocity:
+      return "Velocity";
+    case InputEvent::Topic::kDepth:
+      return "Depth";
+  }
+  return "?";
 }
 
 }  // namespace
 
 InputController::InputController(const dds::Participant& participant, config::Config& config,
-                                 estimator::Aligner& aligner)
+                                 estimator::Aligner& aligner,
+                                 const runtime::StampClock& stamp_clock)
     : config_(config),
       aligner_(aligner),
+      stamp_clock_(stamp_clock),
       writer_(participant),
       subscriber_(participant, config.sensor_id),
       calibration_(calibration_from_config(config)) {
-  events_.reserve(2 * dds::Reader<gyrocompass_Command>::kMaxBatch);
+  events_.reserve(4 * dds::Reader<gyrocompass_Command>::kMaxBatch);
   campaign_prompt_ = "no campaign";
 }
 
@@ -74,10 +86,19 @@ void InputController::poll(std::int64_t steady_ns) noexcept {
 }
 
 void InputController::reject(const InputEvent& event) noexcept {
-  if (event.topic == InputEvent::Topic::kCommand) {
-    ++commands_rejected_;
-  } else {
-    ++positions_rejected_;
+  switch (event.topic) {
+    case InputEvent::Topic::kCommand:
+      ++commands_rejected_;
+      break;
+    case InputEvent::Topic::kPosition:
+      ++positions_rejected_;
+      break;
+    case InputEvent::Topic::kVelocity:
+      ++velocities_rejected_;
+      break;
+    case InputEvent::Topic::kDepth:
+      ++depths_rejected_;
+      break;
   }
   try {
     last_rejection_ = std::string(topic_name(event.topic)) + " rejected: " + event.reason;
@@ -123,10 +144,19 @@ void InputController::handle(const InputEvent& event) noexcept {
     reject(event);
     return;
   }
-  if (event.topic == InputEvent::Topic::kPosition) {
-    ++positions_accepted_;
-    set_position(event.position);
-    return;
+  switch (event.topic) {
+    case InputEvent::Topic::kPosition:
+      ++positions_accepted_;
+      set_position(event.position);
+      return;
+    case InputEvent::Topic::kVelocity:
+      handle_velocity(event);
+      return;
+    case InputEvent::Topic::kDepth:
+      handle_depth(event);
+      return;
+    case InputEvent::Topic::kCommand:
+      break;
   }
   const CommandRequest& command = event.command;
   spdlog::info("command {} (sequence {}, from {})", to_string(command.kind), command.sequence,
@@ -305,6 +335,7 @@ bool InputController::on_measurement(const estimator::ImuMeasurement& m) noexcep
 }
 
 InputHealth InputController::health() const noexcept {
+  const estimator::NavigationSolution* navigation = aligner_.navigation();
   return InputHealth{
       .commands_accepted = commands_accepted_,
       .commands_rejected = commands_rejected_,
@@ -319,7 +350,13 @@ InputHealth InputController::health() const noexcept {
       .campaign_prompt = &campaign_prompt_,
       .alignment_method = estimator::to_string(aligner_.method()),
       .north_finding = north_finding_ ? &north_finding_->prompt().text : &no_north_finding_,
-      .north_finding_progress = north_finding_ ? north_finding_->prompt().progress : 0.0};
+      .north_finding_progress = north_finding_ ? north_finding_->prompt().progress : 0.0,
+      .velocities_accepted = velocities_accepted_,
+      .velocities_rejected = velocities_rejected_,
+      .depths_accepted = depths_accepted_,
+      .depths_rejected = depths_rejected_,
+      .velocity_filter = navigation != nullptr ? navigation->velocity : estimator::AidingCounters{},
+      .depth_filter = navigation != nullptr ? navigation->depth : estimator::AidingCounters{}};
 }
 
 }  // namespace gyrocompass::component

@@ -53,6 +53,18 @@ void fill_input_health(gyrocompass_Health& msg, const InputHealth& in) noexcept 
       const_cast<char*>(in.alignment_method == nullptr ? "" : in.alignment_method);
   msg.north_finding = text(in.north_finding);
   msg.north_finding_progress = in.north_finding_progress;
+  msg.velocities_accepted = in.velocities_accepted;
+  msg.velocities_rejected = in.velocities_rejected;
+  msg.velocities_used = in.velocity_filter.used;
+  msg.velocities_gated = in.velocity_filter.rejected;
+  msg.velocities_invalid = in.velocity_filter.invalid;
+  msg.velocities_stale = in.velocity_filter.stale;
+  msg.depths_accepted = in.depths_accepted;
+  msg.depths_rejected = in.depths_rejected;
+  msg.depths_used = in.depth_filter.used;
+  msg.depths_gated = in.depth_filter.rejected;
+  msg.depths_invalid = in.depth_filter.invalid;
+  msg.depths_stale = in.depth_filter.stale;
 }
 
 }  // namespace gyrocompass::component

@@ -22,10 +22,6 @@ std::string_view view_of(const char* s) noexcept {
   return s == nullptr ? std::string_view{} : std::string_view(s);
 }
 
-// Names that are only logged (Command.issuer, Position.source): at most 256 characters, so that
-// a huge string from a foreign writer costs no more than a normal one.
-std::string label_of(const char* s) { return std::string(view_of(s).substr(0, 256)); }
-
 // At most 64 characters, control characters as '?': safe to log and to put in Health.
 std::string printable(std::string_view s) {
   std::string shown(s.substr(0, 64));
@@ -35,14 +31,15 @@ std::string printable(std::string_view s) {
   return shown;
 }
 
-// "" when x is finite and in [lo, hi], else why not.
+}  // namespace
+
+std::string input_label(const char* s) { return std::string(view_of(s).substr(0, 256)); }
+
 std::string check_range(const char* field, double x, double lo, double hi, const char* unit) {
   if (std::isfinite(x) && x >= lo && x <= hi) return {};
   return fmt::format("{} = {}: {}, allowed [{}, {}] {}", field, x,
                      std::isfinite(x) ? "out of range" : "not a finite number", lo, hi, unit);
 }
-
-}  // namespace
 
 const char* to_string(CommandKind kind) noexcept {
   switch (kind) {
@@ -84,14 +81,14 @@ Validated<PositionFix> validate_position(const gyrocompass_Position& msg) {
   return validate_position_fix(PositionFix{.latitude_deg = msg.latitude_deg,
                                            .longitude_deg = msg.longitude_deg,
                                            .height_m = msg.height_m,
-                                           .source = label_of(msg.source)});
+                                           .source = input_label(msg.source)});
 }
 
 Validated<CommandRequest> validate_command(const gyrocompass_Command& msg) {
   Validated<CommandRequest> out;
   CommandRequest& request = out.value;
   request.sequence = msg.command_seq;
-  request.issuer = label_of(msg.issuer);
+  request.issuer = input_label(msg.issuer);
   const std::string_view kind = view_of(msg.kind);
   if (kind == kStartAlignment) {
     request.kind = CommandKind::kStartAlignment;

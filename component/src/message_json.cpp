@@ -140,7 +140,50 @@ nlohmann::json to_json(const gyrocompass_Health& msg) {
           {"campaign_prompt", text(msg.campaign_prompt)},
           {"alignment_method", text(msg.alignment_method)},
           {"north_finding", text(msg.north_finding)},
-          {"north_finding_progress", msg.north_finding_progress}};
+          {"north_finding_progress", msg.north_finding_progress},
+          {"velocities_accepted", msg.velocities_accepted},
+          {"velocities_rejected", msg.velocities_rejected},
+          {"velocities_used", msg.velocities_used},
+          {"velocities_gated", msg.velocities_gated},
+          {"velocities_invalid", msg.velocities_invalid},
+          {"velocities_stale", msg.velocities_stale},
+          {"depths_accepted", msg.depths_accepted},
+          {"depths_rejected", msg.depths_rejected},
+          {"depths_used", msg.depths_used},
+          {"depths_gated", msg.depths_gated},
+          {"depths_invalid", msg.depths_invalid},
+          {"depths_stale", msg.depths_stale}};
+}
+
+nlohmann::json to_json(const gyrocompass_Navigation& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"state", state_name(msg.state)},
+          {"velocity_aided", msg.velocity_aided},
+          {"depth_aided", msg.depth_aided},
+          {"velocity_ned_m_s", array_json(msg.velocity_ned_m_s)},
+          {"velocity_covariance_m2_s2", array_json(msg.velocity_covariance_m2_s2)},
+          {"position_ned_m", array_json(msg.position_ned_m)},
+          {"position_covariance_m2", array_json(msg.position_covariance_m2)},
+          {"distance_m", msg.distance_m}};
+}
+
+nlohmann::json to_json(const gyrocompass_Velocity& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"valid", msg.valid},
+          {"velocity_dvl_m_s", array_json(msg.velocity_dvl_m_s)},
+          {"sigma_m_s", array_json(msg.sigma_m_s)},
+          {"source", text(msg.source)}};
+}
+
+nlohmann::json to_json(const gyrocompass_Depth& msg) {
+  return {{"sensor_id", text(msg.sensor_id)},
+          {"stamp", stamp_json(msg.stamp)},
+          {"valid", msg.valid},
+          {"depth_m", msg.depth_m},
+          {"sigma_m", msg.sigma_m},
+          {"source", text(msg.source)}};
 }
 
 }  // namespace gyrocompass::component

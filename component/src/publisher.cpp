@@ -26,6 +26,15 @@ Publisher::Publisher(const PublisherSettings& settings)
     imu_sample_writer_.emplace(participant_, *imu_sample_topic_, sensor_stream_qos(1),
                                imu_sample_status_.listener());
   }
+  if (settings.navigation_rate_hz > 0.0) {
+    // As Heading (latest value, never blocking), with deadline and lifespan of its own rate.
+    NavigationQosSettings navigation = settings.navigation;
+    navigation.publish_rate_hz = settings.navigation_rate_hz;
+    navigation.attitude_rate_hz = 0.0;
+    navigation_topic_.emplace(participant_, kNavigationTopic);
+    navigation_writer_.emplace(participant_, *navigation_topic_,
+                               latest_value_writer_qos(navigation));
+  }
 }
 
 PublisherStatus Publisher::status() const noexcept {
@@ -38,6 +47,11 @@ PublisherStatus Publisher::status() const noexcept {
 bool Publisher::publish(const gyrocompass_ImuSample& msg) noexcept {
   if (!imu_sample_writer_) return false;
   return count(imu_sample_writer_->write(msg, from_idl_time(msg.stamp)), kImuSampleTopic);
+}
+
+bool Publisher::publish(const gyrocompass_Navigation& msg) noexcept {
+  if (!navigation_writer_) return false;
+  return count(navigation_writer_->write(msg, from_idl_time(msg.stamp)), kNavigationTopic);
 }
 
 bool Publisher::count(dds_return_t result, const char* topic) noexcept {
@@ -77,6 +91,9 @@ bool Publisher::wait_for_acks(std::chrono::nanoseconds timeout) noexcept {
   all_acked &= heading_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
   all_acked &= attitude_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
   all_acked &= health_writer_.wait_for_acks(remaining()) == DDS_RETCODE_OK;
+  if (navigation_writer_) {
+    all_acked &= navigation_writer_->wait_for_acks(remaining()) == DDS_RETCODE_OK;
+  }
   return all_acked;
 }
 

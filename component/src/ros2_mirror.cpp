@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gyrocompass/component/idl_time.hpp"
+#include "gyrocompass/component/ros2_odometry_message.hpp"
 #include "gyrocompass/config/config.hpp"
 
 namespace gyrocompass::component {
@@ -13,6 +14,10 @@ std::string ros2_imu_topic(const std::string& ros_namespace) {
 
 std::string ros2_heading_topic(const std::string& ros_namespace) {
   return "rt/" + ros_namespace + "/heading";
+}
+
+std::string ros2_odometry_topic(const std::string& ros_namespace) {
+  return "rt/" + ros_namespace + "/odom";
 }
 
 namespace {
@@ -40,13 +45,16 @@ const std::string& checked_namespace(const std::string& ros_namespace) {
 
 Ros2Mirror::Ros2Mirror(const dds::Participant& participant, const std::string& ros_namespace,
                        const Eigen::Vector3d& gyro_bias_rad_s,
-                       const Eigen::Vector3d& accel_bias_m_s2)
+                       const Eigen::Vector3d& accel_bias_m_s2, double gyro_rate_variance_rad2_s2)
     : gyro_bias_rad_s_(gyro_bias_rad_s),
       accel_bias_m_s2_(accel_bias_m_s2),
+      gyro_rate_variance_rad2_s2_(gyro_rate_variance_rad2_s2),
       imu_topic_(participant, ros2_imu_topic(checked_namespace(ros_namespace))),
       heading_topic_(participant, ros2_heading_topic(ros_namespace)),
       imu_writer_(participant, imu_topic_, ros2_writer_qos()),
-      heading_writer_(participant, heading_topic_, ros2_writer_qos()) {}
+      heading_writer_(participant, heading_topic_, ros2_writer_qos()),
+      odometry_topic_(participant, ros2_odometry_topic(ros_namespace)),
+      odometry_writer_(participant, odometry_topic_, ros2_writer_qos()) {}
 
 void Ros2Mirror::add(const estimator::ImuMeasurement& measurement) noexcept {
   if (!measurement.valid) return;
@@ -71,15 +79,28 @@ void Ros2Mirror::publish(const gyrocompass_Heading& heading,
   count(imu_writer_.write(imu, stamp_ns));
   const std_msgs_msg_dds__Float64_ ros_heading = make_ros2_heading(heading);
   count(heading_writer_.write(ros_heading, stamp_ns));
+  last_attitude_ = attitude;
+  last_attitude_.sensor_id = nullptr;  // points into the caller's string: not kept
+  have_attitude_ = true;
+}
+
+void Ros2Mirror::publish(const gyrocompass_Navigation& navigation) noexcept {
+  if (!have_attitude_) return;
+  const nav_msgs_msg_dds__Odometry_ odometry = make_ros2_odometry(
+      navigation, last_attitude_, period_mean_.gyro_mean_rad_s(), gyro_rate_variance_rad2_s2_);
+  count(odometry_writer_.write(odometry, from_idl_time(navigation.stamp)));
 }
 
 bool Ros2Mirror::wait_for_acks(std::chrono::nanoseconds timeout) noexcept {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   const bool imu_acked = imu_writer_.wait_for_acks(timeout) == DDS_RETCODE_OK;
-  const auto left =
-      std::max(std::chrono::nanoseconds{0}, std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                deadline - std::chrono::steady_clock::now()));
-  return heading_writer_.wait_for_acks(left) == DDS_RETCODE_OK && imu_acked;
+  const auto left = [&deadline] {
+    return std::max(std::chrono::nanoseconds{0},
+                    std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        deadline - std::chrono::steady_clock::now()));
+  };
+  const bool heading_acked = heading_writer_.wait_for_acks(left()) == DDS_RETCODE_OK;
+  return odometry_writer_.wait_for_acks(left()) == DDS_RETCODE_OK && heading_acked && imu_acked;
 }
 
 }  // namespace gyrocompass::component

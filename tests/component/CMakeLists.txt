@@ -28,10 +28,13 @@ gyrocompass_add_gtest(gyrocompass_component_tests
   LIBS gyrocompass::component gyrocompass_component_test_support
   LABELS component)
 
-# Inputs of the running component (Command, Position, Calibration, the campaign, north finding),
-# domains 190-194.
+# Inputs of the running component (Command, Position, Calibration, the campaign, north finding;
+# Velocity, Depth and the Navigation output), domains 190-194 and 184-186.
 gyrocompass_add_gtest(gyrocompass_inputs_tests
   SOURCES
+    aiding_dds_test.cpp
+    aiding_validation_test.cpp
+    navigation_message_test.cpp
     input_health_test.cpp
     input_validation_test.cpp
     inputs_dds_test.cpp

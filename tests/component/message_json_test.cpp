@@ -43,6 +43,50 @@ TEST(MessageJson, AttitudeCovarianceIsAnArrayOfNine) {
   }
 }
 
+TEST(MessageJson, NavigationVelocityAndDepthPrintEveryField) {
+  gyrocompass_Navigation nav{};
+  nav.state = gyrocompass_NAVIGATING;
+  nav.velocity_aided = true;
+  nav.velocity_ned_m_s[1] = 1.25;
+  nav.velocity_covariance_m2_s2[4] = 4e-4;
+  nav.position_ned_m[2] = -3.5;
+  nav.position_covariance_m2[8] = 0.25;
+  nav.distance_m = 12.0;
+  const nlohmann::json n = to_json(nav);
+  EXPECT_EQ(n.size(), 10U);  // every field of struct Navigation
+  EXPECT_EQ(n.at("state"), "NAVIGATING");
+  EXPECT_EQ(n.at("velocity_aided"), true);
+  EXPECT_EQ(n.at("depth_aided"), false);
+  ASSERT_EQ(n.at("velocity_ned_m_s").size(), 3U);
+  EXPECT_EQ(n.at("velocity_ned_m_s")[1], 1.25);
+  ASSERT_EQ(n.at("velocity_covariance_m2_s2").size(), 9U);
+  EXPECT_EQ(n.at("velocity_covariance_m2_s2")[4], 4e-4);
+  EXPECT_EQ(n.at("position_ned_m")[2], -3.5);
+  ASSERT_EQ(n.at("position_covariance_m2").size(), 9U);
+  EXPECT_EQ(n.at("position_covariance_m2")[8], 0.25);
+  EXPECT_EQ(n.at("distance_m"), 12.0);
+
+  gyrocompass_Velocity v{};
+  v.valid = true;
+  v.velocity_dvl_m_s[0] = 0.5;
+  v.sigma_m_s[2] = 0.02;
+  const nlohmann::json vj = to_json(v);
+  EXPECT_EQ(vj.size(), 6U);
+  EXPECT_EQ(vj.at("valid"), true);
+  EXPECT_EQ(vj.at("velocity_dvl_m_s")[0], 0.5);
+  EXPECT_EQ(vj.at("sigma_m_s")[2], 0.02);
+  EXPECT_EQ(vj.at("source"), "");
+
+  gyrocompass_Depth d{};
+  d.depth_m = 812.5;
+  d.sigma_m = 0.3;
+  const nlohmann::json dj = to_json(d);
+  EXPECT_EQ(dj.size(), 6U);
+  EXPECT_EQ(dj.at("valid"), false);
+  EXPECT_EQ(dj.at("depth_m"), 812.5);
+  EXPECT_EQ(dj.at("sigma_m"), 0.3);
+}
+
 TEST(MessageJson, HealthImuSampleAndCalibrationPrintEveryField) {
   gyrocompass_Health health{};
   health.source_state = gyrocompass_SOURCE_STALLED;
@@ -50,7 +94,7 @@ TEST(MessageJson, HealthImuSampleAndCalibrationPrintEveryField) {
   const nlohmann::json h = to_json(health);
   EXPECT_EQ(h.at("source_state"), "SOURCE_STALLED");
   EXPECT_EQ(h.at("axis_invalid")[5], 9);
-  EXPECT_EQ(h.size(), 65U);  // every field of struct Health in idl/gyrocompass.idl
+  EXPECT_EQ(h.size(), 77U);  // every field of struct Health in idl/gyrocompass.idl
   EXPECT_EQ(h.at("north_finding"), "");
   EXPECT_EQ(h.at("alignment_method"), "");
 

@@ -185,6 +185,18 @@ void expect_same_health(const Health& h, const json& j) {
   EXPECT_FIELD(j, h, alignment_method);
   EXPECT_FIELD(j, h, north_finding);
   EXPECT_FIELD(j, h, north_finding_progress);
+  EXPECT_FIELD(j, h, velocities_accepted);
+  EXPECT_FIELD(j, h, velocities_rejected);
+  EXPECT_FIELD(j, h, velocities_used);
+  EXPECT_FIELD(j, h, velocities_gated);
+  EXPECT_FIELD(j, h, velocities_invalid);
+  EXPECT_FIELD(j, h, velocities_stale);
+  EXPECT_FIELD(j, h, depths_accepted);
+  EXPECT_FIELD(j, h, depths_rejected);
+  EXPECT_FIELD(j, h, depths_used);
+  EXPECT_FIELD(j, h, depths_gated);
+  EXPECT_FIELD(j, h, depths_invalid);
+  EXPECT_FIELD(j, h, depths_stale);
 }
 
 void expect_same_imu_sample(const ImuSample& s, const json& j) {

@@ -21,4 +21,9 @@ std::int64_t StampClock::host_ns(std::int64_t t_ns) const noexcept {
   return offset_ns_ + t_ns;
 }
 
+std::int64_t StampClock::device_ns(std::int64_t host_ns) const noexcept {
+  assert(anchored_);
+  return host_ns - offset_ns_;
+}
+
 }  // namespace gyrocompass::runtime

@@ -63,6 +63,10 @@ inline constexpr std::uint32_t kInputsFileCalibration = 191;
 inline constexpr std::uint32_t kInputs = 192;
 inline constexpr std::uint32_t kInputsCampaign = 193;
 inline constexpr std::uint32_t kInputsNorthFinding = 194;
+// tests/component/aiding_dds_test.cpp
+inline constexpr std::uint32_t kAidingInputs = 184;
+inline constexpr std::uint32_t kAidingTriad = 185;
+inline constexpr std::uint32_t kAidingNavigation = 186;
 // tests/component/cli_test.cpp (were 161-163, shared with e2e)
 inline constexpr std::uint32_t kCliBadSource = 195;
 inline constexpr std::uint32_t kCliGarbage = 196;
@@ -123,6 +127,9 @@ inline constexpr std::array kAll{
     kInputs,
     kInputsCampaign,
     kInputsNorthFinding,
+    kAidingInputs,
+    kAidingTriad,
+    kAidingNavigation,
     kCliBadSource,
     kCliGarbage,
     kCliEmpty,

@@ -81,6 +81,8 @@ class Component {
   /// Heading and Attitude of the current solution; source_fault marks them FAULT (no data).
   void publish_solution(bool source_fault = false);
   void publish_health(gyrocompass_SourceState source_state);
+  /// Navigation (and the ROS 2 Odometry) of the filter, when it runs.
+  void publish_navigation();
   void note_source_error();
   /// Logs what changed in the writers' listener counts since the last call (from the loop).
   void log_dds_status(const PublisherStatus& status);
@@ -114,7 +116,9 @@ class Component {
   std::uint64_t publish_errors_seen_ = 0;
   std::string last_error_;  // most recent source or publish error
   std::optional<runtime::DeviceTimePacer>
-      imu_pacer_;                       // ImuSample decimation (publish.imu_rate_hz > 0)
+      imu_pacer_;  // ImuSample decimation (publish.imu_rate_hz > 0)
+  // Navigation on its device-time grid (publish.navigation_rate_hz > 0)
+  std::optional<runtime::DeviceTimePacer> navigation_pacer_;
   WriterStatusCounts dds_status_seen_;  // listener counts at the last log_dds_status()
   std::unique_ptr<nmea::Output> nmea_;  // NMEA 0183 output (nmea.enabled), else nullptr
   std::unique_ptr<Ros2Mirror> ros2_;    // ROS 2 mirror (ros2.enabled), else nullptr

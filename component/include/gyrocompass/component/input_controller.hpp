@@ -16,10 +16,12 @@
 #include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/estimator/alignment/north_finding.hpp"
 #include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
+#include "gyrocompass/runtime/stamp_clock.hpp"
 
 namespace gyrocompass::component {
 
-/// The inputs side of `gyrocompass run`: the Command and Position readers, the Calibration
+/// The inputs side of `gyrocompass run`: the Command, Position, Velocity and Depth readers, the
+/// Calibration
 /// writer and the calibration campaign. It acts on the component's configuration and aligner
 /// (both owned by the Component, which outlives it). Everything called from the sample loop is
 /// noexcept and never waits: the readers are polled with dds_take at kPollPeriod of wall time.
@@ -29,10 +31,12 @@ class InputController {
   static constexpr std::chrono::milliseconds kPollPeriod{100};
 
   /// @param config  the component's configuration: position and biases are updated in place
-  /// @param aligner the component's aligner (restarted, re-positioned, rebuilt with new biases)
+  /// @param aligner the component's aligner (restarted, re-positioned, rebuilt with new biases,
+  ///                given the Velocity/Depth inputs)
+  /// @param stamp_clock the component's device time <-> wall clock mapping (aiding stamps)
   /// @throws dds::Error when a DDS entity cannot be created.
   InputController(const dds::Participant& participant, config::Config& config,
-                  estimator::Aligner& aligner);
+                  estimator::Aligner& aligner, const runtime::StampClock& stamp_clock);
 
   /// The calibration in use (e.g. from a calibration file); its biases replace the
   /// configuration's and the aligner is rebuilt. Published by start() or at once after it.
@@ -70,9 +74,15 @@ class InputController {
   void rebuild_aligner() noexcept;
   void start_north_finding(const CommandRequest& command) noexcept;
   void end_north_finding() noexcept;
+  // Velocity and Depth (aiding_input.cpp): mapped to device time and handed to the aligner.
+  void handle_velocity(const InputEvent& event) noexcept;
+  void handle_depth(const InputEvent& event) noexcept;
+  /// Why an aiding input cannot be used now ("" when it can): triad, no IMU time yet.
+  [[nodiscard]] const char* aiding_refusal() const noexcept;
 
   config::Config& config_;
   estimator::Aligner& aligner_;
+  const runtime::StampClock& stamp_clock_;
   CalibrationWriter writer_;
   InputSubscriber subscriber_;
   CalibrationRecord calibration_;
@@ -100,6 +110,10 @@ class InputController {
   std::uint64_t commands_rejected_ = 0;
   std::uint64_t positions_accepted_ = 0;
   std::uint64_t positions_rejected_ = 0;
+  std::uint64_t velocities_accepted_ = 0;
+  std::uint64_t velocities_rejected_ = 0;
+  std::uint64_t depths_accepted_ = 0;
+  std::uint64_t depths_rejected_ = 0;
 };
 
 }  // namespace gyrocompass::component

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "gyrocompass/estimator/aiding.hpp"
 #include "gyrocompass/estimator/calibration/calibration_campaign.hpp"
 
 namespace gyrocompass::component {
@@ -26,6 +27,13 @@ struct InputHealth {
   /// The north-finding prompt ("" when no procedure was started) and its progress [0, 1].
   const std::string* north_finding = nullptr;
   double north_finding_progress = 0.0;
+  /// Aiding inputs: the component's validation, and the filter's counters (zeros for triad).
+  std::uint64_t velocities_accepted = 0;
+  std::uint64_t velocities_rejected = 0;
+  std::uint64_t depths_accepted = 0;
+  std::uint64_t depths_rejected = 0;
+  estimator::AidingCounters velocity_filter{};
+  estimator::AidingCounters depth_filter{};
 };
 
 /// The IDL value of a campaign state.

@@ -65,6 +65,15 @@ struct Validated {
 /// same id, or "*" (every gyrocompass on the domain). Others are ignored, not counted.
 [[nodiscard]] bool addressed_to(const char* sensor_id, std::string_view own) noexcept;
 
+/// A name that is only logged (Command.issuer, Position.source; may be null): at most 256
+/// characters, so that a huge string from a foreign writer costs no more than a normal one.
+[[nodiscard]] std::string input_label(const char* s);
+
+/// "" when x is finite and in [lo, hi], else why not: "<field> = <x>: out of range, allowed
+/// [lo, hi] <unit>" (or "not a finite number").
+[[nodiscard]] std::string check_range(const char* field, double x, double lo, double hi,
+                                      const char* unit);
+
 /// Latitude [-89, 89] deg, longitude [-180, 180] deg, height [-12000, 20000] m, all finite.
 [[nodiscard]] Validated<PositionFix> validate_position_fix(const PositionFix& fix);
 /// A Position sample (its strings may be null).

@@ -14,5 +14,8 @@ namespace gyrocompass::component {
 [[nodiscard]] nlohmann::json to_json(const gyrocompass_ImuSample& msg);
 [[nodiscard]] nlohmann::json to_json(const gyrocompass_Calibration& msg);
 [[nodiscard]] nlohmann::json to_json(const gyrocompass_Health& msg);
+[[nodiscard]] nlohmann::json to_json(const gyrocompass_Navigation& msg);
+[[nodiscard]] nlohmann::json to_json(const gyrocompass_Velocity& msg);
+[[nodiscard]] nlohmann::json to_json(const gyrocompass_Depth& msg);
 
 }  // namespace gyrocompass::component

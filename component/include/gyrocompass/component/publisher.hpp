@@ -21,9 +21,12 @@ struct PublisherSettings {
   std::uint32_t domain_id = 0;         ///< DDS domain, [0, 232]
   NavigationQosSettings navigation{};  ///< Heading/Attitude rate and ownership
   bool imu_samples = false;            ///< create the ImuSample writer (publish.imu_rate_hz > 0)
+  /// Navigation rate [Hz] (publish.navigation_rate_hz); 0: no Navigation writer.
+  double navigation_rate_hz = 10.0;
 };
 
-/// The participant and the writers (Heading, Attitude, Health, optionally ImuSample) with their
+/// The participant and the writers (Heading, Attitude, Health, optionally ImuSample and
+/// Navigation) with their
 /// QoS (topic_qos.hpp, docs/qos.md) and status listeners. Writing never throws and never blocks: a
 /// failed write is counted and its text kept for the next Health report.
 class Publisher {
@@ -38,6 +41,8 @@ class Publisher {
   bool publish(const gyrocompass_Health& msg) noexcept;
   /// False (and not counted as an error) when the ImuSample writer is off.
   bool publish(const gyrocompass_ImuSample& msg) noexcept;
+  /// False (and not counted as an error) when the Navigation writer is off.
+  bool publish(const gyrocompass_Navigation& msg) noexcept;
 
   /// Waits until matched readers acknowledged everything, at most `timeout` in total.
   /// Returns false on timeout.
@@ -70,6 +75,8 @@ class Publisher {
   dds::Writer<gyrocompass_Health> health_writer_;
   std::optional<dds::Topic<gyrocompass_ImuSample>> imu_sample_topic_;
   std::optional<dds::Writer<gyrocompass_ImuSample>> imu_sample_writer_;
+  std::optional<dds::Topic<gyrocompass_Navigation>> navigation_topic_;
+  std::optional<dds::Writer<gyrocompass_Navigation>> navigation_writer_;
   std::uint64_t published_count_ = 0;
   std::uint64_t publish_errors_ = 0;
   std::string last_error_;

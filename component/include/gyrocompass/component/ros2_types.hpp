@@ -17,8 +17,13 @@ namespace gyrocompass::component {
 /// "rt/<ros_namespace>/heading" (std_msgs/msg/Float64, true heading [rad], see docs/interop.md).
 [[nodiscard]] std::string ros2_heading_topic(const std::string& ros_namespace);
 
-/// frame_id of the mirrored Imu samples (REP 145).
+/// "rt/<ros_namespace>/odom" (nav_msgs/msg/Odometry, from the Navigation topic).
+[[nodiscard]] std::string ros2_odometry_topic(const std::string& ros_namespace);
+
+/// frame_id of the mirrored Imu samples (REP 145), and the child_frame_id of Odometry.
 inline constexpr const char* kRos2ImuFrameId = "imu_link";
+/// frame_id of Odometry (REP 105): ENU, fixed to the earth at where the filter started.
+inline constexpr const char* kRos2OdomFrameId = "odom";
 
 }  // namespace gyrocompass::component
 
@@ -34,6 +39,13 @@ template <>
 struct TypeSupport<std_msgs_msg_dds__Float64_> {
   static const dds_topic_descriptor_t& descriptor() noexcept {
     return std_msgs_msg_dds__Float64__desc;
+  }
+};
+
+template <>
+struct TypeSupport<nav_msgs_msg_dds__Odometry_> {
+  static const dds_topic_descriptor_t& descriptor() noexcept {
+    return nav_msgs_msg_dds__Odometry__desc;
   }
 };
 

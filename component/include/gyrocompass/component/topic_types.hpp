@@ -14,9 +14,14 @@ inline constexpr const char* kAttitudeTopic = "gyrocompass/Attitude";
 inline constexpr const char* kImuSampleTopic = "gyrocompass/ImuSample";
 inline constexpr const char* kCalibrationTopic = "gyrocompass/Calibration";
 inline constexpr const char* kHealthTopic = "gyrocompass/Health";
+/// Velocity and dead-reckoned position of the alignment filter (alignment.method filter).
+inline constexpr const char* kNavigationTopic = "gyrocompass/Navigation";
 /// Inputs, subscribed by `gyrocompass run`.
 inline constexpr const char* kCommandTopic = "gyrocompass/Command";
 inline constexpr const char* kPositionTopic = "gyrocompass/Position";
+/// Aiding inputs of the alignment filter: DVL bottom-track velocity, pressure depth.
+inline constexpr const char* kVelocityTopic = "gyrocompass/Velocity";
+inline constexpr const char* kDepthTopic = "gyrocompass/Depth";
 
 }  // namespace gyrocompass::component
 
@@ -51,6 +56,19 @@ struct TypeSupport<gyrocompass_Command> {
 template <>
 struct TypeSupport<gyrocompass_Position> {
   static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Position_desc; }
+};
+
+template <>
+struct TypeSupport<gyrocompass_Velocity> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Velocity_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_Depth> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Depth_desc; }
+};
+template <>
+struct TypeSupport<gyrocompass_Navigation> {
+  static const dds_topic_descriptor_t& descriptor() noexcept { return gyrocompass_Navigation_desc; }
 };
 
 }  // namespace gyrocompass::component::dds

@@ -18,6 +18,9 @@ class StampClock {
   [[nodiscard]] bool anchored() const noexcept { return anchored_; }
   /// Host wall clock [ns since the POSIX epoch] for device time `t_ns`; requires anchored().
   [[nodiscard]] std::int64_t host_ns(std::int64_t t_ns) const noexcept;
+  /// The inverse: device time for host wall clock `host_ns` (the stamp of an aiding input);
+  /// requires anchored().
+  [[nodiscard]] std::int64_t device_ns(std::int64_t host_ns) const noexcept;
 
  private:
   bool anchored_ = false;
