@@ -118,7 +118,7 @@ nmea:
 
 # ROS 2 mirror topics (docs/interop.md)
 ros2:
-  # publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data and std_msgs/Float64 on rt/<namespace>/heading (docs/interop.md); one of false, true
+  # publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data, std_msgs/Float64 on rt/<namespace>/heading and (filter) nav_msgs/Odometry on rt/<namespace>/odom (docs/interop.md); one of false, true
   enabled: "false"
   # ROS 2 namespace of the mirror topics, without leading slash; 1..64 chars of [A-Za-z0-9_/]
   namespace: "gyrocompass"

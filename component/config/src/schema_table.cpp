@@ -340,8 +340,9 @@ const std::array kEntries = {
     Entry{.key = "ros2.enabled",
           .kind = Kind::kString,
           .bounds = closed(4, 5),
-          .description = "publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data "
-                         "and std_msgs/Float64 on rt/<namespace>/heading (docs/interop.md)",
+          .description = "publish the ROS 2 mirror: sensor_msgs/Imu on rt/<namespace>/imu/data, "
+                         "std_msgs/Float64 on rt/<namespace>/heading and (filter) "
+                         "nav_msgs/Odometry on rt/<namespace>/odom (docs/interop.md)",
           .choices = kBooleans,
           .get_string = [](const Config& c) -> std::string {
             return c.ros2.enabled ? "true" : "false";
