@@ -13,7 +13,6 @@
 #include <functional>
 #include <numbers>
 #include <optional>
-#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -416,7 +415,6 @@ TEST_F(AidingDds, GivenDvlAndDepthAidingThenNavigationArrivesAt10HzAndTheOdometr
   }
 
   // AND the Odometry mirror of one of them decodes in REP 105 frames
-  std::optional<nav_msgs_msg_dds__Odometry_> odom;
   const NavigationSeen* match = nullptr;
   const auto odom_until = std::chrono::steady_clock::now() + 20s;
   while (match == nullptr && std::chrono::steady_clock::now() < odom_until) {
