@@ -11,10 +11,10 @@
 namespace gyrocompass::moving_base {
 
 struct SurveyFigures {
-  double rms_15min_deg = 0.0;   ///< over seeds, at 15 min into the survey
-  double rms_after_15min_deg = 0.0;  ///< over seeds and every 10 s from 15 min to the end
-  double rms_1h_deg = 0.0;      ///< over seeds, at 1 h into the survey
-  double worst_position_share = 0.0;  ///< max over seeds of |position error| / distance, end
+  double rms_15min_deg = 0.0;               ///< over seeds, at 15 min into the survey
+  double rms_after_15min_deg = 0.0;         ///< over seeds and every 10 s from 15 min to the end
+  double rms_1h_deg = 0.0;                  ///< over seeds, at 1 h into the survey
+  double worst_position_share = 0.0;        ///< max over seeds of |position error| / distance, end
   double worst_position_sigma_ratio = 0.0;  ///< max |position error| / reported sigma, end
   double within_3sigma_share = 0.0;  ///< heading errors within 3 sigma, every 10 s after 15 min
   std::uint64_t outliers_rejected = 0;
@@ -47,8 +47,8 @@ inline SurveyFigures survey_campaign(int seeds, double still_s = 120.0, bool ver
     sum1h += at1h.heading_error_deg * at1h.heading_error_deg;
     f.worst_position_share =
         std::max(f.worst_position_share, end.position_error_m / std::max(end.distance_m, 1.0));
-    f.worst_position_sigma_ratio = std::max(f.worst_position_sigma_ratio,
-                                            end.position_error_m / std::max(end.position_std_m, 1e-9));
+    f.worst_position_sigma_ratio = std::max(
+        f.worst_position_sigma_ratio, end.position_error_m / std::max(end.position_std_m, 1e-9));
     f.outliers_rejected += filter.navigation().velocity.rejected;
     f.pings_used += filter.navigation().velocity.used;
     if (verbose) {
@@ -67,6 +67,47 @@ inline SurveyFigures survey_campaign(int seeds, double still_s = 120.0, bool ver
   f.rms_1h_deg = std::sqrt(sum1h / f.seeds);
   f.rms_after_15min_deg = std::sqrt(sum_after / static_cast<double>(n_after));
   f.within_3sigma_share = static_cast<double>(within) / static_cast<double>(n_after);
+  return f;
+}
+
+struct DriftFigures {
+  double rms_drift_1h_deg = 0.0;  ///< heading error at 1 h minus that at the end of alignment
+  /// Largest growth of |heading error| beyond its size at the end of alignment, over seeds and
+  /// minutes: max |e(t)| - |e(300 s)| (the turns keep north finding going, so the error often
+  /// shrinks; this is what the vehicle would see as drift).
+  double max_excess_deg = 0.0;
+  double max_ratio = 0.0;  ///< max over seeds and minutes of |error| / sigma
+  long beyond_3sigma = 0;  ///< minute checks with |error| > 3 sigma
+  long checks = 0;
+  int seeds = 0;
+};
+
+/// An hour of maneuvers (the maneuvers scenario, turns every minute with roll sway) after a
+/// 300 s still alignment, no aiding, gyro bias drawn from a 0.05 deg/h prior.
+inline DriftFigures drift_campaign(int seeds) {
+  DriftFigures f;
+  double sum = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Scenario s = maneuvers(static_cast<std::uint64_t>(seed), 300.0, 3600.0, 0.05);
+    estimator::FilterAligner filter(s.filter, estimator::EarthModel(s.lat_deg, s.height_m));
+    std::vector<double> times;
+    for (double t = 300.0; t <= 3900.0 + 1e-9; t += 60.0) times.push_back(t);
+    const auto checks = run(s, filter, times);
+    for (const Check& c : checks) {
+      const double ratio = std::abs(c.heading_error_deg) / c.heading_std_deg;
+      f.max_ratio = std::max(f.max_ratio, ratio);
+      f.beyond_3sigma += ratio > 3.0 ? 1 : 0;
+      ++f.checks;
+    }
+    const double drift = checks.back().heading_error_deg - checks.front().heading_error_deg;
+    sum += drift * drift;
+    for (const Check& c : checks) {
+      f.max_excess_deg = std::max(f.max_excess_deg, std::abs(c.heading_error_deg) -
+                                                        std::abs(checks.front().heading_error_deg));
+    }
+    ++f.seeds;
+  }
+  f.rms_drift_1h_deg = std::sqrt(sum / f.seeds);
   return f;
 }
 
