@@ -242,7 +242,7 @@ class FilterAligner {
   bool dvl_seen_ = false;  // a valid ping was received since the (re)start
   std::uint32_t rejected_in_a_row_ = 0;
   bool have_depth_reference_ = false;
-  double depth_reference_m_ = 0.0;  // depth - down position at the first reading [m]
+  double depth_reference_m_ = 0.0;       // depth - down position at the first reading [m]
   double depth_reference_var_m2_ = 0.0;  // its variance (the first reading's noise) [m^2]
   Eigen::Vector3d position_offset_n_m_ = Eigen::Vector3d::Zero();  // start -> current anchor
   double position_offset_var_m2_ = 0.0;
