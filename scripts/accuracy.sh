@@ -2,7 +2,8 @@
 # Reproduces the paper's Fig. 3 and Table I on simulated KVH 1750 data from a fixed seed:
 # writes docs/accuracy.md (tables and text) and docs/accuracy_fig3.png (gnuplot); then the
 # moving-base Monte Carlo (tests/moving_base/report.cpp: still, sway, 100 Hz quantised sway,
-# one-/two-/four-position, maytag, tilt change; MOVING_SEEDS=50) is appended to docs/accuracy.md.
+# one-/two-/four-position, maytag, tilt change, maneuvers; MOVING_SEEDS=50; and, on 30 seeds,
+# the 1 h unaided drift and the DVL-aided survey, about 30 min more) is appended to docs/accuracy.md.
 # MOVING_ONLY=1 skips the paper's part (and keeps the rest of docs/accuracy.md as it is).
 # Usage: scripts/accuracy.sh            (SEEDS=50 CAMPAIGNS=5 by default; about a minute)
 #        SEEDS=200 CAMPAIGNS=10 scripts/accuracy.sh
