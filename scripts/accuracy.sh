@@ -34,7 +34,7 @@ moving_base() {
     echo
     echo "Written by \`scripts/accuracy.sh\` ($seeds seeds per scenario, $took s on this machine):"
     echo "\`FilterAligner\` (alignment.method: filter) on hal::sim trajectories, KVH 1750 noise, 49 deg N."
-    echo "Scenarios and limits: tests/moving_base/scenarios.hpp and report.cpp; the design and the bound"
+    echo "Scenarios and limits: tests/moving_base/scenarios.hpp, report.cpp, navigation_campaigns.hpp; the design and the bound"
     echo "of the filter: docs/estimator.md. RMS and sigma are over the seeds at each time; the limit is"
     echo "the issue's, with the floor ARW / (sqrt(T) Omega cos lat) = 0.763 deg at 30 s."
     echo
