@@ -352,6 +352,11 @@ TEST_F(AidingDds, GivenDvlAndDepthAidingThenNavigationArrivesAt10HzAndTheOdometr
   dds::Reader<nav_msgs_msg_dds__Odometry_> odometry(peer.participant, odometry_topic, odometry_qos);
   RunningComponent running(config, static_sim(180.0));
   ASSERT_TRUE(peer.inputs_matched(20s));
+  // Pings before the first IMU sample are refused (no device time to map their stamps to): wait
+  // for the component's first samples, which a loaded machine may take seconds to deliver.
+  HealthSeen started;
+  ASSERT_TRUE(peer.health_until(
+      id, 60s, [](const HealthSeen& s) { return s.samples_total > 0; }, started));
   std::atomic<bool> stop_pinging{false};
   std::thread pinger([&] {
     while (!stop_pinging.load()) {
@@ -456,8 +461,8 @@ TEST_F(AidingDds, GivenDvlAndDepthAidingThenNavigationArrivesAt10HzAndTheOdometr
   EXPECT_TRUE(peer.health_until(
       id, 10s, [](const HealthSeen& s) { return s.velocities_used > 0 && s.depths_used > 0; }, h))
       << "used: velocities " << h.velocities_used << ", depths " << h.depths_used;
-  EXPECT_EQ(h.velocities_rejected, 0U);
-  EXPECT_EQ(h.depths_rejected, 0U);
+  EXPECT_EQ(h.velocities_rejected, 0U) << h.last_input_rejection;
+  EXPECT_EQ(h.depths_rejected, 0U) << h.last_input_rejection;
 }
 
 }  // namespace
