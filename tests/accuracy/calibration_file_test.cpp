@@ -45,6 +45,19 @@ TEST(CalibrationFile, RoundTripsExactlyThroughYamlAndDisk) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("cal.yaml.tmp")));
 }
 
+TEST(CalibrationFile, TextWithLineBreaksAndControlCharactersRoundTrips) {
+  // GIVEN text fields with a line break, a tab, a carriage return, a bell and a backslash (the
+  // fuzzer found a line break inside quotes read back as a space)
+  CalibrationFile f = sample_file();
+  f.source = "first line\nsecond\tline\r\a end \\ \"q\"";
+  f.method = std::string("nul\0inside", 11);
+  // WHEN written and read back THEN equal
+  const CalibrationFile again = parse_calibration(to_yaml(f), "text");
+  EXPECT_EQ(again.source, f.source);
+  EXPECT_EQ(again.method, f.method);
+  EXPECT_TRUE(again == f) << to_yaml(f);
+}
+
 TEST(CalibrationFile, ApplySetsTheAlignerBiases) {
   const CalibrationFile f = sample_file();
   config::Config c;
