@@ -135,6 +135,32 @@ TEST(Navigation, DvlAidedSurveyKeepsPositionAndHeadingWithinTheirSigma) {
   }
 }
 
+// A straight DVL-aided run from rest with an uncalibrated 1 deg/h gyro bias: on one heading the
+// east bias and the heading cannot be told apart (sigma about bias / (Omega cos lat) = 5.8 deg),
+// and a body-frame velocity adds nothing about heading. The filter must neither move its heading
+// nor claim to know it (before the invariant velocity error it took 1-9 deg errors to 8-17 deg
+// with a 1.5 deg sigma at the end of the acceleration; seed 7 is one of those).
+TEST(Navigation, AStraightDvlRunFromRestDoesNotLearnAHeadingTheDataDoNotHold) {
+  for (const std::uint64_t seed : {7U, 12U, 3U}) {
+    Scenario s = survey(seed, 60.0, 240.0, 1, 1.0);
+    s.rate_hz = 200.0;
+    s.dvl->dropouts.clear();
+    s.depth.reset();
+    FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));
+    std::vector<double> times;
+    for (double t = 60.0; t <= s.duration_s - 1.0; t += 10.0) times.push_back(t);
+    const auto checks = run(s, filter, times);
+    ASSERT_EQ(checks.size(), times.size());
+    const double at_rest_deg = checks.front().heading_error_deg;
+    for (const Check& c : checks) {
+      EXPECT_LT(std::abs(c.heading_error_deg), 3.0 * c.heading_std_deg) << seed << " at " << c.t_s;
+      EXPECT_GT(c.heading_std_deg, 3.0) << seed << " at " << c.t_s;
+      EXPECT_LT(std::abs(c.heading_error_deg - at_rest_deg), 3.0) << seed << " at " << c.t_s;
+    }
+    EXPECT_GT(checks.back().distance_m, 200.0);
+  }
+}
+
 TEST(Navigation, DepthAidingHoldsTheVerticalPositionOfADive) {
   const Scenario s = short_survey(3);
   FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));

@@ -629,20 +629,20 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
     since_position_update_s_ = 0.0;
   }
   const Eigen::Matrix3d C_start = nav_.q_nb.toRotationMatrix();
-  Eigen::Vector3d f_n_integral = Eigen::Vector3d::Zero();
   // The transport rate only when the velocity is known: from an unaided velocity it would add
   // the velocity's error to the attitude.
   const Eigen::Vector3d w_en =
       velocity_aided() ? earth_.transport_rate_n_rad_s(nav_.v_n_m_s) : Eigen::Vector3d::Zero();
   const Eigen::Vector3d p_before = nav_.p_n_m;
+  const Eigen::Vector3d v_before = nav_.v_n_m_s;
   for (const StepIncrement& step : block_) {
-    f_n_integral += nav_.propagate(step, gyro_bias_rad_s_, accel_bias_m_s2_,
-                                   earth_.omega_ie_n_rad_s(), earth_.gravity_n_m_s2(), w_en) *
-                    step.dt_s;
+    // The specific force in NED is not needed: in the invariant velocity error only gravity
+    // couples the attitude into the velocity.
+    nav_.propagate(step, gyro_bias_rad_s_, accel_bias_m_s2_, earth_.omega_ie_n_rad_s(),
+                   earth_.gravity_n_m_s2(), w_en);
   }
   navigation_.distance_m += (nav_.p_n_m - p_before).head<2>().norm();
   const Eigen::Matrix3d C_end = nav_.q_nb.toRotationMatrix();
-  const Eigen::Vector3d f_n = f_n_integral / T;
   const Eigen::Matrix3d C_mid = 0.5 * (C_start + C_end);
 
   // Rotation relative to NED over the block: a turn or a tilt change pauses position aiding.
@@ -655,14 +655,23 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
   const bool maneuvering = since_maneuver_s_ < config_.maneuver_settle_s;
   status_.motion = maneuvering ? BaseMotion::kManeuvering : BaseMotion::kSwaying;
 
+  // The velocity error is the invariant one, w = v_est - C_nb_est C_bn v (ErrorState): a
+  // heading error rotates the estimated velocity without being a velocity error, so the
+  // vehicle's own acceleration does not couple heading into w and a DVL, which measures the
+  // body velocity, cannot see the heading (only gravity, earth rate and the north speed can).
+  // w' = -[g x] phi - [v x][omega_ie x] phi + [v x] C b_g + C b_a - [(2 omega_ie + omega_en) x] w
+  // and the position error, additive: p' = w + [v x] phi.
   const Eigen::Vector3d& w_ie = earth_.omega_ie_n_rad_s();
+  const Eigen::Matrix3d v_mid = skew(0.5 * (v_before + nav_.v_n_m_s));
   StateMatrix F = StateMatrix::Zero();
   F.block<3, 3>(S::kPhi, S::kPhi) = -skew(w_ie + w_en);
   F.block<3, 3>(S::kPhi, S::kGyroBias) = -C_mid;
-  F.block<3, 3>(S::kVel, S::kPhi) = skew(f_n);
-  F.block<3, 3>(S::kVel, S::kVel) = -2.0 * skew(w_ie);
+  F.block<3, 3>(S::kVel, S::kPhi) = -skew(earth_.gravity_n_m_s2()) - v_mid * skew(w_ie);
+  F.block<3, 3>(S::kVel, S::kVel) = -skew(2.0 * w_ie + w_en);
+  F.block<3, 3>(S::kVel, S::kGyroBias) = v_mid * C_mid;
   F.block<3, 3>(S::kVel, S::kAccelBias) = C_mid;
   F.block<3, 3>(S::kPos, S::kVel).setIdentity();
+  F.block<3, 3>(S::kPos, S::kPhi) = v_mid;
   const StateMatrix FT = F * T;
   const StateMatrix Phi = StateMatrix::Identity() + FT + 0.5 * FT * FT;
 
@@ -741,9 +750,10 @@ void FilterAligner::feed_back() noexcept {
   const Eigen::Quaterniond correction = quaternion_from_rotation_vector(phi);
   nav_.q_nb = correction * nav_.q_nb;
   nav_.q_nb.normalize();
+  // The invariant velocity error: v = Exp(phi) (v_est - w).
+  nav_.v_n_m_s = correction * (nav_.v_n_m_s - x.segment<3>(S::kVel));
   // The anchor attitude carries the same (slowly varying) attitude error: correct it alike.
   anchor_attitude_ = correction.toRotationMatrix() * anchor_attitude_;
-  nav_.v_n_m_s -= x.segment<3>(S::kVel);
   nav_.p_n_m -= x.segment<3>(S::kPos);
   gyro_bias_rad_s_ += x.segment<3>(S::kGyroBias);
   accel_bias_m_s2_ += x.segment<3>(S::kAccelBias);
@@ -855,8 +865,10 @@ void FilterAligner::aiding_updates(std::int64_t t_end_ns,
 }
 
 void FilterAligner::velocity_update(const Eigen::Vector3d& gyro_mean) noexcept {
-  // Predicted DVL velocity: R_db (C_bn v_n + omega_eb x l_dvl). With C_bn_est = C_bn (I +
-  // [phi x]) and dv = v_est - v: z = predicted - measured = R_db C_bn (dv - [v_n x] phi).
+  // Predicted DVL velocity: R_db (C_bn v_n + omega_eb x l_dvl). With the invariant velocity
+  // error w = v_est - C_nb_est C_bn v: C_bn_est v_est - C_bn v = C_bn_est w, so
+  // z = predicted - measured = R_db C_bn_est w: no attitude term at all (a DVL cannot tell a
+  // heading error; a Jacobian in phi taken at a poor velocity estimate would pretend it can).
   const VelocityMeasurement& m = pending_velocity_;
   const AidingConfig& a = config_.aiding;
   const Eigen::Matrix3d C_bn = nav_.q_nb.toRotationMatrix().transpose();
@@ -868,7 +880,6 @@ void FilterAligner::velocity_update(const Eigen::Vector3d& gyro_mean) noexcept {
   const Eigen::Vector3d z = predicted - m.velocity_d_m_s;
   Matrix3x15 H = Matrix3x15::Zero();
   H.block<3, 3>(0, S::kVel) = R_db * C_bn;
-  H.block<3, 3>(0, S::kPhi) = -R_db * C_bn * skew(nav_.v_n_m_s);
   // The scale uncertainty as noise keeps the gate honest; its effect on position is carried
   // separately (update_navigation).
   const double scale_m_s = a.dvl_scale_sigma * m.velocity_d_m_s.norm();
@@ -934,7 +945,11 @@ void FilterAligner::update_navigation() noexcept {
   n.velocity_aided = velocity_aided();
   n.depth_aided = since_depth_s_ < config_.aiding.dvl_timeout_s;
   n.velocity_n_m_s = nav_.v_n_m_s;
-  n.velocity_cov_m2_s2 = P.block<3, 3>(S::kVel, S::kVel);
+  // v_est - v = w + [v x] phi (the invariant velocity error and the attitude's share).
+  Eigen::Matrix<double, 3, S::kSize> J = Eigen::Matrix<double, 3, S::kSize>::Zero();
+  J.block<3, 3>(0, S::kVel).setIdentity();
+  J.block<3, 3>(0, S::kPhi) = skew(nav_.v_n_m_s);
+  n.velocity_cov_m2_s2 = J * P * J.transpose();
   n.position_n_m = position_offset_n_m_ + nav_.p_n_m;
   n.position_cov_m2 = P.block<3, 3>(S::kPos, S::kPos);
   n.position_cov_m2.diagonal().array() += position_offset_var_m2_;

@@ -6,8 +6,10 @@
 namespace gyrocompass::estimator {
 
 /// The 18 error states of the alignment (and later navigation) filter, in this order:
-/// phi (3, attitude error in NED: C_nb_est = (I - [phi x]) C_nb), dv (3, NED velocity error,
-/// estimate minus truth) [m/s], dp (3, position error) [m], dbg (3, gyro bias left in the
+/// phi (3, attitude error in NED: C_nb_est = (I - [phi x]) C_nb), w (3, invariant NED velocity
+/// error w = v_est - C_nb_est C_bn v, i.e. the estimate minus the true velocity turned by the
+/// attitude error; v_est - v = w + [v x] phi) [m/s], dp (3, position error, estimate minus
+/// truth) [m], dbg (3, gyro bias left in the
 /// compensated gyro, truth minus estimate) [rad/s], dba (3, accelerometer bias left) [m/s^2],
 /// dl (3, lever arm from the centre of rotation to the IMU, body axes, estimate minus truth) [m].
 struct ErrorState {
