@@ -162,6 +162,29 @@ TEST(FilterAligner, TurnsAfterAlignmentAreNavigatingWithAHeadingWithinItsGrowing
   EXPECT_EQ(filter.status().restarts, 0U);
 }
 
+// The same turns while the vehicle travels at 1 m/s with no DVL. A hold of its place would be
+// wrong (it made a 0.3 deg heading error 4.5 deg with a 0.26 deg sigma before the travel check):
+// the turn turns the velocity, the filter sees the speed after it and navigates free inertially.
+TEST(FilterAligner, AVehicleTravellingWithoutADvlIsNotHeldToAPlace) {
+  Scenario s = maneuvers(3, 120.0, 480.0, 0.05);
+  s.rate_hz = 200.0;
+  s.trajectory.speed_changes.push_back({125.0, 20.0, 1.0});
+  FilterAligner filter(s.filter, EarthModel(49.0, 0.0));
+  std::vector<double> times;
+  for (double t = 120.0; t <= s.duration_s - 10.0; t += 30.0) times.push_back(t);
+  const auto checks = run(s, filter, times);
+  ASSERT_EQ(checks.size(), times.size());
+  int navigating = 0;
+  for (const Check& c : checks) {
+    EXPECT_LT(std::abs(c.heading_error_deg), 3.0 * c.heading_std_deg) << c.t_s;
+    // Free inertial for 8 min: the 0.05 deg/h bias and the ARW move it by hundredths.
+    EXPECT_LT(std::abs(c.heading_error_deg - checks.front().heading_error_deg), 0.1) << c.t_s;
+    navigating += c.state == AlignmentState::kNavigating ? 1 : 0;
+  }
+  EXPECT_GE(filter.status().travel_detections, 1U);
+  EXPECT_GT(navigating, static_cast<int>(checks.size()) - 3);
+}
+
 estimator::ImuMeasurement still_sample(std::int64_t t_ns, double accel_scale = 1.0) {
   // A level IMU facing north at 49 deg: earth rate and gravity only.
   const EarthModel earth(49.0, 0.0);
@@ -281,7 +304,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"gyro_bias_prior_rad_s", [](FilterConfig& c) { c.gyro_bias_prior_rad_s = -1.0; }},
         BadField{"noise.gyro_arw_rad_sqrt_s",
                  [](FilterConfig& c) { c.noise.gyro_arw_rad_sqrt_s = 0.0; }},
-        BadField{"lever_arm_prior_m", [](FilterConfig& c) { c.lever_arm_prior_m = 1000.0; }}),
+        BadField{"lever_arm_prior_m", [](FilterConfig& c) { c.lever_arm_prior_m = 1000.0; }},
+        BadField{"position_hold_max_speed_m_s",
+                 [](FilterConfig& c) { c.position_hold_max_speed_m_s = 0.0; }}),
     [](const ::testing::TestParamInfo<BadField>& param) {
       std::string name = param.param.name;
       for (char& ch : name) {

@@ -76,19 +76,24 @@ struct DriftFigures {
   /// minutes: max |e(t)| - |e(300 s)| (the turns keep north finding going, so the error often
   /// shrinks; this is what the vehicle would see as drift).
   double max_excess_deg = 0.0;
-  double max_ratio = 0.0;  ///< max over seeds and minutes of |error| / sigma
-  long beyond_3sigma = 0;  ///< minute checks with |error| > 3 sigma
+  double max_drift_deg = 0.0;  ///< max over seeds and minutes of |e(t) - e(300 s)|
+  double max_ratio = 0.0;      ///< max over seeds and minutes of |error| / sigma
+  long beyond_3sigma = 0;      ///< minute checks with |error| > 3 sigma
   long checks = 0;
   int seeds = 0;
 };
 
-/// An hour of maneuvers (the maneuvers scenario, turns every minute with roll sway) after a
-/// 300 s still alignment, no aiding, gyro bias drawn from a 0.05 deg/h prior.
-inline DriftFigures drift_campaign(int seeds) {
+/// An hour of maneuvers (the maneuvers scenario, turns every minute with roll sway and surge)
+/// after a 300 s still alignment, no DVL, gyro bias drawn from a 0.05 deg/h prior. `travelling`:
+/// the vehicle also runs at 1 m/s (from 305 s), so nothing but the IMU knows where it is: free
+/// inertial, the "unaided". Otherwise it turns on its place, held there by the filter
+/// (the position hold keeps north finding going, so the error is re-estimated, not drifting).
+inline DriftFigures drift_campaign(int seeds, bool travelling) {
   DriftFigures f;
   double sum = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const Scenario s = maneuvers(static_cast<std::uint64_t>(seed), 300.0, 3600.0, 0.05);
+    Scenario s = maneuvers(static_cast<std::uint64_t>(seed), 300.0, 3600.0, 0.05);
+    if (travelling) s.trajectory.speed_changes.push_back({305.0, 20.0, 1.0});
     estimator::FilterAligner filter(s.filter, estimator::EarthModel(s.lat_deg, s.height_m));
     std::vector<double> times;
     for (double t = 300.0; t <= 3900.0 + 1e-9; t += 60.0) times.push_back(t);
@@ -104,6 +109,8 @@ inline DriftFigures drift_campaign(int seeds) {
     for (const Check& c : checks) {
       f.max_excess_deg = std::max(f.max_excess_deg, std::abs(c.heading_error_deg) -
                                                         std::abs(checks.front().heading_error_deg));
+      f.max_drift_deg = std::max(f.max_drift_deg,
+                                 std::abs(c.heading_error_deg - checks.front().heading_error_deg));
     }
     ++f.seeds;
   }

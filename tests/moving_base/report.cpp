@@ -324,15 +324,24 @@ int main(int argc, char** argv) {
   if (wanted(names, "maneuvers")) maneuvers_campaign(seeds);
   if (wanted(names, "drift")) {
     // An hour of 1 kHz data per seed: 30 seeds (the minimum) unless fewer are asked.
-    const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 30));
-    const bool ok = f.max_excess_deg <= 0.1 && f.beyond_3sigma == 0;
+    const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 30), true);
+    const bool ok = f.max_drift_deg <= 0.1 && f.beyond_3sigma == 0;
     std::printf(
-        "| 1 h unaided maneuvers after 300 s still, bias 0.05 deg/h | filter | every minute | %d | "
-        "- |  |  | %.2f |  | abs(error) beyond its size at 300 s: max %.3f (<= 0.1); e(1 h) - "
-        "e(300 s) RMS %.3f (north finding goes on in the turns); %ld of %ld minute checks "
-        "beyond 3 sigma (0) | - | %s |\n",
-        f.seeds, f.max_ratio, f.max_excess_deg, f.rms_drift_1h_deg, f.beyond_3sigma, f.checks,
+        "| 1 h unaided: turns at 1 m/s without DVL after 300 s still, bias 0.05 deg/h | filter | "
+        "every minute | %d | - |  |  | %.2f |  | heading drift beyond the error at 300 s: max "
+        "abs(e(t) - e(300 s)) %.3f (<= 0.1), e(1 h) - e(300 s) RMS %.3f; %ld of %ld minute "
+        "checks beyond 3 sigma (0) | - | %s |\n",
+        f.seeds, f.max_ratio, f.max_drift_deg, f.rms_drift_1h_deg, f.beyond_3sigma, f.checks,
         ok ? "pass" : "fail");
+  }
+  if (wanted(names, "hover")) {
+    const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 30), false);
+    std::printf(
+        "| 1 h of turns on the spot after 300 s still (position hold), bias 0.05 deg/h | filter | "
+        "every minute | %d | - |  |  | %.2f |  | north finding goes on in the turns: abs(error) "
+        "beyond its size at 300 s max %.3f, e(1 h) - e(300 s) RMS %.3f; %ld of %ld minute "
+        "checks beyond 3 sigma | - | - |\n",
+        f.seeds, f.max_ratio, f.max_excess_deg, f.rms_drift_1h_deg, f.beyond_3sigma, f.checks);
   }
   if (wanted(names, "survey")) {
     const mb::SurveyFigures f =

@@ -138,8 +138,8 @@ inline Scenario vibration(std::uint64_t seed, double duration_s) {
 /// Navigation without aiding (issue 12's first acceptance case): `still_s` still, then
 /// `moving_s` of maneuvers: yaw turns of up to 180 deg (random sign and size, 15-30 s each,
 /// one every 60 s) with a roll sway of 1 deg at 7 s made of smooth +/-2 deg roll swings, the
-/// IMU 1.1 m from the centre of rotation. Calibrated gyro (prior 0.01 deg/h).
-/// Not simulated: the surge oscillation (the simulator's translation cannot start late).
+/// IMU 1.1 m from the centre of rotation, and a surge oscillation of +/-0.1 m/s at 12 s (about
+/// +/-0.2 m back and forth along the heading). Calibrated gyro (prior 0.01 deg/h).
 inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double moving_s = 600.0,
                           double prior_deg_h = 0.01) {
   Scenario s = still(seed, still_s + moving_s, prior_deg_h);
@@ -164,6 +164,16 @@ inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double mov
     sign = -sign;
   }
   t.maneuvers.push_back({still_s + moving_s - 3.5, 3.5, 0.0, 0.0, -roll});
+  // Surge: +0.1, then -0.2, +0.2, ... m/s each over half a 12 s period, back to 0 at the end.
+  constexpr double kSurge_m_s = 0.1;
+  double speed = 0.0;
+  sign = 1.0;
+  for (double start = still_s; start + 6.0 <= still_s + moving_s - 6.0; start += 6.0) {
+    t.speed_changes.push_back({start, 6.0, sign * kSurge_m_s - speed});
+    speed = sign * kSurge_m_s;
+    sign = -sign;
+  }
+  t.speed_changes.push_back({still_s + moving_s - 6.0, 6.0, -speed});
   return s;
 }
 

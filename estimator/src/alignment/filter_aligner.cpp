@@ -30,6 +30,11 @@ constexpr std::uint32_t kMaxRejectedPings = 10;
 // row are taken: the vehicle changed its speed).
 constexpr double kDvlMeanTau_s = 1.0;
 constexpr double kDvlMeanOutlierSigma = 10.0;
+// This many position-hold updates in a row refused by the gate mean the base travels (no sway
+// moves the centre away from its anchor like that): the hold is given up until the base is
+// still, and the velocity, pulled towards zero by the hold meanwhile, gets this sigma [m/s].
+constexpr std::uint32_t kMaxRejectedPositionHolds = 4;
+constexpr double kTravelVelocitySigma_m_s = 1.0;
 // Velocity sigma added when it restarts from a ping [m/s].
 constexpr double kVelocityRestartSigma_m_s = 0.05;
 // A NIS above this (per update) counts as this much in the noise-scale average (outliers).
@@ -90,6 +95,8 @@ void validate(const FilterConfig& c) {
           c.position_interval_s, "[0.1, 10] s");
   require(c.position_floor_m > 0.0 && c.position_floor_m <= 100.0, "position_floor_m",
           c.position_floor_m, "(0, 100] m");
+  require(c.position_hold_max_speed_m_s > 0.0 && c.position_hold_max_speed_m_s <= 10.0,
+          "position_hold_max_speed_m_s", c.position_hold_max_speed_m_s, "(0, 10] m/s");
   require(c.max_gap_s > 0.0 && c.max_gap_s <= 10.0, "max_gap_s", c.max_gap_s, "(0, 10] s");
   require(c.gravity_tolerance > 0.0 && c.gravity_tolerance <= 1.0, "gravity_tolerance",
           c.gravity_tolerance, "(0, 1]");
@@ -154,6 +161,8 @@ const char* to_string(BaseMotion motion) noexcept {
       return "swaying";
     case BaseMotion::kManeuvering:
       return "maneuvering";
+    case BaseMotion::kTravelling:
+      return "travelling";
   }
   return "unknown";
 }
@@ -219,9 +228,11 @@ void FilterAligner::restart() noexcept {
   navigation_.velocity = velocity_counters;
   navigation_.depth = depth_counters;
   const std::uint32_t status_restarts = status_.restarts;
+  const std::uint32_t travel_detections = status_.travel_detections;
   const std::uint64_t rejected = status_.rejected_updates;
   status_ = FilterStatus{};
   status_.restarts = status_restarts;
+  status_.travel_detections = travel_detections;
   status_.rejected_updates = rejected;
 }
 
@@ -393,6 +404,8 @@ void FilterAligner::reset_fine_state() noexcept {
   have_prev_accel_ = false;
   since_maneuver_s_ = 1e9;
   since_position_update_s_ = 0.0;
+  holding_place_ = true;
+  position_rejected_in_a_row_ = 0;
   pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
   gyro_nis_ewma_ = 3.0;
   accel_nis_ewma_ = 3.0;
@@ -566,6 +579,9 @@ void FilterAligner::process_block() noexcept {
 void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
                                  const Eigen::Vector3d& accel_mean, double T) noexcept {
   in_static_mode_ = true;
+  // Still again: the base holds a place (a new anchor when it moves off).
+  holding_place_ = true;
+  position_rejected_in_a_row_ = 0;
   nav_.v_n_m_s.setZero();
   // The attitude is held: only the biases wander.
   StateMatrix Qd = StateMatrix::Zero();
@@ -700,6 +716,19 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
     anchored_ = false;
     return;
   }
+  if (!holding_place_) {
+    // Travelling without a DVL: free inertial until still again.
+    status_.motion = BaseMotion::kTravelling;
+    anchored_ = false;
+    return;
+  }
+  if (!anchored_ && moving_after_maneuver()) {
+    // A turn of a travelling vehicle turns its velocity: the gyros and accelerometers see it.
+    holding_place_ = false;
+    ++status_.travel_detections;
+    status_.motion = BaseMotion::kTravelling;
+    return;
+  }
   if (!anchored_) {
     // After a maneuver the base may hold a new place: a new anchor.
     anchor_position(kReanchorSigma_m);
@@ -719,6 +748,17 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
   feed_back();
 }
 
+bool FilterAligner::moving_after_maneuver() const noexcept {
+  const Eigen::Vector2d v = nav_.v_n_m_s.head<2>();
+  // Horizontal sigma of v_est - v = w + [v x] phi.
+  const StateMatrix& P = kf_.covariance();
+  Eigen::Matrix<double, 2, S::kSize> J = Eigen::Matrix<double, 2, S::kSize>::Zero();
+  J.block<2, 3>(0, S::kVel) = Eigen::Matrix<double, 2, 3>::Identity();
+  J.block<2, 3>(0, S::kPhi) = skew(nav_.v_n_m_s).topRows<2>();
+  const double sigma = std::sqrt((J * P * J.transpose()).trace());
+  return v.norm() > std::max(config_.position_hold_max_speed_m_s, 3.0 * sigma);
+}
+
 void FilterAligner::position_update() noexcept {
   // The centre of rotation holds its place: the IMU is displaced by (C - C_anchor) l, so
   // z = p_est - (C_est - C_anchor) l_est = dp - (C - C_a) dl - [((C - C_a) l) x] phi + the
@@ -727,8 +767,6 @@ void FilterAligner::position_update() noexcept {
   const Eigen::Matrix3d C_change = nav_.q_nb.toRotationMatrix() - anchor_attitude_;
   const Eigen::Vector3d lever_n = C_change * lever_arm_b_m_;
   const Eigen::Vector3d z = nav_.p_n_m - lever_n;
-  const double a = std::min(1.0, config_.position_interval_s / kPositionStatsTau_s);
-  pos_z2_ += a * (z.cwiseAbs2() - pos_z2_);
   Matrix3x15 H = Matrix3x15::Zero();
   H.block<3, 3>(0, S::kPos).setIdentity();
   H.block<3, 3>(0, S::kLever) = -C_change;
@@ -741,7 +779,22 @@ void FilterAligner::position_update() noexcept {
     R(i, i) = var;
     status_.position_sigma_m[i] = std::sqrt(R(i, i));
   }
-  if (!kf_.update(z, H, R, kGate3Dof * 4.0)) ++status_.rejected_updates;
+  // The residual statistics learn from accepted residuals; a refused one may at most double
+  // them (a sway larger than the prior is learnt in a few seconds; a base that travels keeps
+  // being refused).
+  if (kf_.update(z, H, R, kGate3Dof * 4.0)) {
+    const double a = std::min(1.0, config_.position_interval_s / kPositionStatsTau_s);
+    pos_z2_ += a * (z.cwiseAbs2() - pos_z2_);
+    position_rejected_in_a_row_ = 0;
+    return;
+  }
+  ++status_.rejected_updates;
+  pos_z2_ = pos_z2_.cwiseMax(z.cwiseAbs2()).cwiseMin(2.0 * pos_z2_);
+  if (++position_rejected_in_a_row_ < kMaxRejectedPositionHolds) return;
+  holding_place_ = false;
+  position_rejected_in_a_row_ = 0;
+  ++status_.travel_detections;
+  reset_group(kf_.covariance(), S::kVel, kTravelVelocitySigma_m_s);
 }
 
 void FilterAligner::feed_back() noexcept {
@@ -779,8 +832,9 @@ void FilterAligner::update_solution() noexcept {
     solution_.state = AlignmentState::kCollecting;
   } else {
     // Aligned; while the vehicle maneuvers the heading is carried by the gyros alone.
-    solution_.state = status_.motion == BaseMotion::kManeuvering ? AlignmentState::kNavigating
-                                                                 : AlignmentState::kAligned;
+    const bool unaided =
+        status_.motion == BaseMotion::kManeuvering || status_.motion == BaseMotion::kTravelling;
+    solution_.state = unaided ? AlignmentState::kNavigating : AlignmentState::kAligned;
   }
   solution_.attitude_valid = true;
   const Eigen::Matrix3d C_nb = nav_.q_nb.toRotationMatrix();

@@ -40,6 +40,10 @@ struct FilterConfig {
   double position_interval_s = 1.0;
   /// Smallest position-hold sigma [m], (0, 100]; the filter raises it to what the residuals show.
   double position_floor_m = 0.01;
+  /// A base that holds a place comes out of a turn with about no velocity. Faster than this
+  /// (and beyond 3 sigma) after a maneuver, with no DVL, it travels: no position hold, free
+  /// inertial until still again (BaseMotion::kTravelling). [m/s], (0, 10]
+  double position_hold_max_speed_m_s = 0.2;
   /// A gap between samples longer than this restarts the alignment [s], (0, 10].
   double max_gap_s = 0.1;
   /// |mean accel| (1 s average) may differ from normal gravity by this fraction. (0, 1]
@@ -72,6 +76,9 @@ enum class BaseMotion : std::uint8_t {
   kStill = 1,        ///< still: earth-rate and gravity updates (the gyrocompass proper)
   kSwaying = 2,      ///< moving about a fixed place: strapdown with position-hold updates
   kManeuvering = 3,  ///< turning or tilting: strapdown only, no aiding
+  /// Moving away from its place with no DVL: the position hold's residuals grew beyond any sway
+  /// (travel); strapdown only, no aiding, until the base is still again or a DVL aids.
+  kTravelling = 4,
 };
 [[nodiscard]] const char* to_string(BaseMotion motion) noexcept;
 
@@ -94,6 +101,8 @@ struct FilterStatus {
   Eigen::Vector3d lever_arm_std_m = Eigen::Vector3d::Zero();
   std::uint64_t rejected_updates = 0;  ///< updates refused by the chi-square gate
   std::uint32_t restarts = 0;          ///< data gaps or faults that restarted the alignment
+  /// Times the position hold was given up because the base travelled (BaseMotion::kTravelling).
+  std::uint32_t travel_detections = 0;
   std::uint32_t relinearizations = 0;  ///< re-runs over the first data from a better start
 };
 
@@ -156,6 +165,8 @@ class FilterAligner {
                     double T) noexcept;
   void moving_block(double T, bool maneuvering) noexcept;
   void position_update() noexcept;
+  /// After a maneuver: the filter's speed says the base travels (position_hold_max_speed_m_s).
+  [[nodiscard]] bool moving_after_maneuver() const noexcept;
   /// The queued DVL ping and depth reading, if the block that just closed can use them.
   void aiding_updates(std::int64_t t_end_ns, const Eigen::Vector3d& gyro_mean) noexcept;
   void velocity_update(const Eigen::Vector3d& gyro_mean) noexcept;
@@ -212,6 +223,8 @@ class FilterAligner {
   bool have_prev_accel_ = false;
   double since_maneuver_s_ = 1e9;
   bool anchored_ = false;
+  bool holding_place_ = true;  // false once the position hold saw the base travel
+  std::uint32_t position_rejected_in_a_row_ = 0;
   double since_position_update_s_ = 0.0;
   Eigen::Vector3d pos_z2_ = Eigen::Vector3d::Zero();  // EWMA of position residual^2
   double gyro_nis_ewma_ = 3.0;
