@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <GeographicLib/Geodesic.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -159,6 +160,35 @@ TEST(Navigation, AStraightDvlRunFromRestDoesNotLearnAHeadingTheDataDoNotHold) {
     }
     EXPECT_GT(checks.back().distance_m, 200.0);
   }
+}
+
+// A DVL-aided run north at 3 m/s for 25 min (4.4 km): the filter's earth model follows the
+// dead-reckoned position, to the latitude a WGS84 geodesic of the true distance reaches.
+TEST(Navigation, TheEarthModelFollowsTheDeadReckonedPosition) {
+  Scenario s;
+  s.name = "north-run";
+  s.rate_hz = 50.0;
+  s.trajectory.speed_changes.push_back({60.0, 20.0, 3.0});
+  s.errors.seed = 4;
+  s.duration_s = 60.0 + 1500.0;
+  s.filter = filter_config(0.05, 30.0);
+  s.dvl = hal::sim::DvlModel{};
+  s.depth.reset();
+  FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));
+  double north_m = 0.0;
+  double earth_lat_deg = 0.0;
+  run<FilterAligner>(
+      s, filter, {}, [&](double, const FilterAligner& f, const hal::sim::TrajectoryModel& m) {
+        north_m = m.at(static_cast<double>(f.solution().t_ns) * 1e-9).position_n_m.x();
+        earth_lat_deg = f.earth().latitude_deg();
+      });
+  ASSERT_GT(north_m, 4300.0);
+  double lat2 = 0.0;
+  double lon2 = 0.0;
+  GeographicLib::Geodesic::WGS84().Direct(s.lat_deg, 0.0, 0.0, north_m, lat2, lon2);
+  EXPECT_GT(earth_lat_deg - s.lat_deg, 0.035);  // moved: 0.039 deg
+  EXPECT_NEAR(earth_lat_deg, lat2, 1.5e-3);     // refreshed every 1e-3 deg
+  EXPECT_TRUE(filter.navigation().velocity_aided);
 }
 
 TEST(Navigation, DepthAidingHoldsTheVerticalPositionOfADive) {

@@ -168,7 +168,11 @@ const char* to_string(BaseMotion motion) noexcept {
 }
 
 FilterAligner::FilterAligner(const FilterConfig& config, const EarthModel& earth)
-    : config_(config), earth_(earth), coarse_(earth) {
+    : config_(config),
+      earth_(earth),
+      earth_given_latitude_deg_(earth.latitude_deg()),
+      earth_given_height_m_(earth.height_m()),
+      coarse_(earth) {
   validate(config_);
   // Steps of the coarse stage (replayed), with room for a slower sample rate than step_s.
   replay_capacity_ = static_cast<std::size_t>(std::ceil(kRelinearizeUntil_s / config_.step_s)) + 16;
@@ -247,6 +251,9 @@ void FilterAligner::restart_after(const char* reason, std::int64_t t_ns) noexcep
 
 void FilterAligner::set_earth(const EarthModel& earth) noexcept {
   earth_ = earth;
+  earth_given_latitude_deg_ = earth.latitude_deg();
+  earth_given_height_m_ = earth.height_m();
+  earth_given_at_n_m_ = navigation_.position_n_m;
   coarse_ = InertialCoarseAligner(earth);
   if (!coarse_done_) {
     // The coarse fit depends on the place; start its integrals again from the kept steps.
@@ -419,7 +426,11 @@ void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
   nav_.q_nb = Eigen::Quaterniond(C0);
   nav_.q_nb.normalize();
   reset_fine_state();
-  // Navigation counts from here (again, after a re-linearisation).
+  // Navigation counts from here (again, after a re-linearisation); so does the earth model's
+  // movement.
+  earth_given_latitude_deg_ = earth_.latitude_deg();
+  earth_given_height_m_ = earth_.height_m();
+  earth_given_at_n_m_.setZero();
   position_offset_n_m_.setZero();
   position_offset_var_m2_ = 0.0;
   navigation_.distance_m = 0.0;
@@ -875,6 +886,7 @@ void FilterAligner::update_solution() noexcept {
     status_.lever_arm_std_m[i] = std::sqrt(P(S::kLever + i, S::kLever + i));
   }
   update_navigation();
+  follow_position();
   status_.gyro_noise_scale = std::max(1.0, gyro_nis_ewma_ / 3.0);
   status_.accel_noise_scale = std::max(1.0, accel_nis_ewma_ / 3.0);
 }
@@ -1015,6 +1027,24 @@ void FilterAligner::update_navigation() noexcept {
     n.position_cov_m2(0, 0) += along_m * along_m;
     n.position_cov_m2(1, 1) += along_m * along_m;
   }
+}
+
+void FilterAligner::follow_position() noexcept {
+  if (!velocity_aided() || !navigation_.valid) return;
+  // The moved position from the given one, over the WGS84 radii there (a first-order step is
+  // enough: the model is refreshed every 100 m).
+  const Eigen::Vector3d moved = navigation_.position_n_m - earth_given_at_n_m_;
+  if (!moved.allFinite()) return;
+  const double latitude_deg = std::clamp(
+      earth_given_latitude_deg_ + moved.x() / earth_.meridian_radius_m() / kRadPerDeg, -90.0, 90.0);
+  const double height_m = std::clamp(earth_given_height_m_ - moved.z(), -12000.0, 20000.0);
+  constexpr double kRefreshLatitude_deg = 1e-3;  // about 110 m
+  constexpr double kRefreshHeight_m = 10.0;
+  if (std::abs(latitude_deg - earth_.latitude_deg()) < kRefreshLatitude_deg &&
+      std::abs(height_m - earth_.height_m()) < kRefreshHeight_m) {
+    return;
+  }
+  earth_ = EarthModel(latitude_deg, height_m);  // in range by the clamps: does not throw
 }
 
 bool FilterAligner::add_velocity(const VelocityMeasurement& v) noexcept {

@@ -135,7 +135,10 @@ class FilterAligner {
   [[nodiscard]] const FilterStatus& status() const noexcept { return status_; }
   /// Starts again (a command): state kWaiting until the next valid sample; counters kept.
   void restart() noexcept;
-  /// New position: gravity and earth rate follow; the estimate is kept.
+  /// New position: gravity and earth rate follow; the estimate is kept. While DVL-aided the
+  /// filter then moves its earth model with the dead-reckoned position itself (latitude from
+  /// the north displacement, height from the down one), so a long run north keeps the earth
+  /// rate and gravity of where the vehicle is.
   void set_earth(const EarthModel& earth) noexcept;
   [[nodiscard]] const FilterConfig& config() const noexcept { return config_; }
   [[nodiscard]] const EarthModel& earth() const noexcept { return earth_; }
@@ -177,6 +180,8 @@ class FilterAligner {
   /// The newest valid ping says the vehicle travels: no still blocks, no position hold.
   [[nodiscard]] bool travelling() const noexcept;
   void update_navigation() noexcept;
+  /// Moves earth_ with the dead-reckoned position (DVL-aided only).
+  void follow_position() noexcept;
   void feed_back() noexcept;
   /// The IMU's position now becomes the anchor (position 0, error sigma_m).
   void anchor_position(double sigma_m) noexcept;
@@ -188,6 +193,11 @@ class FilterAligner {
 
   FilterConfig config_;
   EarthModel earth_;
+  // Where the earth model was last given (set_earth or construction), and the navigation
+  // position then (NED from the start) [m]: the dead-reckoned position moves the model.
+  double earth_given_latitude_deg_ = 0.0;
+  double earth_given_height_m_ = 0.0;
+  Eigen::Vector3d earth_given_at_n_m_ = Eigen::Vector3d::Zero();
   StepAccumulator accumulator_;
   InertialCoarseAligner coarse_;
   ErrorStateFilter kf_;
