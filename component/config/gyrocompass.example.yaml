@@ -83,7 +83,7 @@ publish:
   heading_rate_hz: 10.0
   # Health publish rate; [0.01, 10] Hz
   health_rate_hz: 1.0
-  # Navigation rate (device time) while the filter runs; 0 = not published; [0, 100] Hz
+  # Navigation rate (device time) while the filter runs; 0 = not published; 1 on a slow tether (docs/tether.md); [0, 100] Hz
   navigation_rate_hz: 10.0
   # Attitude rate (device time), plus every state change; 0 = with every Heading; 1 on a slow tether (docs/tether.md); [0, 100] Hz
   attitude_rate_hz: 0.0

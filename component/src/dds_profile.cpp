@@ -108,6 +108,10 @@ bool apply_tether_rates(config::Config& config) noexcept {
     config.health_rate_hz = kTetherHealthRateHz;
     changed = true;
   }
+  if (config.navigation_rate_hz == defaults.navigation_rate_hz) {
+    config.navigation_rate_hz = kTetherNavigationRateHz;
+    changed = true;
+  }
   return changed;
 }
 

@@ -14,6 +14,7 @@ using component::apply_tether_rates;
 using component::cyclonedds_uri_for;
 using component::kTetherAttitudeRateHz;
 using component::kTetherHealthRateHz;
+using component::kTetherNavigationRateHz;
 using component::tether_profile_fragment;
 
 TEST(TetherProfile, FragmentIsOneUriElementWithTheTetherSettings) {
@@ -53,12 +54,14 @@ TEST(TetherProfile, UnknownProfileIsRefusedByName) {
   }
 }
 
-TEST(TetherRates, TheTetherSetSlowsAttitudeAndHealthLeftAtTheirDefaults) {
+TEST(TetherRates, TheTetherSetSlowsAttitudeHealthAndNavigationLeftAtTheirDefaults) {
   config::Config config;
   config.dds_profile = "tether";
   EXPECT_TRUE(apply_tether_rates(config));
   EXPECT_DOUBLE_EQ(config.attitude_rate_hz, kTetherAttitudeRateHz);
   EXPECT_DOUBLE_EQ(config.health_rate_hz, kTetherHealthRateHz);
+  EXPECT_DOUBLE_EQ(config.navigation_rate_hz, kTetherNavigationRateHz);
+  EXPECT_LT(config.navigation_rate_hz, config::Config{}.navigation_rate_hz);
   EXPECT_DOUBLE_EQ(config.heading_rate_hz, config::Config{}.heading_rate_hz);
 }
 
@@ -67,9 +70,11 @@ TEST(TetherRates, RatesSetByTheUserAndOtherProfilesAreKept) {
   config.dds_profile = "tether";
   config.attitude_rate_hz = 5.0;
   config.health_rate_hz = 0.5;
+  config.navigation_rate_hz = 2.0;
   EXPECT_FALSE(apply_tether_rates(config));
   EXPECT_DOUBLE_EQ(config.attitude_rate_hz, 5.0);
   EXPECT_DOUBLE_EQ(config.health_rate_hz, 0.5);
+  EXPECT_DOUBLE_EQ(config.navigation_rate_hz, 2.0);
   config::Config plain;
   EXPECT_FALSE(apply_tether_rates(plain));
   EXPECT_DOUBLE_EQ(plain.health_rate_hz, config::Config{}.health_rate_hz);

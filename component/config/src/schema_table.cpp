@@ -247,7 +247,8 @@ const std::array kEntries = {
     Entry{.key = "publish.navigation_rate_hz",
           .bounds = closed(0, 100),
           .unit = "Hz",
-          .description = "Navigation rate (device time) while the filter runs; 0 = not published",
+          .description = "Navigation rate (device time) while the filter runs; 0 = not published; "
+                         "1 on a slow tether (docs/tether.md)",
           GC_NUMBER(c.navigation_rate_hz)},
     Entry{.key = "publish.attitude_rate_hz",
           .bounds = closed(0, 100),

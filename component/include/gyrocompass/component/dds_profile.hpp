@@ -54,10 +54,14 @@ void select_run_sizing();
 /// third of 100 kbit/s (docs/tether.md).
 inline constexpr double kTetherAttitudeRateHz = 1.0;
 inline constexpr double kTetherHealthRateHz = 0.2;
+/// Navigation (velocity and position while DVL-aided, ~300 B a sample) at 1 Hz: 2.4 kbit/s.
+inline constexpr double kTetherNavigationRateHz = 1.0;
 
 /// With dds.profile "tether": Attitude at kTetherAttitudeRateHz where publish.attitude_rate_hz
 /// is still its default (0 = with every Heading), Health at kTetherHealthRateHz where
-/// publish.health_rate_hz is still its default (1 Hz). Rates set to anything else are kept.
+/// publish.health_rate_hz is still its default (1 Hz), Navigation at kTetherNavigationRateHz
+/// where publish.navigation_rate_hz is still its default (10 Hz). Rates set to anything else
+/// are kept.
 /// Returns true if a rate was changed. Other profiles: no change.
 bool apply_tether_rates(config::Config& config) noexcept;
 
