@@ -67,6 +67,11 @@ inline constexpr std::uint32_t kInputsNorthFinding = 194;
 inline constexpr std::uint32_t kAidingInputs = 184;
 inline constexpr std::uint32_t kAidingTriad = 185;
 inline constexpr std::uint32_t kAidingNavigation = 186;
+// tests/component/aiding_cli.sh (domain passed by CMake)
+inline constexpr std::uint32_t kAidingCli = 187;
+// tests/interop/fastdds_aiding_test.cpp
+inline constexpr std::uint32_t kFastDdsAidingInputs = 188;
+inline constexpr std::uint32_t kFastDdsNavigation = 189;
 // tests/component/cli_test.cpp (were 161-163, shared with e2e)
 inline constexpr std::uint32_t kCliBadSource = 195;
 inline constexpr std::uint32_t kCliGarbage = 196;
@@ -80,6 +85,7 @@ inline constexpr std::uint32_t kNmeaPynmea2Second = 212;
 // tests/component/monitor_tmux.sh (uses this and the next id)
 inline constexpr std::uint32_t kMonitorTmux = 214;
 inline constexpr std::uint32_t kMonitorTmuxSecond = 215;
+inline constexpr std::uint32_t kMonitorTmuxNavigation = 216;  // its Navigation phase
 // tests/soak (gyrocompass_soak_2min), tests/faults/input_flood_test.sh (ids set in their
 // CMakeLists.txt / script)
 inline constexpr std::uint32_t kSoak = 223;
@@ -130,6 +136,9 @@ inline constexpr std::array kAll{
     kAidingInputs,
     kAidingTriad,
     kAidingNavigation,
+    kAidingCli,
+    kFastDdsAidingInputs,
+    kFastDdsNavigation,
     kCliBadSource,
     kCliGarbage,
     kCliEmpty,
@@ -144,6 +153,7 @@ inline constexpr std::array kAll{
     kNmeaPynmea2Second,
     kMonitorTmux,
     kMonitorTmuxSecond,
+    kMonitorTmuxNavigation,
 };
 
 consteval bool all_distinct() {
