@@ -48,6 +48,13 @@ add_test(NAME gyrocompass_inputs_cli
           ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${inputs_cli_domain})
 set_tests_properties(gyrocompass_inputs_cli PROPERTIES LABELS "cli;e2e" TIMEOUT 120)
 
+# `gyrocompass send --topic Velocity|Depth` against `gyrocompass run` (filter; child processes).
+gyrocompass_test_domain(aiding_cli_domain AidingCli)
+add_test(NAME gyrocompass_aiding_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/aiding_cli.sh $<TARGET_FILE:gyrocompass>
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${aiding_cli_domain})
+set_tests_properties(gyrocompass_aiding_cli PROPERTIES LABELS "cli;e2e" TIMEOUT 300)
+
 gyrocompass_add_gtest(gyrocompass_cli_tests
   SOURCES cli_test.cpp
   LIBS gyrocompass_component_test_support nlohmann_json::nlohmann_json
