@@ -12,7 +12,9 @@ MonitorCommand::MonitorCommand(CLI::App& parent) {
   command_ = parent.add_subcommand(
       "monitor",
       "Show every gyrocompass on a DDS domain on one terminal screen (sensor_id, state, heading "
-      "+/- sigma, progress, source, device, rates, errors, readers), from Heading and Health");
+      "+/- sigma, progress, source, device, rates, errors, readers), from Heading and Health; "
+      "with the filter also DVL/depth aiding, speed, position from the start and the aiding "
+      "counters, from Navigation and Health");
   command_->add_option("--domain", domain_id_, "DDS domain id, [0, 232]")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();

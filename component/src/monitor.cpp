@@ -46,17 +46,63 @@ constexpr std::array kColumns = {
     Column{"SENSOR_ID", 16}, Column{"STATE", 15},  Column{"HEADING", 17}, Column{"PROGRESS", 24},
     Column{"SOURCE", 8},     Column{"DEVICE", 14}, Column{"RATE_HZ", 11}, Column{"ERRORS", 6},
     Column{"READERS", 7},    Column{"AGE_S", 5}};
+// The navigation table (alignment.method filter): Navigation and the aiding counters of Health.
+constexpr std::array kNavigationColumns = {
+    Column{"NAVIGATION", 16},           Column{"DVL_AIDED", 9},
+    Column{"DEPTH_AIDED", 11},          Column{"SPEED_M_S", 9},
+    Column{"HORIZONTAL_M", 19},         Column{"DVL_USED/GATED/REJ", 18},
+    Column{"DEPTH_USED/GATED/REJ", 20}, Column{"AGE_S", 5}};
 
-std::string line_of(const std::array<std::string, kColumns.size()>& cells) {
+template <std::size_t N>
+std::string line_of(const std::array<Column, N>& columns, const std::array<std::string, N>& cells) {
   std::string line;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0) line += ' ';
     line += cells[i];
-    if (i + 1 < cells.size() && cells[i].size() < kColumns[i].width) {
-      line.append(kColumns[i].width - cells[i].size(), ' ');
+    if (i + 1 < cells.size() && cells[i].size() < columns[i].width) {
+      line.append(columns[i].width - cells[i].size(), ' ');
     }
   }
   return line;
+}
+
+template <std::size_t N>
+std::string header_of(const std::array<Column, N>& columns) {
+  std::array<std::string, N> header;
+  for (std::size_t i = 0; i < N; ++i) header[i] = columns[i].header;
+  return line_of(columns, header);
+}
+
+std::string counts(std::uint64_t used, std::uint64_t gated, std::uint64_t rejected) {
+  return format("%llu/%llu/%llu", static_cast<unsigned long long>(used),
+                static_cast<unsigned long long>(gated), static_cast<unsigned long long>(rejected));
+}
+
+const char* yes_no(bool b) { return b ? "yes" : "no"; }
+
+// The navigation table, or "" when no sensor runs the filter or sent Navigation.
+std::string navigation_table(const MonitorRows& rows, std::int64_t now_ns) {
+  std::string lines;
+  for (const auto& [id, row] : rows) {
+    if (!row.has_navigation && row.alignment_method != "filter") continue;
+    const bool nav = row.has_navigation;
+    const std::array<std::string, kNavigationColumns.size()> cells = {
+        id,
+        nav ? yes_no(row.velocity_aided) : "-",
+        nav ? yes_no(row.depth_aided) : "-",
+        nav ? format("%.2f", row.speed_m_s) : "-",
+        nav ? format("%.2f +/- %.2f", row.horizontal_m, row.horizontal_sigma_m) : "-",
+        row.has_health ? counts(row.velocities_used, row.velocities_gated, row.velocities_rejected)
+                       : "-",
+        row.has_health ? counts(row.depths_used, row.depths_gated, row.depths_rejected) : "-",
+        nav ? format("%.1f", static_cast<double>(now_ns - row.navigation_seen_ns) / 1e9) : "-"};
+    lines += line_of(kNavigationColumns, cells) + '\n';
+  }
+  if (lines.empty()) return {};
+  return header_of(kNavigationColumns) + '\n' + lines +
+         "HORIZONTAL_M = horizontal distance from where the filter started +/- sqrt(var N + var "
+         "E); USED by the filter, GATED = refused by its innovation gate, REJ = refused by the "
+         "component (range, stamp)\n";
 }
 
 std::string progress_text(const MonitorRow& row) {
@@ -94,15 +140,33 @@ void update_row(MonitorRow& row, const gyrocompass_Health& health, std::int64_t 
   row.heading_readers = health.heading_readers;
   row.attitude_readers = health.attitude_readers;
   row.health_readers = health.health_readers;
+  row.alignment_method = text(health.alignment_method);
+  row.velocities_used = health.velocities_used;
+  row.velocities_gated = health.velocities_gated;
+  row.velocities_rejected = health.velocities_rejected;
+  row.depths_used = health.depths_used;
+  row.depths_gated = health.depths_gated;
+  row.depths_rejected = health.depths_rejected;
+}
+
+void update_row(MonitorRow& row, const gyrocompass_Navigation& navigation, std::int64_t now_ns) {
+  row.has_navigation = true;
+  row.navigation_seen_ns = now_ns;
+  row.velocity_aided = navigation.velocity_aided;
+  row.depth_aided = navigation.depth_aided;
+  const double* v = navigation.velocity_ned_m_s;
+  row.speed_m_s = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  row.horizontal_m = std::hypot(navigation.position_ned_m[0], navigation.position_ned_m[1]);
+  // var N + var E: elements (0, 0) and (1, 1) of the row-major 3x3.
+  row.horizontal_sigma_m =
+      std::sqrt(navigation.position_covariance_m2[0] + navigation.position_covariance_m2[4]);
 }
 
 std::string render_monitor(const MonitorRows& rows, std::uint32_t domain_id, std::int64_t now_ns,
                            bool tether) {
   std::string out = format("gyrocompass monitor: DDS domain %u%s, %zu gyrocompass(es)\n", domain_id,
                            tether ? " (tether profile)" : "", rows.size());
-  std::array<std::string, kColumns.size()> header;
-  for (std::size_t i = 0; i < kColumns.size(); ++i) header[i] = kColumns[i].header;
-  out += line_of(header) + '\n';
+  out += header_of(kColumns) + '\n';
   if (rows.empty()) out += "(waiting for Heading or Health samples)\n";
   std::string errors;
   for (const auto& [id, row] : rows) {
@@ -122,12 +186,13 @@ std::string render_monitor(const MonitorRows& rows, std::uint32_t domain_id, std
             ? format("%u/%u/%u", row.heading_readers, row.attitude_readers, row.health_readers)
             : "-",
         format("%.1f", static_cast<double>(now_ns - seen) / 1e9)};
-    out += line_of(cells) + '\n';
+    out += line_of(kColumns, cells) + '\n';
     if (!row.last_error.empty()) errors += "  " + id + ": " + row.last_error + '\n';
   }
   out +=
       "READERS = matched Heading/Attitude/Health readers; ERRORS = CRC + parse + I/O + publish\n";
   if (!errors.empty()) out += "last errors:\n" + errors;
+  out += navigation_table(rows, now_ns);
   return out;
 }
 
@@ -139,6 +204,9 @@ int run_monitor(const MonitorOptions& options, runtime::StopFlag& stop) {
   dds::Reader<gyrocompass_Heading> headings(participant, heading_topic,
                                             latest_value_reader_qos(16, Ownership::kShared));
   dds::Reader<gyrocompass_Health> healths(participant, health_topic, status_reader_qos());
+  dds::Topic<gyrocompass_Navigation> navigation_topic(participant, kNavigationTopic);
+  dds::Reader<gyrocompass_Navigation> navigations(participant, navigation_topic,
+                                                  latest_value_reader_qos(16, Ownership::kShared));
 
   MonitorRows rows;
   const auto period = duration_cast<nanoseconds>(duration<double>(options.refresh_s));
@@ -154,6 +222,9 @@ int run_monitor(const MonitorOptions& options, runtime::StopFlag& stop) {
     });
     healths.take([&](const gyrocompass_Health& h, const dds_sample_info_t&) {
       update_row(rows[text(h.sensor_id)], h, now);
+    });
+    navigations.take([&](const gyrocompass_Navigation& n, const dds_sample_info_t&) {
+      update_row(rows[text(n.sensor_id)], n, now);
     });
     if (now >= next_frame) {
       const std::string frame = render_monitor(rows, options.domain_id, now, options.tether);

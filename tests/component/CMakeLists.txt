@@ -85,8 +85,9 @@ add_dependencies(gyrocompass_align_live_tests gyrocompass)
 gyrocompass_test_program(tmux tmux "the monitor test (gyrocompass_monitor_tmux)")
 # `gyrocompass monitor` in tmux against two `run`s (two DDS domains; docs/monitor.md).
 gyrocompass_test_domain(monitor_domain MonitorTmux)
+gyrocompass_test_domain(monitor_nav_domain MonitorTmuxNavigation)
 add_test(NAME gyrocompass_monitor_tmux
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_tmux.sh $<TARGET_FILE:gyrocompass>
-          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${monitor_domain})
-set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 300
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${monitor_domain} ${monitor_nav_domain})
+set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 600
   SKIP_RETURN_CODE 77)

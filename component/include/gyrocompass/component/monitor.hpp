@@ -1,8 +1,8 @@
 #pragma once
 
 // `gyrocompass monitor`: one terminal screen listing every gyrocompass on a DDS domain, from
-// their Heading and Health samples (docs/monitor.md). The screen is a pure function of the rows
-// (render_monitor), so it is tested without DDS or a terminal.
+// their Heading, Health and Navigation samples (docs/monitor.md). The screen is a pure function of
+// the rows (render_monitor), so it is tested without DDS or a terminal.
 
 #include <gyrocompass.h>
 
@@ -14,7 +14,7 @@
 
 namespace gyrocompass::component {
 
-/// What the monitor knows of one sensor_id, from its latest Heading and Health.
+/// What the monitor knows of one sensor_id, from its latest Heading, Health and Navigation.
 struct MonitorRow {
   bool has_heading = false;
   bool has_health = false;
@@ -37,15 +37,34 @@ struct MonitorRow {
   std::uint32_t heading_readers = 0;
   std::uint32_t attitude_readers = 0;
   std::uint32_t health_readers = 0;
+  // Health: the aiding inputs (Velocity, Depth) and the method that uses them
+  std::string alignment_method;
+  std::uint64_t velocities_used = 0;      ///< by the filter
+  std::uint64_t velocities_gated = 0;     ///< refused by the filter's innovation gate
+  std::uint64_t velocities_rejected = 0;  ///< refused by the component (range, stamp, triad)
+  std::uint64_t depths_used = 0;
+  std::uint64_t depths_gated = 0;
+  std::uint64_t depths_rejected = 0;
+  // Navigation (alignment.method filter)
+  bool has_navigation = false;
+  std::int64_t navigation_seen_ns = 0;  ///< steady clock when the last Navigation arrived
+  bool velocity_aided = false;
+  bool depth_aided = false;
+  double speed_m_s = 0.0;           ///< |velocity_ned_m_s|
+  double horizontal_m = 0.0;        ///< hypot(north, east) of position_ned_m: from the start
+  double horizontal_sigma_m = 0.0;  ///< sqrt(var N + var E) of position_covariance_m2 (DRMS)
 };
 
 using MonitorRows = std::map<std::string, MonitorRow>;  ///< by sensor_id
 
 void update_row(MonitorRow& row, const gyrocompass_Heading& heading, std::int64_t now_ns);
 void update_row(MonitorRow& row, const gyrocompass_Health& health, std::int64_t now_ns);
+void update_row(MonitorRow& row, const gyrocompass_Navigation& navigation, std::int64_t now_ns);
 
 /// The screen: a title line, a header and one line per sensor_id (sorted), then the last error of
-/// each sensor that has one. No terminal control characters (run_monitor adds them).
+/// each sensor that has one, then (when a sensor runs the filter or sent Navigation) a second
+/// table of the navigation and aiding columns, one line per such sensor_id. No terminal control
+/// characters (run_monitor adds them).
 /// @param now_ns steady clock now, for the AGE column (seconds since the last sample)
 [[nodiscard]] std::string render_monitor(const MonitorRows& rows, std::uint32_t domain_id,
                                          std::int64_t now_ns, bool tether);
@@ -58,8 +77,8 @@ struct MonitorOptions {
   bool tether = false;      ///< shown in the title (the profile is selected by the caller)
 };
 
-/// Subscribes to Heading and Health on `options.domain_id` and writes a frame to stdout every
-/// refresh_s until `stop` or duration_s. Returns 0. @throws dds::Error when an entity fails.
+/// Subscribes to Heading, Health and Navigation on `options.domain_id` and writes a frame to stdout
+/// every refresh_s until `stop` or duration_s. Returns 0. @throws dds::Error when an entity fails.
 int run_monitor(const MonitorOptions& options, runtime::StopFlag& stop);
 
 }  // namespace gyrocompass::component
