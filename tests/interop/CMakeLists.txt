@@ -2,7 +2,7 @@
 # fastddsgen from the project's own IDL (idl/gyrocompass.idl and idl/ros2/ros2_messages.idl),
 # receives what `gyrocompass run` (Cyclone DDS) publishes, and writes the inputs it reads; a
 # ROS 2-layout reader (ros2/, written from the ROS 2 message definitions) reads the mirror.
-# DDS domains 180-181 and 230-232 (183: the Cyclone-only ROS 2 mirror test).
+# DDS domains 180-181, 188-189 and 230-232 (183: the Cyclone-only ROS 2 mirror test).
 # Built only when Fast DDS (Debian libfastrtps-dev) and fastddsgen are installed; otherwise
 # configuring fails with GYROCOMPASS_REQUIRE_ALL=ON (CI), or the test is registered anyway and
 # reports itself SKIPPED.
@@ -55,11 +55,12 @@ target_link_libraries(gyrocompass_fastdds_types PUBLIC fastrtps fastcdr)
 
 # Domains: 180-181 Cyclone -> Fast DDS Heading/Attitude and the mirror with generated ROS types;
 # 230 Fast DDS -> gyrocompass (Position, Command); 231 Health, ImuSample, Calibration; 232 the
-# mirror read with types written from the ROS 2 message definitions (ros2/). Cyclone caps domain
-# ids at 232, so this is the end of the range.
+# mirror read with types written from the ROS 2 message definitions (ros2/); 188-189 Fast DDS ->
+# gyrocompass Velocity and Depth, gyrocompass -> Fast DDS Navigation and the Odometry mirror.
+# Cyclone caps domain ids at 232, so this is the end of the range.
 gyrocompass_add_gtest(gyrocompass_interop_tests
   SOURCES fastdds_interop_test.cpp fastdds_inputs_test.cpp fastdds_status_topics_test.cpp
-    ros2_layout_reader_test.cpp fastdds_asan_options.cpp
+    fastdds_aiding_test.cpp ros2_layout_reader_test.cpp fastdds_asan_options.cpp
   LIBS gyrocompass_fastdds_types gyrocompass::estimator gyrocompass_component_test_support
     nlohmann_json::nlohmann_json
   LABELS interop)
