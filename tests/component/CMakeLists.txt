@@ -48,6 +48,13 @@ add_test(NAME gyrocompass_inputs_cli
           ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${inputs_cli_domain})
 set_tests_properties(gyrocompass_inputs_cli PROPERTIES LABELS "cli;e2e" TIMEOUT 120)
 
+# `gyrocompass send --topic Velocity|Depth` against `gyrocompass run` (filter; child processes).
+gyrocompass_test_domain(aiding_cli_domain AidingCli)
+add_test(NAME gyrocompass_aiding_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/aiding_cli.sh $<TARGET_FILE:gyrocompass>
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${aiding_cli_domain})
+set_tests_properties(gyrocompass_aiding_cli PROPERTIES LABELS "cli;e2e" TIMEOUT 300)
+
 gyrocompass_add_gtest(gyrocompass_cli_tests
   SOURCES cli_test.cpp
   LIBS gyrocompass_component_test_support nlohmann_json::nlohmann_json
@@ -78,8 +85,9 @@ add_dependencies(gyrocompass_align_live_tests gyrocompass)
 gyrocompass_test_program(tmux tmux "the monitor test (gyrocompass_monitor_tmux)")
 # `gyrocompass monitor` in tmux against two `run`s (two DDS domains; docs/monitor.md).
 gyrocompass_test_domain(monitor_domain MonitorTmux)
+gyrocompass_test_domain(monitor_nav_domain MonitorTmuxNavigation)
 add_test(NAME gyrocompass_monitor_tmux
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_tmux.sh $<TARGET_FILE:gyrocompass>
-          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${monitor_domain})
-set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 300
+          ${GYROCOMPASS_TEST_CYCLONEDDS_XML} ${monitor_domain} ${monitor_nav_domain})
+set_tests_properties(gyrocompass_monitor_tmux PROPERTIES LABELS "cli;e2e;clients" TIMEOUT 600
   SKIP_RETURN_CODE 77)
