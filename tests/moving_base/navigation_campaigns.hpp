@@ -79,6 +79,9 @@ struct DriftFigures {
   double max_drift_deg = 0.0;  ///< max over seeds and minutes of |e(t) - e(300 s)|
   double max_ratio = 0.0;      ///< max over seeds and minutes of |error| / sigma
   long beyond_3sigma = 0;      ///< minute checks with |error| > 3 sigma
+  /// Seeds with a check beyond 3 sigma, and the most any of them was at 300 s [sigma].
+  int seeds_beyond_3sigma = 0;
+  double worst_start_ratio_of_those = 0.0;
   long checks = 0;
   int seeds = 0;
 };
@@ -88,21 +91,34 @@ struct DriftFigures {
 /// the vehicle also runs at 1 m/s (from 305 s), so nothing but the IMU knows where it is: free
 /// inertial, the "unaided". Otherwise it turns on its place, held there by the filter
 /// (the position hold keeps north finding going, so the error is re-estimated, not drifting).
+/// The checks run every minute from 300 s to 3840 s: in the last minute the turns have
+/// stopped and the travelling vehicle's straight run looks still to the IMU, so it aligns again
+/// (the tilt it measures then tells the heading error the hour built up), which is not drift.
 inline DriftFigures drift_campaign(int seeds, bool travelling) {
   DriftFigures f;
   double sum = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    Scenario s = maneuvers(static_cast<std::uint64_t>(seed), 300.0, 3600.0, 0.05);
+    // The surge oscillation is left out here: its hundreds of speed changes make an hour of
+    // simulation several times slower (the 10 min maneuvers campaign has it).
+    Scenario s = maneuvers(static_cast<std::uint64_t>(seed), 300.0, 3600.0, 0.05, false);
     if (travelling) s.trajectory.speed_changes.push_back({305.0, 20.0, 1.0});
     estimator::FilterAligner filter(s.filter, estimator::EarthModel(s.lat_deg, s.height_m));
     std::vector<double> times;
-    for (double t = 300.0; t <= 3900.0 + 1e-9; t += 60.0) times.push_back(t);
+    for (double t = 300.0; t <= 3840.0 + 1e-9; t += 60.0) times.push_back(t);
     const auto checks = run(s, filter, times);
+    bool beyond = false;
     for (const Check& c : checks) {
       const double ratio = std::abs(c.heading_error_deg) / c.heading_std_deg;
       f.max_ratio = std::max(f.max_ratio, ratio);
       f.beyond_3sigma += ratio > 3.0 ? 1 : 0;
+      beyond = beyond || ratio > 3.0;
       ++f.checks;
+    }
+    if (beyond) {
+      ++f.seeds_beyond_3sigma;
+      f.worst_start_ratio_of_those =
+          std::max(f.worst_start_ratio_of_those,
+                   std::abs(checks.front().heading_error_deg) / checks.front().heading_std_deg);
     }
     const double drift = checks.back().heading_error_deg - checks.front().heading_error_deg;
     sum += drift * drift;

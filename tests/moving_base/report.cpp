@@ -328,11 +328,12 @@ int main(int argc, char** argv) {
     const bool ok = f.max_drift_deg <= 0.1 && f.beyond_3sigma == 0;
     std::printf(
         "| 1 h unaided: turns at 1 m/s without DVL after 300 s still, bias 0.05 deg/h | filter | "
-        "every minute | %d | - |  |  | %.2f |  | heading drift beyond the error at 300 s: max "
-        "abs(e(t) - e(300 s)) %.3f (<= 0.1), e(1 h) - e(300 s) RMS %.3f; %ld of %ld minute "
-        "checks beyond 3 sigma (0) | - | %s |\n",
+        "every minute, 300-3840 s | %d | - |  |  | %.2f |  | heading drift beyond the error at "
+        "300 s: max abs(e(t) - e(300 s)) %.3f (<= 0.1), e(3840 s) - e(300 s) RMS %.3f; %ld of %ld "
+        "minute checks beyond 3 sigma (0), in %d seed(s) that were already %.2f sigma off at "
+        "300 s | - | %s |\n",
         f.seeds, f.max_ratio, f.max_drift_deg, f.rms_drift_1h_deg, f.beyond_3sigma, f.checks,
-        ok ? "pass" : "fail");
+        f.seeds_beyond_3sigma, f.worst_start_ratio_of_those, ok ? "pass" : "fail");
   }
   if (wanted(names, "hover")) {
     const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 30), false);

@@ -141,7 +141,7 @@ inline Scenario vibration(std::uint64_t seed, double duration_s) {
 /// IMU 1.1 m from the centre of rotation, and a surge oscillation of +/-0.1 m/s at 12 s (about
 /// +/-0.2 m back and forth along the heading). Calibrated gyro (prior 0.01 deg/h).
 inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double moving_s = 600.0,
-                          double prior_deg_h = 0.01) {
+                          double prior_deg_h = 0.01, bool surge = true) {
   Scenario s = still(seed, still_s + moving_s, prior_deg_h);
   s.name = "maneuvers";
   std::mt19937_64 rng(seed * 9973 + 17);
@@ -164,6 +164,7 @@ inline Scenario maneuvers(std::uint64_t seed, double still_s = 300.0, double mov
     sign = -sign;
   }
   t.maneuvers.push_back({still_s + moving_s - 3.5, 3.5, 0.0, 0.0, -roll});
+  if (!surge) return s;
   // Surge: +0.1, then -0.2, +0.2, ... m/s each over half a 12 s period, back to 0 at the end.
   constexpr double kSurge_m_s = 0.1;
   double speed = 0.0;
