@@ -99,25 +99,43 @@ TEST(AtomicFile, SaveCalibrationErrorIsACalibrationFileError) {
                tools::CalibrationFileError);
 }
 
-// Forks a child that runs `write(i)` for i = 0, 1, 2, ... until killed; kills it with SIGKILL
-// after a random delay, `rounds` times, and calls `check()` after each kill.
+// Forks a child that runs `write(i)` for i = 0, 1, 2, ... until killed, and kills it with
+// SIGKILL `rounds` times, calling `check()` after each kill. The child reports every finished
+// write through a pipe; the parent waits for one or two of them (so the file has been replaced
+// at least once, however slow a loaded machine under ASan is), then kills it after a random
+// delay, mostly in the middle of a later write.
 template <typename Write, typename Check>
 void kill_while_writing(int rounds, int max_delay_us, Write write, Check check) {
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int> delay_us(0, max_delay_us);
+  std::uniform_int_distribution<int> writes_first(1, 2);
   for (int round = 0; round < rounds; ++round) {
+    int done[2] = {-1, -1};
+    ASSERT_EQ(::pipe(done), 0);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
-      for (unsigned i = static_cast<unsigned>(round);; ++i) write(i);
+      ::close(done[0]);
+      for (unsigned i = static_cast<unsigned>(round);; ++i) {
+        write(i);
+        const char one = 1;
+        if (::write(done[1], &one, 1) != 1) ::_exit(3);
+      }
     }
+    ::close(done[1]);
+    const int wanted = writes_first(rng);
+    int finished = 0;
+    char byte = 0;
+    while (finished < wanted && ::read(done[0], &byte, 1) == 1) ++finished;
     std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ::close(done[0]);
     // Killed, not exited: the write loop never ends by itself (an exception would abort).
     ASSERT_TRUE(WIFSIGNALED(status)) << "child status " << status;
     ASSERT_EQ(WTERMSIG(status), SIGKILL);
+    ASSERT_EQ(finished, wanted) << "the child stopped writing";
     check(round);
   }
 }
