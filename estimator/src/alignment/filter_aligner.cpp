@@ -761,13 +761,16 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
 
 bool FilterAligner::moving_after_maneuver() const noexcept {
   const Eigen::Vector2d v = nav_.v_n_m_s.head<2>();
-  // Horizontal sigma of v_est - v = w + [v x] phi.
-  const StateMatrix& P = kf_.covariance();
-  Eigen::Matrix<double, 2, S::kSize> J = Eigen::Matrix<double, 2, S::kSize>::Zero();
-  J.block<2, 3>(0, S::kVel) = Eigen::Matrix<double, 2, 3>::Identity();
-  J.block<2, 3>(0, S::kPhi) = skew(nav_.v_n_m_s).topRows<2>();
-  const double sigma = std::sqrt((J * P * J.transpose()).trace());
+  const double sigma = std::sqrt(velocity_error_covariance().topLeftCorner<2, 2>().trace());
   return v.norm() > std::max(config_.position_hold_max_speed_m_s, 3.0 * sigma);
+}
+
+Eigen::Matrix3d FilterAligner::velocity_error_covariance() const noexcept {
+  // v_est - v = w + [v x] phi (the invariant velocity error and the attitude's share).
+  Eigen::Matrix<double, 3, S::kSize> J = Eigen::Matrix<double, 3, S::kSize>::Zero();
+  J.block<3, 3>(0, S::kVel).setIdentity();
+  J.block<3, 3>(0, S::kPhi) = skew(nav_.v_n_m_s);
+  return J * kf_.covariance() * J.transpose();
 }
 
 void FilterAligner::position_update() noexcept {
@@ -1011,11 +1014,7 @@ void FilterAligner::update_navigation() noexcept {
   n.velocity_aided = velocity_aided();
   n.depth_aided = since_depth_s_ < config_.aiding.dvl_timeout_s;
   n.velocity_n_m_s = nav_.v_n_m_s;
-  // v_est - v = w + [v x] phi (the invariant velocity error and the attitude's share).
-  Eigen::Matrix<double, 3, S::kSize> J = Eigen::Matrix<double, 3, S::kSize>::Zero();
-  J.block<3, 3>(0, S::kVel).setIdentity();
-  J.block<3, 3>(0, S::kPhi) = skew(nav_.v_n_m_s);
-  n.velocity_cov_m2_s2 = J * P * J.transpose();
+  n.velocity_cov_m2_s2 = velocity_error_covariance();
   n.position_n_m = position_offset_n_m_ + nav_.p_n_m;
   n.position_cov_m2 = P.block<3, 3>(S::kPos, S::kPos);
   n.position_cov_m2.diagonal().array() += position_offset_var_m2_;

@@ -170,6 +170,8 @@ class FilterAligner {
   void position_update() noexcept;
   /// After a maneuver: the filter's speed says the base travels (position_hold_max_speed_m_s).
   [[nodiscard]] bool moving_after_maneuver() const noexcept;
+  /// Covariance of the NED velocity estimate's error v_est - v [m^2/s^2].
+  [[nodiscard]] Eigen::Matrix3d velocity_error_covariance() const noexcept;
   /// The queued DVL ping and depth reading, if the block that just closed can use them.
   void aiding_updates(std::int64_t t_end_ns, const Eigen::Vector3d& gyro_mean) noexcept;
   void velocity_update(const Eigen::Vector3d& gyro_mean) noexcept;
