@@ -62,6 +62,31 @@ TEST(FilterAligner, StillBaseIsAlignedAfterTheWindowNearTheNoiseFloorWithAnHones
               0.15 * floor_deg(30.0));
 }
 
+TEST(FilterAligner, OnAStillBaseTheTiltSigmaStaysAtTheAccelerometerBiasItCannotSeparate) {
+  // Without a turn the accelerometers see tilt and horizontal bias only together: the tilt
+  // sigma cannot fall below the bias prior over g, however long the base stays still. A filter
+  // whose Jacobian turns with its own heading corrections believes otherwise (its sigma fell to
+  // 0.92 of it in 150 s while the error stayed; tilt NEES 1.4 per axis over 200 seeds).
+  for (std::uint64_t seed : {1U, 2U, 3U}) {
+    const Scenario s = still(seed, 150.0);
+    FilterAligner filter(s.filter, EarthModel(s.lat_deg, s.height_m));
+    const auto checks = run(s, filter, {150.0});
+    ASSERT_EQ(checks.size(), 1U);
+    const Eigen::Matrix3d& P = filter.solution().uncertainty.covariance_rpy_rad2;
+    const double g_m_s2 = EarthModel(s.lat_deg, s.height_m).gravity_n_m_s2().norm();
+    const double floor_rad = s.filter.accel_bias_prior_m_s2 / g_m_s2;
+    EXPECT_GT(std::sqrt(P(0, 0)), 0.97 * floor_rad) << "roll, seed " << seed;
+    EXPECT_GT(std::sqrt(P(1, 1)), 0.97 * floor_rad) << "pitch, seed " << seed;
+    EXPECT_LT(std::sqrt(P(0, 0)), 1.05 * floor_rad) << "roll, seed " << seed;
+    // The error is that of the simulated bias over g (the base is still: the truth is the
+    // trajectory's attitude), inside 3.5 of the claimed sigma.
+    const auto& sol = filter.solution();
+    EXPECT_LT(std::abs(wrap_deg(sol.attitude.pitch_rad / kDeg - s.trajectory.pitch_deg)) * kDeg,
+              3.5 * std::sqrt(P(1, 1)))
+        << "seed " << seed;
+  }
+}
+
 TEST(FilterAligner, SwayingBaseAlignsWithinItsSigmaWhereTheStaticAlignerNeverAligns) {
   const Stats st = campaign(&sway, 8, 120.0);
   EXPECT_LT(st.rms_deg, 1.2);

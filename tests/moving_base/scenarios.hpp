@@ -84,7 +84,9 @@ inline Scenario sway_100hz_quantised(std::uint64_t seed, double duration_s,
 }
 
 /// Still periods of `hold_s` separated by turns of `turns_deg` taking `turn_s` each; gyro
-/// bias `bias_deg_h` on every axis, not calibrated (the filter's prior says so).
+/// bias `bias_deg_h` on every axis, not calibrated (the filter's prior says so); the
+/// accelerometer bias drawn from the filter's prior (the turns make its horizontal part
+/// observable, so the tilt NEES tests that too).
 inline Scenario positions(std::uint64_t seed, const std::string& name, double hold_s, double turn_s,
                           const std::vector<double>& turns_deg, double bias_deg_h = 1.0) {
   std::mt19937_64 rng(seed * 15485863 + 5);
@@ -104,6 +106,10 @@ inline Scenario positions(std::uint64_t seed, const std::string& name, double ho
   s.errors.seed = seed;
   s.duration_s = t;
   s.filter = filter_config(bias_deg_h, 30.0);
+  std::mt19937_64 accel_rng(seed * 104723 + 9);
+  std::normal_distribution<double> accel_bias_mg(
+      0.0, s.filter.accel_bias_prior_m_s2 / common::kStandardGravity_m_s2 * 1e3);
+  for (double& b : s.errors.accel_bias_mg) b = accel_bias_mg(accel_rng);
   return s;
 }
 

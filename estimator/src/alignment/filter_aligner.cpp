@@ -426,6 +426,7 @@ void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
   nav_.q_nb = Eigen::Quaterniond(C0);
   nav_.q_nb.normalize();
   reset_fine_state();
+  heading_feedback_rad_ = 0.0;
   // Navigation counts from here (again, after a re-linearisation); so does the earth model's
   // movement.
   earth_given_latitude_deg_ = earth_.latitude_deg();
@@ -622,10 +623,12 @@ void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
     gyro_nis_ewma_ += a * (std::min(kf_.last_nis() * scale, kNisCap) - gyro_nis_ewma_);
     if (!ok) ++status_.rejected_updates;
   }
-  // Gravity: z = mean accel - b_a - C_bn f_n = dba + C_bn [f_n x] phi.
+  // Gravity: z = mean accel - b_a - C_bn f_n = dba + C_bn [f_n x] phi, the Jacobian at the
+  // attitude without the heading corrections (bias_jacobian_attitude).
   {
     Matrix3x15 H = Matrix3x15::Zero();
-    H.block<3, 3>(0, S::kPhi) = C_bn * skew(f_n);
+    H.block<3, 3>(0, S::kPhi) =
+        bias_jacobian_attitude(nav_.q_nb.toRotationMatrix()).transpose() * skew(f_n);
     H.block<3, 3>(0, S::kAccelBias).setIdentity();
     const double vrw = config_.noise.accel_vrw_m_s_sqrt_s;
     const double scale = std::max(1.0, accel_nis_ewma_ / 3.0);
@@ -696,7 +699,7 @@ void FilterAligner::moving_block(double T, bool /*maneuvering*/) noexcept {
   F.block<3, 3>(S::kVel, S::kPhi) = -skew(earth_.gravity_n_m_s2()) - v_mid * skew(w_ie);
   F.block<3, 3>(S::kVel, S::kVel) = -skew(2.0 * w_ie + w_en);
   F.block<3, 3>(S::kVel, S::kGyroBias) = v_mid * C_mid;
-  F.block<3, 3>(S::kVel, S::kAccelBias) = C_mid;
+  F.block<3, 3>(S::kVel, S::kAccelBias) = bias_jacobian_attitude(C_mid);
   F.block<3, 3>(S::kPos, S::kVel).setIdentity();
   F.block<3, 3>(S::kPos, S::kPhi) = v_mid;
   const StateMatrix FT = F * T;
@@ -811,9 +814,28 @@ void FilterAligner::position_update() noexcept {
   reset_group(kf_.covariance(), S::kVel, kTravelVelocitySigma_m_s);
 }
 
+Eigen::Matrix3d FilterAligner::bias_jacobian_attitude(const Eigen::Matrix3d& C_nb) const noexcept {
+  // First-estimate Jacobian for the accelerometer bias. On a still or swaying base the tilt and
+  // the horizontal accelerometer bias are seen only together (g tilt + b_a), and which
+  // combination that is depends on the heading. A heading correction is not a rotation of the
+  // body, but a Jacobian at the corrected attitude turns the unobservable combination with it,
+  // and the filter, which measures the combination to 0.01 mg, believes it learnt tilt and
+  // bias apart: the tilt sigma shrank by 15 % in 300 s while the error did not (tilt NEES 1.5
+  // per axis instead of 1, 200 seeds). Undoing the corrections keeps the combination fixed;
+  // real turns, which do separate them, reach the attitude through the gyros and are kept.
+  // (An injection-reset Jacobian G = I +/- [phi/2 x] on the covariance instead made it worse.)
+  return quaternion_from_rotation_vector(Eigen::Vector3d(0.0, 0.0, -heading_feedback_rad_))
+             .toRotationMatrix() *
+         C_nb;
+}
+
 void FilterAligner::feed_back() noexcept {
   const StateVector& x = kf_.estimate();
   const Eigen::Vector3d phi = x.segment<3>(S::kPhi);
+  // Never re-synchronised (a re-linearisation restarts it): a sync is a spurious rotation of
+  // the combination, and in the uncalibrated two-position case one every 10 deg of corrections
+  // raised the tilt NEES from 3.3 to 3.7 (3 dof, 50 seeds).
+  heading_feedback_rad_ += phi.z();
   const Eigen::Quaterniond correction = quaternion_from_rotation_vector(phi);
   nav_.q_nb = correction * nav_.q_nb;
   nav_.q_nb.normalize();

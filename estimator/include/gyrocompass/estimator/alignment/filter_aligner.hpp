@@ -208,7 +208,11 @@ class FilterAligner {
   Eigen::Vector3d accel_bias_m_s2_ = Eigen::Vector3d::Zero();      // total estimate
   Eigen::Vector3d lever_arm_b_m_ = Eigen::Vector3d::Zero();        // estimate
   Eigen::Matrix3d anchor_attitude_ = Eigen::Matrix3d::Identity();  // attitude at the anchor
+  // Sum of the heading corrections fed back since the fine filter (re)started [rad]: the
+  // accelerometer-bias Jacobians use the attitude without them (bias_jacobian_attitude()).
+  double heading_feedback_rad_ = 0.0;
   bool lever_released_ = false;  // the lever arm states are estimated
+  [[nodiscard]] Eigen::Matrix3d bias_jacobian_attitude(const Eigen::Matrix3d& C_nb) const noexcept;
 
   // Coarse stage: the steps so far (replayed into the filter) and whether all were still.
   std::vector<StepIncrement> replay_;
