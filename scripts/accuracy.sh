@@ -24,7 +24,14 @@ moving_base() {
   local heading='## Moving base: the alignment filter (Monte Carlo)'
   local seeds=${MOVING_SEEDS:-50}
   local start=$SECONDS
-  "$build_dir/bin/gyrocompass_moving_base_report" "$seeds" >"$work/moving.md"
+  # Two processes (the report is single-threaded): the hour-long campaigns, and the rest.
+  local report="$build_dir/bin/gyrocompass_moving_base_report"
+  "$report" "$seeds" drift hover >"$work/moving-long.md" &
+  local long_pid=$!
+  "$report" "$seeds" still vibration sway sway-100Hz-quantised one-position two-position \
+    four-position maytag tilt maneuvers survey >"$work/moving.md"
+  wait "$long_pid"
+  tail -n +3 "$work/moving-long.md" >>"$work/moving.md"  # without its table header
   local took=$((SECONDS - start))
   if grep -qF "$heading" docs/accuracy.md; then
     sed -i "/^$heading/,\$d" docs/accuracy.md
@@ -32,7 +39,8 @@ moving_base() {
   {
     echo "$heading"
     echo
-    echo "Written by \`scripts/accuracy.sh\` ($seeds seeds per scenario, $took s on this machine):"
+    echo "Written by \`scripts/accuracy.sh\` ($seeds seeds per scenario, 4 x as many for still at 30 s, at most 30 for"
+    echo "the unaided hour and 15 for the hover hour; $took s on this machine, two processes, commit $(git rev-parse --short HEAD)):"
     echo "\`FilterAligner\` (alignment.method: filter) on hal::sim trajectories, KVH 1750 noise, 49 deg N."
     echo "Scenarios and limits: tests/moving_base/scenarios.hpp, report.cpp, navigation_campaigns.hpp; the design and the bound"
     echo "of the filter: docs/estimator.md. RMS and sigma are over the seeds at each time; the limit is"

@@ -336,7 +336,8 @@ int main(int argc, char** argv) {
         f.seeds_beyond_3sigma, f.worst_start_ratio_of_those, ok ? "pass" : "fail");
   }
   if (wanted(names, "hover")) {
-    const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 30), false);
+    // Informative (no acceptance limit of its own): 15 seeds keep the hour-long runs in budget.
+    const mb::DriftFigures f = mb::drift_campaign(std::min(seeds, 15), false);
     std::printf(
         "| 1 h of turns on the spot after 300 s still (position hold), bias 0.05 deg/h | filter | "
         "every minute | %d | - |  |  | %.2f |  | north finding goes on in the turns: abs(error) "
