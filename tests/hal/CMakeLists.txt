@@ -60,6 +60,7 @@ gyrocompass_add_gtest(gyrocompass_hal_sim_tests
     aiding_yaml_test.cpp
     depth_simulator_test.cpp
     dvl_simulator_test.cpp
+    coloured_noise_test.cpp
     increment_generator_test.cpp
     navigation_trajectory_test.cpp
     sim_channel_test.cpp

@@ -87,6 +87,34 @@ TEST(FilterAligner, OnAStillBaseTheTiltSigmaStaysAtTheAccelerometerBiasItCannotS
   }
 }
 
+TEST(FilterAligner, DataNoisierThanConfiguredRaiseTheSigmaWithTheResiduals) {
+  // The data have twice the KVH 1750's noise, the filter is told the KVH 1750: the residuals
+  // show a noise scale of about 4 (variance), and the heading sigma doubles. Before the re-runs
+  // over the first minute kept the learnt scale, the first seconds counted as precise data
+  // (sigma/RMS 0.55 at 30 s over 50 seeds; now 0.81).
+  double worst_ratio = 0.0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Scenario noisy = noise_mismatch(seed, 120.0, 2.0);
+    FilterAligner filter(noisy.filter, EarthModel(noisy.lat_deg, noisy.height_m));
+    const auto checks = run(noisy, filter, {30.0, 120.0});
+    ASSERT_EQ(checks.size(), 2U);
+    const Scenario matched = still(seed, 120.0);
+    FilterAligner reference(matched.filter, EarthModel(matched.lat_deg, matched.height_m));
+    const auto ref = run(matched, reference, {30.0, 120.0});
+    ASSERT_EQ(ref.size(), 2U);
+    EXPECT_GT(filter.status().gyro_noise_scale, 3.0) << "seed " << seed;
+    EXPECT_LT(filter.status().gyro_noise_scale, 5.3) << "seed " << seed;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double grown = checks[i].heading_std_deg / ref[i].heading_std_deg;
+      EXPECT_GT(grown, i == 0 ? 1.6 : 1.75) << "seed " << seed << " t " << checks[i].t_s;
+      EXPECT_LT(grown, 2.3) << "seed " << seed << " t " << checks[i].t_s;
+      worst_ratio =
+          std::max(worst_ratio, std::abs(checks[i].heading_error_deg) / checks[i].heading_std_deg);
+    }
+  }
+  EXPECT_LT(worst_ratio, 3.5);
+}
+
 TEST(FilterAligner, SwayingBaseAlignsWithinItsSigmaWhereTheStaticAlignerNeverAligns) {
   const Stats st = campaign(&sway, 8, 120.0);
   EXPECT_LT(st.rms_deg, 1.2);

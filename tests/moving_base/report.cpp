@@ -275,6 +275,20 @@ int main(int argc, char** argv) {
         "still + engine vibration", seeds, {30.0, 120.0},
         [](std::uint64_t seed) { return mb::vibration(seed, 120.0); }, no_limit, true);
   }
+  if (wanted(names, "noise-mismatch")) {
+    // Informative (issue 14): the data's noise 2 x / 0.5 x what the filter is told.
+    for (const double factor : {2.0, 0.5}) {
+      char name[64];
+      std::snprintf(name, sizeof name, "still, data noise %.1f x the configured", factor);
+      campaign(
+          name, seeds, {30.0, 120.0, 300.0},
+          [factor](std::uint64_t seed) { return mb::noise_mismatch(seed, 300.0, factor); },
+          no_limit, true);
+    }
+    campaign(
+        "still, coloured noise not modelled", seeds, {30.0, 120.0, 300.0},
+        [](std::uint64_t seed) { return mb::coloured_noise(seed, 300.0); }, no_limit, true);
+  }
   if (wanted(names, "sway")) {
     campaign(
         "sway", seeds, {30.0, 120.0, 300.0},

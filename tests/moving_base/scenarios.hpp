@@ -141,6 +141,30 @@ inline Scenario vibration(std::uint64_t seed, double duration_s) {
   return s;
 }
 
+/// Still base whose data are noisier or quieter than the filter is told: ARW and accelerometer
+/// noise `factor` times the KVH 1750's, the filter configured for the KVH 1750 (issue 14: what
+/// the sigma does when the noise configuration is wrong).
+inline Scenario noise_mismatch(std::uint64_t seed, double duration_s, double factor) {
+  Scenario s = still(seed, duration_s);
+  s.name = "noise-mismatch";
+  s.errors.arw_deg_sqrt_h *= factor;
+  s.errors.accel_noise_mg_sqrt_hz *= factor;
+  return s;
+}
+
+/// Still base with coloured noise the filter does not model: bias instability at the KVH 1750
+/// datasheet's level (0.05 deg/h, 0.05 mg; Gauss-Markov, 300 s) and a gyro rate random walk of
+/// 0.02 deg/h/sqrt(h), over the calibrated residual biases; the filter keeps its white model.
+inline Scenario coloured_noise(std::uint64_t seed, double duration_s) {
+  Scenario s = still(seed, duration_s);
+  s.name = "coloured-noise";
+  s.errors.gyro_bias_instability_deg_h = 0.05;
+  s.errors.accel_bias_instability_mg = 0.05;
+  s.errors.bias_correlation_time_s = 300.0;
+  s.errors.gyro_rrw_deg_h_sqrt_h = 0.02;
+  return s;
+}
+
 /// Navigation without aiding (issue 12's first acceptance case): `still_s` still, then
 /// `moving_s` of maneuvers: yaw turns of up to 180 deg (random sign and size, 15-30 s each,
 /// one every 60 s) with a roll sway of 1 deg at 7 s made of smooth +/-2 deg roll swings, the

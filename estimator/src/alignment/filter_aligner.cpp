@@ -39,6 +39,9 @@ constexpr double kTravelVelocitySigma_m_s = 1.0;
 constexpr double kVelocityRestartSigma_m_s = 0.05;
 // A NIS above this (per update) counts as this much in the noise-scale average (outliers).
 constexpr double kNisCap = 60.0;
+// The noise-scale average starts as a running mean with the prior counted as this many
+// updates, and becomes exponential with kNoiseScaleTau_s once it has seen that much data.
+constexpr double kNoiseScalePriorUpdates = 10.0;
 // Time constants of the noise-scale average and of the position residual statistics [s].
 constexpr double kNoiseScaleTau_s = 20.0;
 constexpr double kPositionStatsTau_s = 30.0;
@@ -66,6 +69,13 @@ constexpr double kMinInitialHeadingSigma_rad = 2.0 * kRadPerDeg;
 constexpr double kMovingCoarseHeadingSigma_rad = 10.0 * kRadPerDeg;
 constexpr double kMaxHeadingStdRad = std::numbers::pi;
 constexpr double kMaxTiltStdRad = std::numbers::pi / 2.0;
+
+// Weight of a new still-block NIS in the noise-scale averages after `updates` of them, the
+// block `T_s` long: a running mean at first (the prior as kNoiseScalePriorUpdates updates),
+// then exponential.
+double noise_scale_weight_after(double updates, double T_s) noexcept {
+  return std::min(1.0, std::max(T_s / kNoiseScaleTau_s, 1.0 / (updates + kNoiseScalePriorUpdates)));
+}
 
 void require(bool ok, const char* field, double value, const char* range) {
   common::require_in_range(ok, "FilterConfig", field, value, range);
@@ -416,16 +426,29 @@ void FilterAligner::reset_fine_state() noexcept {
   pos_z2_ = Eigen::Vector3d::Constant(kPositionPrior_m * kPositionPrior_m);
   gyro_nis_ewma_ = 3.0;
   accel_nis_ewma_ = 3.0;
+  noise_updates_ = 0.0;
   gravity_check_s_ = 0.0;
   gravity_check_sum_.setZero();
 }
 
-void FilterAligner::start_fine(const Eigen::Matrix3d& C0) noexcept {
+void FilterAligner::start_fine(const Eigen::Matrix3d& C0, bool keep_noise_scale) noexcept {
   const bool still = status_.coarse_from_still;
   nav_ = StrapdownState{};
   nav_.q_nb = Eigen::Quaterniond(C0);
   nav_.q_nb.normalize();
+  const double gyro_nis = gyro_nis_ewma_;
+  const double accel_nis = accel_nis_ewma_;
+  const double noise_updates = noise_updates_;
   reset_fine_state();
+  if (keep_noise_scale && std::isfinite(gyro_nis) && std::isfinite(accel_nis)) {
+    // A re-run over the kept data starts with the noise the data have shown so far: from the
+    // prior, the first tens of seconds of noisier data than configured would again count as
+    // precise, and that information would stay in P (2 x the configured noise: sigma/RMS 0.55
+    // at 30 s and 0.82 at 300 s).
+    gyro_nis_ewma_ = gyro_nis;
+    accel_nis_ewma_ = accel_nis;
+    noise_updates_ = noise_updates;
+  }
   heading_feedback_rad_ = 0.0;
   // Navigation counts from here (again, after a re-linearisation); so does the earth model's
   // movement.
@@ -481,7 +504,7 @@ void FilterAligner::relinearize() noexcept {
       quaternion_from_rotation_vector(earth_.omega_ie_n_rad_s() * T).toRotationMatrix();
   Eigen::Matrix3d C0 = C_n0n * nav_.q_nb.toRotationMatrix() * q_b0b.toRotationMatrix().transpose();
   const Eigen::Quaterniond q0(C0);
-  start_fine(q0.normalized().toRotationMatrix());
+  start_fine(q0.normalized().toRotationMatrix(), true);
   ++status_.relinearizations;
 }
 
@@ -619,7 +642,8 @@ void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
     const Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * (arw * arw * scale / T);
     const Eigen::Vector3d z = gyro_mean - gyro_bias_rad_s_ - C_bn * w_ie;
     const bool ok = kf_.update(z, H, R, kGate3Dof * scale);
-    const double a = std::min(1.0, T / kNoiseScaleTau_s);
+    noise_updates_ += 1.0;
+    const double a = noise_scale_weight_after(noise_updates_, T);
     gyro_nis_ewma_ += a * (std::min(kf_.last_nis() * scale, kNisCap) - gyro_nis_ewma_);
     if (!ok) ++status_.rejected_updates;
   }
@@ -637,7 +661,7 @@ void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
         (vrw * vrw * scale / T + kGravityUpdateFloor_m_s2 * kGravityUpdateFloor_m_s2);
     const Eigen::Vector3d z = accel_mean - accel_bias_m_s2_ - C_bn * f_n;
     const bool ok = kf_.update(z, H, R, kGate3Dof * scale);
-    const double a = std::min(1.0, T / kNoiseScaleTau_s);
+    const double a = noise_scale_weight_after(noise_updates_, T);
     accel_nis_ewma_ += a * (std::min(kf_.last_nis() * scale, kNisCap) - accel_nis_ewma_);
     if (!ok) ++status_.rejected_updates;
   }

@@ -49,6 +49,10 @@ IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_
   for (const double b : errors.accel_bias_mg) check("accel_bias_mg", b, kAccelBiasRange);
   check("gyro_quantum_rad", errors.gyro_quantum_rad, kGyroQuantumRange);
   check("accel_quantum_m_s", errors.accel_quantum_m_s, kAccelQuantumRange);
+  check("gyro_rrw_deg_h_sqrt_h", errors.gyro_rrw_deg_h_sqrt_h, kColouredNoiseRange);
+  check("gyro_bias_instability_deg_h", errors.gyro_bias_instability_deg_h, kColouredNoiseRange);
+  check("accel_bias_instability_mg", errors.accel_bias_instability_mg, kColouredNoiseRange);
+  check("bias_correlation_time_s", errors.bias_correlation_time_s, kCorrelationTimeRange);
 
   dt_s_ = 1.0 / rate_hz_;
   substeps_ = static_cast<int>(std::ceil(dt_s_ / kMaxSubstep_s - 1e-9));
@@ -82,6 +86,22 @@ IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_
     static_dv_m_s_ = f * dt_s_;
   }
   rng_.seed(errors.seed);
+
+  // Coloured noise. Rate random walk K [rad/s/sqrt(s)]: the bias steps by K sqrt(dt) per sample.
+  constexpr double kRadPerSecondPerDegPerHour = kRadPerDeg / kSecondsPerHour;
+  rrw_step_rad_s_ =
+      errors.gyro_rrw_deg_h_sqrt_h * kRadPerSecondPerDegPerHour / kSqrtSecondsPerHour * sqrt_dt;
+  // Gauss-Markov b' = -b / tau + w: exact discretisation b <- a b + sigma sqrt(1 - a^2) n.
+  gm_decay_ = std::exp(-dt_s_ / errors.bias_correlation_time_s);
+  const double gm_innovation = std::sqrt(1.0 - gm_decay_ * gm_decay_);
+  const double gyro_gm_sigma = errors.gyro_bias_instability_deg_h * kRadPerSecondPerDegPerHour;
+  const double accel_gm_sigma = errors.accel_bias_instability_mg * kG0PerMilliG;
+  gyro_gm_step_rad_s_ = gyro_gm_sigma * gm_innovation;
+  accel_gm_step_m_s2_ = accel_gm_sigma * gm_innovation;
+  for (int axis = 0; axis < 3 && gyro_gm_sigma > 0.0; ++axis)
+    gyro_gm_bias_rad_s_[axis] = gyro_gm_sigma * normal_(rng_);
+  for (int axis = 0; axis < 3 && accel_gm_sigma > 0.0; ++axis)
+    accel_gm_bias_m_s2_[axis] = accel_gm_sigma * normal_(rng_);
 }
 
 void IncrementGenerator::body_rates(double t_s, Eigen::Vector3d& omega_ib_b_rad_s,
@@ -140,6 +160,25 @@ ImuIncrement IncrementGenerator::next() noexcept {
   }
   if (accel_sigma_m_s_ > 0.0) {
     for (int axis = 0; axis < 3; ++axis) inc.dv_m_s[axis] += accel_sigma_m_s_ * normal_(rng_);
+  }
+  // Coloured noise: the bias over this interval is taken at its start (the walk steps after).
+  if (rrw_step_rad_s_ > 0.0) {
+    inc.dtheta_rad += rrw_bias_rad_s_ * dt_s_;
+    for (int axis = 0; axis < 3; ++axis) rrw_bias_rad_s_[axis] += rrw_step_rad_s_ * normal_(rng_);
+  }
+  if (gyro_gm_step_rad_s_ > 0.0) {
+    inc.dtheta_rad += gyro_gm_bias_rad_s_ * dt_s_;
+    for (int axis = 0; axis < 3; ++axis) {
+      gyro_gm_bias_rad_s_[axis] =
+          gm_decay_ * gyro_gm_bias_rad_s_[axis] + gyro_gm_step_rad_s_ * normal_(rng_);
+    }
+  }
+  if (accel_gm_step_m_s2_ > 0.0) {
+    inc.dv_m_s += accel_gm_bias_m_s2_ * dt_s_;
+    for (int axis = 0; axis < 3; ++axis) {
+      accel_gm_bias_m_s2_[axis] =
+          gm_decay_ * accel_gm_bias_m_s2_[axis] + accel_gm_step_m_s2_ * normal_(rng_);
+    }
   }
   // Quantise the running sums; an output is the difference of consecutive quantised sums.
   const auto quantise = [this](std::size_t channel, double& value, double quantum) {

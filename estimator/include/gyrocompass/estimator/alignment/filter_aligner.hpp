@@ -158,7 +158,7 @@ class FilterAligner {
   void take_step() noexcept;
   void coarse_step(const StepIncrement& step) noexcept;
   bool try_coarse() noexcept;
-  void start_fine(const Eigen::Matrix3d& C0) noexcept;
+  void start_fine(const Eigen::Matrix3d& C0, bool keep_noise_scale = false) noexcept;
   /// The fine filter's bookkeeping and the estimates back to their configured start.
   void reset_fine_state() noexcept;
   void relinearize() noexcept;
@@ -245,6 +245,7 @@ class FilterAligner {
   Eigen::Vector3d pos_z2_ = Eigen::Vector3d::Zero();  // EWMA of position residual^2
   double gyro_nis_ewma_ = 3.0;
   double accel_nis_ewma_ = 3.0;
+  double noise_updates_ = 0.0;  // still-block updates in the noise-scale averages so far
   double gravity_check_s_ = 0.0;
   bool gravity_fault_ = false;
   Eigen::Vector3d gravity_check_sum_ = Eigen::Vector3d::Zero();

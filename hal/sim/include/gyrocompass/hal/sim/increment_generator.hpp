@@ -23,6 +23,14 @@ struct ImuErrorModel {
   double gyro_quantum_rad = 0.0;   ///< delta-angle count [rad], [0, 0.01]; 0 = not quantised
   double accel_quantum_m_s = 0.0;  ///< delta-velocity count [m/s], [0, 1]; 0 = not quantised
   std::uint64_t seed = 1;          ///< std::mt19937_64 seed
+  /// Coloured noise (0 = none), per axis, independent. Gyro rate random walk K: the bias
+  /// wanders as K times a Wiener process (Allan deviation K sqrt(tau / 3) at long tau).
+  double gyro_rrw_deg_h_sqrt_h = 0.0;  ///< [deg/h/sqrt(h)], [0, 100]
+  /// Bias instability as first-order Gauss-Markov processes: steady-state sigma and
+  /// correlation time (the Allan deviation peaks near 0.44 sigma at tau of about 1.9 times it).
+  double gyro_bias_instability_deg_h = 0.0;  ///< [deg/h], [0, 100]
+  double accel_bias_instability_mg = 0.0;    ///< [mg], [0, 100]
+  double bias_correlation_time_s = 300.0;    ///< both instabilities [s], [1, 1e6]
 };
 
 /// One IMU output interval [t_s - 1/rate, t_s].
@@ -52,7 +60,10 @@ struct ImuIncrement {
 /// increment (gyro sigma ARW * sqrt(dt), accel sigma density * sqrt(dt), the convention of
 /// SimFrameGenerator), then quantisation of each channel's running sum to its quantum (outputs are
 /// the differences of consecutive quantised sums: integer counts, no drift). Draw order per
-/// increment: gyro X, Y, Z, accel X, Y, Z.
+/// increment: gyro X, Y, Z, accel X, Y, Z, then, only when configured, the coloured noise
+/// (rate random walk X, Y, Z; gyro Gauss-Markov X, Y, Z; accel Gauss-Markov X, Y, Z), so a
+/// model without it gives the same data as before it existed. The Gauss-Markov states start
+/// from their steady-state distribution (drawn at construction when configured).
 class IncrementGenerator {
  public:
   /// Throws SourceError naming the field and its allowed range.
@@ -98,6 +109,15 @@ class IncrementGenerator {
   double accel_sigma_m_s_ = 0.0;
   double gyro_quantum_rad_ = 0.0;
   double accel_quantum_m_s_ = 0.0;
+  // Coloured noise: per-sample step sigmas [rad/s], [m/s^2], the Gauss-Markov decay per sample,
+  // and the current bias states.
+  double rrw_step_rad_s_ = 0.0;
+  double gyro_gm_step_rad_s_ = 0.0;
+  double accel_gm_step_m_s2_ = 0.0;
+  double gm_decay_ = 1.0;
+  Eigen::Vector3d rrw_bias_rad_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_gm_bias_rad_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_gm_bias_m_s2_ = Eigen::Vector3d::Zero();
   std::array<double, 6> sum_{};           // running unquantised sums
   std::array<std::int64_t, 6> counts_{};  // quantised sums in counts
   std::uint64_t count_ = 0;

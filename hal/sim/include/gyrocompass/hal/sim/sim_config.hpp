@@ -22,6 +22,9 @@ inline constexpr NumberRange kArwRange{0.0, 10.0, false, false, "deg/sqrt(h)"};
 inline constexpr NumberRange kAccelNoiseRange{0.0, 100.0, false, false, "mg/sqrt(Hz)"};
 inline constexpr NumberRange kGyroBiasRange{-36000.0, 36000.0, false, false, "deg/h"};
 inline constexpr NumberRange kAccelBiasRange{-1000.0, 1000.0, false, false, "mg"};
+/// Coloured noise levels (rate random walk deg/h/sqrt(h), bias instabilities deg/h or mg).
+inline constexpr NumberRange kColouredNoiseRange{0.0, 100.0, false, false, ""};
+inline constexpr NumberRange kCorrelationTimeRange{1.0, 1e6, false, false, "s"};
 inline constexpr NumberRange kDurationRange{0.0, 1e7, false, false, "s (0 = unlimited)"};
 inline constexpr NumberRange kRateRange{0.0, 10000.0, true, false, "Hz"};
 inline constexpr NumberRange kTemperatureRange{-40.0, 85.0, false, false, "degC"};
