@@ -28,8 +28,8 @@ moving_base() {
   local report="$build_dir/bin/gyrocompass_moving_base_report"
   "$report" "$seeds" drift hover >"$work/moving-long.md" &
   local long_pid=$!
-  "$report" "$seeds" still vibration sway sway-100Hz-quantised one-position two-position \
-    four-position maytag tilt maneuvers survey >"$work/moving.md"
+  "$report" "$seeds" still vibration noise-mismatch sway sway-100Hz-quantised one-position \
+    two-position four-position maytag tilt maneuvers survey >"$work/moving.md"
   wait "$long_pid"
   tail -n +3 "$work/moving-long.md" >>"$work/moving.md"  # without its table header
   local took=$((SECONDS - start))
