@@ -36,6 +36,13 @@ inline estimator::FilterConfig filter_config(double prior_deg_h, double window_s
   return c;
 }
 
+/// The simulated accelerometer bias, per axis, drawn from the filter's prior.
+inline void draw_accel_bias_from_prior(std::mt19937_64& rng, Scenario& s) {
+  std::normal_distribution<double> accel_bias_mg(
+      0.0, s.filter.accel_bias_prior_m_s2 / common::kStandardGravity_m_s2 * 1e3);
+  for (double& b : s.errors.accel_bias_mg) b = accel_bias_mg(rng);
+}
+
 /// Still base, random attitude; the gyro bias left after calibration is drawn from the prior.
 inline Scenario still(std::uint64_t seed, double duration_s, double prior_deg_h = 0.01) {
   std::mt19937_64 rng(seed * 7919 + 11);
@@ -49,9 +56,7 @@ inline Scenario still(std::uint64_t seed, double duration_s, double prior_deg_h 
   s.filter = filter_config(prior_deg_h, 30.0);
   // The accelerometer bias is drawn from the filter's prior too, so that the attitude NEES
   // (tilt included) tests the covariance against errors of the size it claims.
-  std::normal_distribution<double> accel_bias_mg(
-      0.0, s.filter.accel_bias_prior_m_s2 / common::kStandardGravity_m_s2 * 1e3);
-  for (double& b : s.errors.accel_bias_mg) b = accel_bias_mg(rng);
+  draw_accel_bias_from_prior(rng, s);
   return s;
 }
 
@@ -107,9 +112,7 @@ inline Scenario positions(std::uint64_t seed, const std::string& name, double ho
   s.duration_s = t;
   s.filter = filter_config(bias_deg_h, 30.0);
   std::mt19937_64 accel_rng(seed * 104723 + 9);
-  std::normal_distribution<double> accel_bias_mg(
-      0.0, s.filter.accel_bias_prior_m_s2 / common::kStandardGravity_m_s2 * 1e3);
-  for (double& b : s.errors.accel_bias_mg) b = accel_bias_mg(accel_rng);
+  draw_accel_bias_from_prior(accel_rng, s);
   return s;
 }
 

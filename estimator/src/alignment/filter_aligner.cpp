@@ -651,8 +651,7 @@ void FilterAligner::static_block(const Eigen::Vector3d& gyro_mean,
   // attitude without the heading corrections (bias_jacobian_attitude).
   {
     Matrix3x15 H = Matrix3x15::Zero();
-    H.block<3, 3>(0, S::kPhi) =
-        bias_jacobian_attitude(nav_.q_nb.toRotationMatrix()).transpose() * skew(f_n);
+    H.block<3, 3>(0, S::kPhi) = bias_jacobian_attitude(C_bn.transpose()).transpose() * skew(f_n);
     H.block<3, 3>(0, S::kAccelBias).setIdentity();
     const double vrw = config_.noise.accel_vrw_m_s_sqrt_s;
     const double scale = std::max(1.0, accel_nis_ewma_ / 3.0);
