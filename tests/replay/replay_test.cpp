@@ -13,15 +13,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/child_process.hpp"
+#include "support/dds_domains.hpp"
 
 namespace gyrocompass {
 namespace {
@@ -157,6 +162,129 @@ TEST_F(ReplayTest, AlignJsonMatchesTheGoldenFile) {
   std::string report;
   for (const std::string& d : diffs) report += d + '\n';
   EXPECT_TRUE(diffs.empty()) << report << "actual output:\n" << actual.dump(2);
+}
+
+// `gyrocompass run` of the same recording (the default method, filter) with `echo` readers of
+// Heading and Attitude: every sample at a whole second of device time must equal
+// expected_run_echo.json field by field. The recording plays at 3 x real time, so the DDS path
+// is the one a vehicle sees. The readers start first, but the writers may publish before
+// discovery matched them: samples missed at the start are allowed, none after the first one
+// received, and the second half of the run (6 s ..) must be there. The stamp is wall clock and
+// is not compared; its step between samples must equal the device time step (the stamp follows
+// device time, never arrival). Attitude has no sample count: its key is its stamp mapped back to
+// device time through a Heading sample of the same run.
+class RunEchoReplay : public ReplayTest {
+ protected:
+  static constexpr std::int64_t kNsPerSample = 1'000'000;  // 1 kHz recording
+  static constexpr std::int64_t kLastSample = 12'000;      // 12 s
+  static constexpr std::int64_t kKeptEvery = 1'000;        // one sample per second in the file
+  static constexpr std::int64_t kRequiredFrom = 6'000;     // the second half must all arrive
+
+  static std::int64_t stamp_ns(const nlohmann::json& sample) {
+    return sample.at("stamp").at("sec").get<std::int64_t>() * 1'000'000'000 +
+           sample.at("stamp").at("nanosec").get<std::int64_t>();
+  }
+  static std::vector<nlohmann::json> lines(const std::string& text) {
+    std::vector<nlohmann::json> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+    }
+    return out;
+  }
+};
+
+TEST_F(RunEchoReplay, HeadingAndAttitudeMatchTheGoldenFile) {
+  const std::string domain = std::to_string(test::domains::kReplayRunEcho);
+  const std::vector<std::string> echo = {GYROCOMPASS_EXE, "echo", "--domain", domain, "--topic"};
+  std::vector<std::string> echo_heading = echo;
+  echo_heading.emplace_back("Heading");
+  std::vector<std::string> echo_attitude = echo;
+  echo_attitude.emplace_back("Attitude");
+  test::ChildProcess heading_reader(echo_heading);
+  test::ChildProcess attitude_reader(echo_attitude);
+  const test::ProcessResult run =
+      gyrocompass({"run", "--domain", domain, "--source", "file://" + recording_ + "?speed=3",
+                   "--lat", "49", "--height", "-30", "--window", "10"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The last sample is on its way to the readers when `run` ends: wait for it (a condition, not
+  // a sleep), then stop them.
+  const std::string last = "\"samples\":" + std::to_string(kLastSample);
+  for (int i = 0; i < 300 && heading_reader.stdout_text().find(last) == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (test::ChildProcess* reader : {&heading_reader, &attitude_reader}) {
+    reader->send_signal(SIGINT);
+    const std::optional<int> code = reader->wait_for(std::chrono::seconds(30));
+    ASSERT_TRUE(code.has_value());
+    EXPECT_EQ(*code, 0) << reader->stderr_text();
+  }
+  const std::vector<nlohmann::json> headings = lines(heading_reader.stdout_text());
+  const std::vector<nlohmann::json> attitudes = lines(attitude_reader.stdout_text());
+  ASSERT_FALSE(headings.empty()) << run.err;
+  ASSERT_FALSE(attitudes.empty()) << run.err;
+
+  // Device time of a stamp: the offset stamp - t of this run, from the last Heading.
+  const std::int64_t offset_ns =
+      stamp_ns(headings.back()) - headings.back().at("samples").get<std::int64_t>() * kNsPerSample;
+  std::vector<std::string> diffs;
+  nlohmann::json actual = {{"Heading", nlohmann::json::array()},
+                           {"Attitude", nlohmann::json::array()}};
+  const auto keep = [&](const std::vector<nlohmann::json>& samples, const std::string& topic) {
+    std::int64_t previous = -1;
+    for (nlohmann::json sample : samples) {
+      const std::int64_t stamp = stamp_ns(sample);
+      const std::int64_t key = (stamp - offset_ns + kNsPerSample / 2) / kNsPerSample;
+      if (std::llabs(stamp - offset_ns - key * kNsPerSample) > 1000) {
+        diffs.push_back(topic + " stamp " + std::to_string(stamp) + " is not on device time");
+      }
+      if (sample.contains("samples") && sample.at("samples").get<std::int64_t>() != key) {
+        diffs.push_back(topic + " stamp of sample " + sample.at("samples").dump() + " maps to " +
+                        std::to_string(key));
+      }
+      if (key == previous) continue;  // the end of the stream publishes the final sample again
+      if (previous >= 0 && key != previous + 100) {
+        diffs.push_back(topic + ": after sample " + std::to_string(previous) + " came " +
+                        std::to_string(key) + " (one every 100 expected)");
+      }
+      previous = key;
+      if (key % kKeptEvery != 0) continue;
+      sample.erase("stamp");
+      sample["device_sample"] = key;
+      actual[topic].push_back(sample);
+    }
+  };
+  keep(headings, "Heading");
+  keep(attitudes, "Attitude");
+  if (updating()) {
+    std::ofstream(GYROCOMPASS_REPLAY_EXPECTED_RUN_ECHO) << actual.dump(2) << '\n';
+    GTEST_SKIP() << "wrote " << GYROCOMPASS_REPLAY_EXPECTED_RUN_ECHO;
+  }
+  const nlohmann::json expected =
+      nlohmann::json::parse(read_text(GYROCOMPASS_REPLAY_EXPECTED_RUN_ECHO));
+  for (const std::string topic : {"Heading", "Attitude"}) {
+    std::map<std::int64_t, const nlohmann::json*> by_key;
+    for (const nlohmann::json& sample : actual.at(topic)) {
+      by_key[sample.at("device_sample").get<std::int64_t>()] = &sample;
+    }
+    for (const nlohmann::json& want : expected.at(topic)) {
+      const std::int64_t key = want.at("device_sample").get<std::int64_t>();
+      const auto got = by_key.find(key);
+      if (got == by_key.end()) {
+        if (key >= kRequiredFrom)
+          diffs.push_back(topic + " sample " + std::to_string(key) + ": missing");
+        continue;
+      }
+      compare(*got->second, want, topic + "[" + std::to_string(key) + "]", diffs);
+      by_key.erase(got);
+    }
+    for (const auto& [key, sample] : by_key) {
+      diffs.push_back(topic + " sample " + std::to_string(key) + ": not expected");
+    }
+  }
+  std::string report;
+  for (const std::string& d : diffs) report += d + '\n';
+  EXPECT_TRUE(diffs.empty()) << report << "run:\n" << run.err;
 }
 
 // The static detector and the bias calibration: 12 poses, `calibrate --json`.

@@ -78,6 +78,8 @@ inline constexpr std::uint32_t kCliGarbage = 196;
 inline constexpr std::uint32_t kCliEmpty = 197;
 // scripts, domain passed by CMake: tests/component/inputs_cli.sh (was 194, shared)
 inline constexpr std::uint32_t kInputsCli = 198;
+// tests/replay/replay_test.cpp (run + echo golden)
+inline constexpr std::uint32_t kReplayRunEcho = 200;
 // tests/nmea/clients: gpsd_test.sh, pynmea2_test.py (uses this and the next id)
 inline constexpr std::uint32_t kNmeaGpsd = 210;
 inline constexpr std::uint32_t kNmeaPynmea2 = 211;
@@ -143,6 +145,7 @@ inline constexpr std::array kAll{
     kCliGarbage,
     kCliEmpty,
     kInputsCli,
+    kReplayRunEcho,
     kSoak,
     kInputFlood,
     kFastDdsInputs,
