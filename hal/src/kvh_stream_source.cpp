@@ -17,8 +17,6 @@ constexpr double kMaxTemperatureLimit_c = 200.0;
 constexpr double kNanosecondsPerSecond = 1e9;
 // The decoder follows the measured rate once it moved by more than this fraction.
 constexpr double kRateUpdateFraction = 1e-7;
-// Smoothing time constant of the host time offset [s].
-constexpr double kHostOffsetTauS = 10.0;
 // A read that waited this many periods for its bytes saw a quiet line (a gap worth a counter
 // wrap is at least half the 128-frame counter period long). The read that ends a quiet spell
 // must bring at most this many frames: a live line that comes back delivers a frame or a USB
@@ -77,7 +75,7 @@ void KvhStreamSource::hint_next_frame() noexcept {
                                period_ns);
 }
 
-void KvhStreamSource::time_decoded_frame(const ImuSample& sample) noexcept {
+void KvhStreamSource::time_decoded_frame() noexcept {
   const double arrival_ns = arrival_estimate_ns(decoder_.buffered_bytes() / kFormatASize);
   last_frame_arrival_ns_ = arrival_ns;
   have_last_frame_arrival_ = true;
@@ -90,14 +88,6 @@ void KvhStreamSource::time_decoded_frame(const ImuSample& sample) noexcept {
       decoder_.set_rate_hz(measured);
     }
   }
-  const double offset = arrival_ns - static_cast<double>(sample.t_ns);
-  if (!have_host_offset_) {
-    host_offset_ns_ = offset;
-    have_host_offset_ = true;
-  } else {
-    const double alpha = 1.0 / (kHostOffsetTauS * decoder_.config().rate_hz);
-    host_offset_ns_ += std::min(alpha, 1.0) * (offset - host_offset_ns_);
-  }
 }
 
 void KvhStreamSource::check_temperature(const ImuSample& sample) noexcept {
@@ -109,7 +99,7 @@ void KvhStreamSource::check_temperature(const ImuSample& sample) noexcept {
 bool KvhStreamSource::decode_one(ImuSample& sample) noexcept {
   if (live_) hint_next_frame();
   if (!decoder_.next(sample)) return false;
-  if (live_) time_decoded_frame(sample);
+  if (live_) time_decoded_frame();
   check_temperature(sample);
   return true;
 }
@@ -251,7 +241,6 @@ SourceHealth KvhStreamSource::health() const {
     out.rate_implausible = rate_estimator_.implausible();
     out.arrival_jitter_s = rate_estimator_.residual_rms_s();
     out.timing_outliers = rate_estimator_.outliers();
-    out.host_time_offset_ns = have_host_offset_ ? std::llround(host_offset_ns_) : 0;
     out.temperature_c = temperature_c_;
     out.over_temperature_limit_c = options_.over_temperature_limit_c;
     out.over_temperature_frames = over_temperature_frames_;

@@ -122,7 +122,6 @@ TEST(KvhStreamTiming, A962HzDeviceDeclared1000GivesTheTrueRateAndRotation) {
   EXPECT_NEAR(static_cast<double>(last.t_ns - b.t_ns), static_cast<double>(b.t_ns - a.t_ns), 1.0);
   // AND the bursts were undone: the residual is the 1 ms jitter, not the 16 ms sawtooth
   EXPECT_LT(health.arrival_jitter_s, 1.5e-3);
-  EXPECT_NE(health.host_time_offset_ns, 0);
 }
 
 TEST(KvhStreamTiming, ClockNominalKeepsTheDeclaredRate) {
@@ -297,7 +296,6 @@ TEST(KvhStreamTiming, FilesAreNotTimedByArrival) {
   const auto health = source.health();
   EXPECT_EQ(health.measured_rate_hz, 0.0);
   EXPECT_EQ(health.rate_used_hz, 1000.0);
-  EXPECT_EQ(health.host_time_offset_ns, 0);
   EXPECT_EQ(health.device_state, DeviceState::kNotApplicable);
   EXPECT_EQ(samples.back().t_ns, 2999 * 1'000'000LL);
 }

@@ -54,7 +54,6 @@ TEST(SerialTiming, A962HzDeviceDeclaredAs1000IsMeasuredAndUsed) {
               static_cast<double>(s[n - 2].t_ns - s[n - 3].t_ns), 1.0);
   EXPECT_NEAR(static_cast<double>(s[n - 1].t_ns - s[n - 2].t_ns), 1e9 / kTrueRateHz,
               1e9 / kTrueRateHz * 1e-3);
-  EXPECT_GT(health.host_time_offset_ns, 0);
   EXPECT_LT(health.arrival_jitter_s, 0.02);
 }
 

@@ -80,7 +80,7 @@ class KvhStreamSource final : public ImuSource {
   bool pull_bytes(Pacer::Clock::time_point deadline, ReadStatus& status) noexcept;
   /// Live timing, under mutex_: before a decode attempt / after a decoded frame.
   void hint_next_frame() noexcept;
-  void time_decoded_frame(const ImuSample& sample) noexcept;
+  void time_decoded_frame() noexcept;
   /// Arrival estimate [ns] of the frame at the head of the buffer (or just decoded) with
   /// `frames_behind` complete frames buffered after it.
   [[nodiscard]] double arrival_estimate_ns(std::size_t frames_behind) const noexcept;
@@ -109,8 +109,6 @@ class KvhStreamSource final : public ImuSource {
   // Bytes that were already waiting (a reader that fell behind) say nothing about lost frames.
   bool line_quiet_ = false;         // seen since the last chunk
   bool chunk_after_quiet_ = false;  // the next decoded frame is the first after a quiet line
-  double host_offset_ns_ = 0.0;     // smoothed arrival - t_ns
-  bool have_host_offset_ = false;
   // temperature
   double temperature_c_;
   std::uint64_t over_temperature_frames_ = 0;

@@ -37,9 +37,6 @@ struct SourceHealth {
   bool rate_implausible = false;      ///< a fit exists but is off the declared rate by > the limit
   double arrival_jitter_s = 0.0;      ///< RMS of arrival times about the fitted device clock [s]
   std::uint64_t timing_outliers = 0;  ///< arrivals too far off the fit to be used in it
-  /// Smoothed host steady_clock time [ns since its epoch] at which device time t_ns = 0
-  /// arrived (host time of a sample = host_time_offset_ns + t_ns); 0 = unknown (not live).
-  std::int64_t host_time_offset_ns = 0;
 
   // --- temperature ---
   double temperature_c = std::numeric_limits<double>::quiet_NaN();  ///< last frame [degC]
