@@ -22,6 +22,7 @@ add_library(gyrocompass_component STATIC
   src/dds/participant.cpp
   src/dds/qos.cpp
   src/aiding_input.cpp
+  src/alignment_control.cpp
   src/aiding_validation.cpp
   src/alignment_state.cpp
   src/attitude_message.cpp

@@ -31,7 +31,7 @@ estimator::DepthMeasurement to_depth_measurement(const DepthReading& reading,
 }
 
 const char* InputController::aiding_refusal() const noexcept {
-  if (aligner_.method() != estimator::AlignmentMethod::kFilter) {
+  if (control_.aligner().method() != estimator::AlignmentMethod::kFilter) {
     return "needs alignment.method filter (the method in use is triad)";
   }
   if (!stamp_clock_.anchored()) {
@@ -55,7 +55,7 @@ void InputController::handle_velocity(const InputEvent& event) noexcept {
   }
   ++velocities_accepted_;
   // The filter counts a ping flagged invalid (no bottom lock) and does not use it.
-  (void)aligner_.add_velocity(to_velocity_measurement(event.velocity, stamp_clock_));
+  (void)control_.add_velocity(to_velocity_measurement(event.velocity, stamp_clock_));
 }
 
 void InputController::handle_depth(const InputEvent& event) noexcept {
@@ -72,7 +72,7 @@ void InputController::handle_depth(const InputEvent& event) noexcept {
                  event.depth.source.empty() ? "?" : event.depth.source);
   }
   ++depths_accepted_;
-  (void)aligner_.add_depth(to_depth_measurement(event.depth, stamp_clock_));
+  (void)control_.add_depth(to_depth_measurement(event.depth, stamp_clock_));
 }
 
 }  // namespace gyrocompass::component

@@ -12,11 +12,6 @@ CalibrationRecord calibration_from_config(const config::Config& config) {
   return record;
 }
 
-void apply_biases(const CalibrationRecord& record, config::Config& config) noexcept {
-  config.alignment.gyro_bias_rad_s = record.gyro_bias_rad_s;
-  config.alignment.accel_bias_m_s2 = record.accel_bias_m_s2;
-}
-
 gyrocompass_Calibration make_calibration(const CalibrationRecord& record,
                                          const std::string& sensor_id,
                                          gyrocompass_Time stamp) noexcept {

@@ -83,8 +83,8 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
   }
   if (config_.imu_rate_hz > 0.0) imu_pacer_.emplace(config_.imu_rate_hz);
   if (config_.navigation_rate_hz > 0.0) navigation_pacer_.emplace(config_.navigation_rate_hz);
-  inputs_ =
-      std::make_unique<InputController>(publisher_.participant(), config_, aligner_, stamp_clock_);
+  inputs_ = std::make_unique<InputController>(publisher_.participant(),
+                                              AlignmentControl(config_, aligner_), stamp_clock_);
   spdlog::info("DDS profile {}; Heading/Attitude ownership {} (strength {}); ImuSample {}",
                config_.dds_profile, config_.ownership, config_.ownership_strength,
                imu_pacer_

@@ -30,30 +30,27 @@ const char* topic_name(InputEvent::Topic topic) noexcept {
 
 }  // namespace
 
-InputController::InputController(const dds::Participant& participant, config::Config& config,
-                                 estimator::Aligner& aligner,
+InputController::InputController(const dds::Participant& participant, AlignmentControl control,
                                  const runtime::StampClock& stamp_clock)
-    : config_(config),
-      aligner_(aligner),
+    : control_(control),
       stamp_clock_(stamp_clock),
       writer_(participant),
-      subscriber_(participant, config.sensor_id),
-      calibration_(calibration_from_config(config)) {
+      subscriber_(participant, control.config().sensor_id),
+      calibration_(calibration_from_config(control.config())) {
   events_.reserve(4 * dds::Reader<gyrocompass_Command>::kMaxBatch);
   campaign_prompt_ = "no campaign";
 }
 
 void InputController::use_calibration(const CalibrationRecord& record) {
   calibration_ = record;
-  apply_biases(calibration_, config_);
+  control_.set_biases(calibration_.gyro_bias_rad_s, calibration_.accel_bias_m_s2);
   rebuild_aligner();
   if (started_) publish_calibration();
 }
 
 void InputController::rebuild_aligner() noexcept {
   try {
-    const estimator::EarthModel earth = aligner_.earth();
-    aligner_ = config::make_aligner(config_, earth);
+    control_.rebuild_aligner();
     if (north_finding_ && !north_finding_->prompt().done) {
       north_finding_->cancel();
       spdlog::info("north finding cancelled: the aligner was rebuilt with new biases");
@@ -67,8 +64,8 @@ void InputController::rebuild_aligner() noexcept {
 
 void InputController::publish_calibration() noexcept {
   if (calibration_.computed_wall_ns == 0) calibration_.computed_wall_ns = runtime::wall_clock_ns();
-  const gyrocompass_Calibration msg =
-      make_calibration(calibration_, config_.sensor_id, to_idl_time(calibration_.computed_wall_ns));
+  const gyrocompass_Calibration msg = make_calibration(calibration_, control_.config().sensor_id,
+                                                       to_idl_time(calibration_.computed_wall_ns));
   if (!writer_.publish(msg)) spdlog::warn("{}", writer_.last_error());
 }
 
@@ -123,20 +120,18 @@ void InputController::reject(const InputEvent& event) noexcept {
 
 void InputController::set_position(const PositionFix& fix) noexcept {
   try {
-    aligner_.set_earth(estimator::EarthModel(fix.latitude_deg, fix.height_m));
+    control_.set_site(fix.latitude_deg, fix.height_m);
   } catch (const std::exception& e) {
     // validate_position_fix() keeps the values inside EarthModel's ranges; should it not,
     // the position is not used.
     spdlog::error("position not applied: {}", e.what());
     return;
   }
-  config_.latitude_deg = fix.latitude_deg;
-  config_.height_m = fix.height_m;
   spdlog::info(
       "position from {}: latitude {} deg, longitude {} deg, height {} m (gravity {:.6f} "
       "m/s^2)",
       fix.source.empty() ? "?" : fix.source, fix.latitude_deg, fix.longitude_deg, fix.height_m,
-      aligner_.earth().gravity_m_s2());
+      control_.aligner().earth().gravity_m_s2());
 }
 
 void InputController::handle(const InputEvent& event) noexcept {
@@ -170,7 +165,7 @@ void InputController::handle(const InputEvent& event) noexcept {
         spdlog::info("{}", campaign_prompt_);
       }
       if (north_finding_) north_finding_->cancel();
-      aligner_.restart();
+      control_.restart_alignment();
       ++commands_accepted_;
       return;
     case CommandKind::kStartNorthFinding:
@@ -195,7 +190,7 @@ void InputController::start_north_finding(const CommandRequest& command) noexcep
       ++commands_rejected_;
     }
   };
-  if (aligner_.method() != estimator::AlignmentMethod::kFilter) {
+  if (control_.aligner().method() != estimator::AlignmentMethod::kFilter) {
     refuse("needs alignment.method filter (the method in use is triad)");
     return;
   }
@@ -212,8 +207,8 @@ void InputController::start_north_finding(const CommandRequest& command) noexcep
   }
   ++commands_accepted_;
   // Nothing restarts: the guide starts at the current heading of the running filter.
-  north_finding_->start(aligner_.solution().attitude.heading_rad);
-  north_finding_block_t_ns_ = aligner_.solution().t_ns;
+  north_finding_->start(control_.aligner().solution().attitude.heading_rad);
+  north_finding_block_t_ns_ = control_.aligner().solution().t_ns;
   north_finding_published_ = false;
   spdlog::info("north finding {} ({} s per position): {}", estimator::to_string(command.procedure),
                command.hold_s, north_finding_->prompt().text);
@@ -221,8 +216,8 @@ void InputController::start_north_finding(const CommandRequest& command) noexcep
 
 void InputController::after_alignment() noexcept {
   if (!north_finding_ || !north_finding_->prompt().active || north_finding_published_) return;
-  const estimator::AlignmentSolution& solution = aligner_.solution();
-  const estimator::FilterStatus* status = aligner_.filter_status();
+  const estimator::AlignmentSolution& solution = control_.aligner().solution();
+  const estimator::FilterStatus* status = control_.aligner().filter_status();
   if (status == nullptr || solution.t_ns == north_finding_block_t_ns_) return;
   north_finding_block_t_ns_ = solution.t_ns;
   const std::uint32_t position = north_finding_->prompt().position;
@@ -237,7 +232,7 @@ void InputController::after_alignment() noexcept {
 }
 
 void InputController::end_north_finding() noexcept {
-  const estimator::FilterStatus* status = aligner_.filter_status();
+  const estimator::FilterStatus* status = control_.aligner().filter_status();
   if (status == nullptr) return;
   north_finding_published_ = true;
   CalibrationRecord record;
@@ -257,17 +252,18 @@ void InputController::end_north_finding() noexcept {
   publish_calibration();
   const Eigen::Vector3d bias_deg_h = status->gyro_bias_rad_s * common::kDegPerRad * 3600.0;
   spdlog::info("north finding done: heading {:.3f} deg, gyro bias [{:.4f}, {:.4f}, {:.4f}] deg/h",
-               common::heading_rad_to_deg(aligner_.solution().attitude.heading_rad), bias_deg_h.x(),
-               bias_deg_h.y(), bias_deg_h.z());
+               common::heading_rad_to_deg(control_.aligner().solution().attitude.heading_rad),
+               bias_deg_h.x(), bias_deg_h.y(), bias_deg_h.z());
 }
 
 void InputController::start_campaign(std::uint32_t poses) noexcept {
   estimator::CampaignConfig campaign;
   campaign.poses_required = poses;
-  campaign.detector.noise = config_.alignment.noise;
-  campaign.calibration.noise = config_.alignment.noise;
+  campaign.detector.noise = control_.config().alignment.noise;
+  campaign.calibration.noise = control_.config().alignment.noise;
   try {
-    campaign_ = std::make_unique<estimator::CalibrationCampaign>(campaign, aligner_.earth());
+    campaign_ =
+        std::make_unique<estimator::CalibrationCampaign>(campaign, control_.aligner().earth());
   } catch (const std::exception& e) {
     try {
       reject(InputEvent::refused(InputEvent::Topic::kCommand,
@@ -284,7 +280,7 @@ void InputController::start_campaign(std::uint32_t poses) noexcept {
   poses_collected_ = 0;
   campaign_prompt_ = campaign_->progress().prompt;
   // The heading of a turning IMU means nothing: the aligner starts again after the campaign.
-  aligner_.restart();
+  control_.restart_alignment();
   spdlog::info("calibration campaign: {} poses; {}", poses, campaign_prompt_);
 }
 
@@ -304,7 +300,7 @@ void InputController::end_campaign() noexcept {
     record.poses = static_cast<std::uint32_t>(result.poses);
     record.computed_wall_ns = runtime::wall_clock_ns();
     calibration_ = std::move(record);
-    apply_biases(calibration_, config_);
+    control_.set_biases(calibration_.gyro_bias_rad_s, calibration_.accel_bias_m_s2);
     publish_calibration();
     spdlog::info("calibration campaign done: {}", campaign_prompt_);
   } else {
@@ -335,20 +331,20 @@ bool InputController::on_measurement(const estimator::ImuMeasurement& m) noexcep
 }
 
 InputHealth InputController::health() const noexcept {
-  const estimator::NavigationSolution* navigation = aligner_.navigation();
+  const estimator::NavigationSolution* navigation = control_.aligner().navigation();
   return InputHealth{
       .commands_accepted = commands_accepted_,
       .commands_rejected = commands_rejected_,
       .positions_accepted = positions_accepted_,
       .positions_rejected = positions_rejected_,
       .last_rejection = &last_rejection_,
-      .latitude_deg = config_.latitude_deg,
-      .height_m = config_.height_m,
+      .latitude_deg = control_.config().latitude_deg,
+      .height_m = control_.config().height_m,
       .campaign_state = campaign_state_,
       .poses_collected = poses_collected_,
       .poses_required = poses_required_,
       .campaign_prompt = &campaign_prompt_,
-      .alignment_method = estimator::to_string(aligner_.method()),
+      .alignment_method = estimator::to_string(control_.aligner().method()),
       .north_finding = north_finding_ ? &north_finding_->prompt().text : &no_north_finding_,
       .north_finding_progress = north_finding_ ? north_finding_->prompt().progress : 0.0,
       .velocities_accepted = velocities_accepted_,

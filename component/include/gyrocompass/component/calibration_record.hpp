@@ -27,9 +27,6 @@ struct CalibrationRecord {
 /// The biases of `config.alignment` (bias.gyro_rad_s, bias.accel_m_s2), method "config".
 [[nodiscard]] CalibrationRecord calibration_from_config(const config::Config& config);
 
-/// Applies the record's biases to an aligner configuration (what the aligner subtracts).
-void apply_biases(const CalibrationRecord& record, config::Config& config) noexcept;
-
 /// Builds a Calibration sample; it points into `sensor_id` and `record.method` (keep them alive).
 [[nodiscard]] gyrocompass_Calibration make_calibration(const CalibrationRecord& record,
                                                        const std::string& sensor_id,

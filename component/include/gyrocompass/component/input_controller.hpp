@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/component/alignment_control.hpp"
 #include "gyrocompass/component/calibration_record.hpp"
 #include "gyrocompass/component/calibration_writer.hpp"
 #include "gyrocompass/component/dds/participant.hpp"
@@ -22,21 +23,22 @@ namespace gyrocompass::component {
 
 /// The inputs side of `gyrocompass run`: the Command, Position, Velocity and Depth readers, the
 /// Calibration
-/// writer and the calibration campaign. It acts on the component's configuration and aligner
-/// (both owned by the Component, which outlives it). Everything called from the sample loop is
-/// noexcept and never waits: the readers are polled with dds_take at kPollPeriod of wall time.
+/// writer and the calibration campaign. It changes the component only through the named
+/// methods of AlignmentControl (site, biases, rebuild, restart, aiding). Everything called from the
+/// sample loop is noexcept and never waits: the readers are polled with dds_take at kPollPeriod of
+/// wall time.
 class InputController {
  public:
   /// How often poll() takes from the readers (wall clock).
   static constexpr std::chrono::milliseconds kPollPeriod{100};
 
-  /// @param config  the component's configuration: position and biases are updated in place
-  /// @param aligner the component's aligner (restarted, re-positioned, rebuilt with new biases,
-  ///                given the Velocity/Depth inputs)
+  /// @param control the component's configuration and aligner (owned by the Component, which
+  ///                outlives this): re-positioned, given new biases and rebuilt, restarted,
+  ///                given the Velocity/Depth inputs
   /// @param stamp_clock the component's device time <-> wall clock mapping (aiding stamps)
   /// @throws dds::Error when a DDS entity cannot be created.
-  InputController(const dds::Participant& participant, config::Config& config,
-                  estimator::Aligner& aligner, const runtime::StampClock& stamp_clock);
+  InputController(const dds::Participant& participant, AlignmentControl control,
+                  const runtime::StampClock& stamp_clock);
 
   /// The calibration in use (e.g. from a calibration file); its biases replace the
   /// configuration's and the aligner is rebuilt. Published by start() or at once after it.
@@ -80,8 +82,7 @@ class InputController {
   /// Why an aiding input cannot be used now ("" when it can): triad, no IMU time yet.
   [[nodiscard]] const char* aiding_refusal() const noexcept;
 
-  config::Config& config_;
-  estimator::Aligner& aligner_;
+  AlignmentControl control_;
   const runtime::StampClock& stamp_clock_;
   CalibrationWriter writer_;
   InputSubscriber subscriber_;
