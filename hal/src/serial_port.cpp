@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <utility>
 
@@ -22,14 +23,16 @@ struct BaudCode {
   std::uint32_t baud;
   speed_t code;
 };
-constexpr std::array<BaudCode, kKvhBaudRates.size()> kBaudCodes{{{9600, B9600},
-                                                                 {19200, B19200},
-                                                                 {38400, B38400},
-                                                                 {57600, B57600},
-                                                                 {115200, B115200},
-                                                                 {230400, B230400},
-                                                                 {460800, B460800},
-                                                                 {921600, B921600}}};
+// Every B<n> of Linux termios except B0 (hang up).
+constexpr std::array<BaudCode, 30> kBaudCodes{
+    {{50, B50},           {75, B75},           {110, B110},         {134, B134},
+     {150, B150},         {200, B200},         {300, B300},         {600, B600},
+     {1200, B1200},       {1800, B1800},       {2400, B2400},       {4800, B4800},
+     {9600, B9600},       {19200, B19200},     {38400, B38400},     {57600, B57600},
+     {115200, B115200},   {230400, B230400},   {460800, B460800},   {500000, B500000},
+     {576000, B576000},   {921600, B921600},   {1000000, B1000000}, {1152000, B1152000},
+     {1500000, B1500000}, {2000000, B2000000}, {2500000, B2500000}, {3000000, B3000000},
+     {3500000, B3500000}, {4000000, B4000000}}};
 
 std::int64_t steady_now_ns() noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -44,9 +47,9 @@ int poll_timeout_ms(std::chrono::milliseconds timeout) noexcept {
 
 }  // namespace
 
-std::string kvh_baud_rates_text() {
+std::string termios_baud_rates_text() {
   std::string text;
-  for (const auto baud : kKvhBaudRates) text += (text.empty() ? "" : ", ") + std::to_string(baud);
+  for (const auto& c : kBaudCodes) text += (text.empty() ? "" : ", ") + std::to_string(c.baud);
   return text;
 }
 
@@ -55,7 +58,7 @@ SerialPort::SerialPort(std::string path, std::uint32_t baud) : path_(std::move(p
                                  [baud](const BaudCode& c) { return c.baud == baud; });
   if (code == kBaudCodes.end()) {
     throw SourceError("baud rate " + std::to_string(baud) + " for serial port '" + path_ +
-                      "' is not one the KVH 1750 supports; allowed: " + kvh_baud_rates_text());
+                      "' is not one termios can set; allowed: " + termios_baud_rates_text());
   }
   const auto fail = [this](const std::string& what, int error) {
     if (fd_ >= 0) ::close(fd_);
@@ -153,19 +156,26 @@ ChannelRead SerialPort::read_some(std::span<std::uint8_t> buffer,
   }
 }
 
+std::optional<std::size_t> SerialPort::write_some(std::span<const std::uint8_t> bytes) noexcept {
+  for (;;) {
+    const ssize_t put = ::write(fd_, bytes.data(), bytes.size());
+    if (put >= 0) return static_cast<std::size_t>(put);
+    if (errno == EINTR) continue;
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return 0;
+    set_error("write", errno);
+    return std::nullopt;
+  }
+}
+
 bool SerialPort::write_all(std::span<const std::uint8_t> bytes,
                            std::chrono::milliseconds timeout) noexcept {
   const auto deadline = Pacer::deadline_after(timeout);
   while (!bytes.empty()) {
-    const ssize_t put = ::write(fd_, bytes.data(), bytes.size());
-    if (put > 0) {
-      bytes = bytes.subspan(static_cast<std::size_t>(put));
+    const auto put = write_some(bytes);
+    if (!put) return false;
+    if (*put > 0) {
+      bytes = bytes.subspan(*put);
       continue;
-    }
-    if (put < 0 && errno == EINTR) continue;
-    if (put < 0 && errno != EAGAIN && errno != EWOULDBLOCK) {
-      set_error("write", errno);
-      return false;
     }
     const auto left =
         std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());

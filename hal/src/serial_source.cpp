@@ -27,7 +27,17 @@ const std::string* find(const SourceUri& uri, const char* key) {
   return it == uri.options.end() ? nullptr : &it->second;
 }
 
+bool is_kvh_baud(std::uint64_t baud) noexcept {
+  return std::find(kKvhBaudRates.begin(), kKvhBaudRates.end(), baud) != kKvhBaudRates.end();
+}
+
 }  // namespace
+
+std::string kvh_baud_rates_text() {
+  std::string text;
+  for (const auto baud : kKvhBaudRates) text += (text.empty() ? "" : ", ") + std::to_string(baud);
+  return text;
+}
 
 SerialSourceOptions serial_options_from_uri(const SourceUri& uri) {
   if (uri.path.empty()) {
@@ -41,7 +51,7 @@ SerialSourceOptions serial_options_from_uri(const SourceUri& uri) {
   out.path = uri.path;
   if (const auto* baud = find(uri, "baud")) {
     const std::uint64_t value = parse_unsigned_option("baud", *baud);
-    if (std::find(kKvhBaudRates.begin(), kKvhBaudRates.end(), value) == kKvhBaudRates.end()) {
+    if (!is_kvh_baud(value)) {
       throw SourceError("invalid value '" + *baud +
                         "' for option 'baud': expected one of the KVH 1750 rates " +
                         kvh_baud_rates_text());
@@ -84,6 +94,12 @@ SerialSourceOptions serial_options_from_uri(const SourceUri& uri) {
 }
 
 std::unique_ptr<ImuSource> open_serial_source(const SerialSourceOptions& options) {
+  // SerialPort opens any termios rate; the device has its own list (reopens use the same baud).
+  if (!is_kvh_baud(options.baud)) {
+    throw SourceError("baud rate " + std::to_string(options.baud) + " for serial port '" +
+                      options.path +
+                      "' is not one the KVH 1750 supports; allowed: " + kvh_baud_rates_text());
+  }
   KvhSetupRequest setup;
   setup.configure = options.setup;
   setup.rate_hz = options.decoder.rate_hz;

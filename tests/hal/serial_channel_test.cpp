@@ -71,14 +71,47 @@ TEST(SerialPort, OpenFailuresNameThePortAndTheReason) {
   }
 }
 
-TEST(SerialPort, BaudRatesOutsideTheDeviceListAreRejected) {
+TEST(SerialPort, BaudRatesTermiosCannotSetAreRejected) {
   try {
-    SerialPort port("/dev/null", 1000000);
+    SerialPort port("/dev/null", 1234);
     FAIL();
   } catch (const SourceError& e) {
     EXPECT_STREQ(e.what(),
-                 "baud rate 1000000 for serial port '/dev/null' is not one the KVH 1750 supports; "
-                 "allowed: 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600");
+                 "baud rate 1234 for serial port '/dev/null' is not one termios can set; allowed: "
+                 "50, 75, 110, 134, 150, 200, 300, 600, 1200, 1800, 2400, 4800, 9600, 19200, "
+                 "38400, 57600, 115200, 230400, 460800, 500000, 576000, 921600, 1000000, "
+                 "1152000, 1500000, 2000000, 2500000, 3000000, 3500000, 4000000");
+  }
+}
+
+TEST(SerialPort, OpensRatesOutsideTheKvhListForOtherDevices) {
+  // 4800 baud (NMEA 0183) is no KVH 1750 rate; the port itself takes any termios rate.
+  test::TempDir dir;
+  test::FakeKvhDevice::Options options;
+  options.frame_limit = 1;
+  test::FakeKvhDevice device(dir / "tty", options);
+  SerialPort port((dir / "tty").string(), 4800);
+  EXPECT_EQ(port.baud(), 4800u);
+  EXPECT_EQ(port.describe(), "serial '" + (dir / "tty").string() +
+                                 "' 4800 baud 8N1, low latency unsupported (Inappropriate ioctl "
+                                 "for device)");
+}
+
+TEST(SerialSource, BaudRatesOutsideTheDeviceListAreRejected) {
+  // The KVH 1750's list is checked where the KVH source opens its port, before the open.
+  for (const std::uint32_t baud : {4800u, 1000000u}) {
+    SerialSourceOptions options;
+    options.path = "/dev/null";
+    options.baud = baud;
+    try {
+      (void)open_serial_source(options);
+      FAIL() << baud;
+    } catch (const SourceError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "baud rate " + std::to_string(baud) +
+                    " for serial port '/dev/null' is not one the KVH 1750 supports; allowed: "
+                    "9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600");
+    }
   }
 }
 

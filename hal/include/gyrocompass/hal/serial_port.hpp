@@ -1,8 +1,8 @@
 #pragma once
 
-#include <array>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -10,13 +10,9 @@
 
 namespace gyrocompass::hal {
 
-/// Baud rates a KVH 1750 can be set to (=BAUD), slowest first; the default is the last.
-inline constexpr std::array<std::uint32_t, 8> kKvhBaudRates{9600,   19200,  38400,  57600,
-                                                            115200, 230400, 460800, 921600};
-inline constexpr std::uint32_t kDefaultBaud = 921600;
-
-/// "9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600".
-[[nodiscard]] std::string kvh_baud_rates_text();
+/// The line speeds termios can set (the B<n> constants of Linux), slowest first:
+/// "50, 75, 110, ..., 115200, 230400, 460800, 500000, ..., 921600, ..., 4000000".
+[[nodiscard]] std::string termios_baud_rates_text();
 
 /// An open, configured serial port (RAII file descriptor): termios raw 8N1, no flow control
 /// (RS-422 has none), receiver on, modem lines ignored (CLOCAL), exclusive use (TIOCEXCL), input
@@ -27,9 +23,10 @@ inline constexpr std::uint32_t kDefaultBaud = 921600;
 /// Not thread-safe; the descriptor is closed by the destructor.
 class SerialPort {
  public:
-  /// Opens `path` at `baud` (one of kKvhBaudRates). Throws SourceError naming the path and the
+  /// Opens `path` at `baud`, any rate termios can set (the device's own list, e.g. the KVH 1750's
+  /// or NMEA 0183's, is the caller's to check). Throws SourceError naming the path and the
   /// reason ("cannot open serial port '/dev/ttyUSB0': No such file or directory", "... is not a
-  /// terminal"), or the baud rate and the allowed list.
+  /// terminal"), or the baud rate and termios_baud_rates_text().
   SerialPort(std::string path, std::uint32_t baud);
   ~SerialPort();
   SerialPort(const SerialPort&) = delete;
@@ -39,6 +36,9 @@ class SerialPort {
   /// (POLLHUP/POLLERR), EIO, end of file (read 0 on a tty = hang-up). Never throws.
   [[nodiscard]] ChannelRead read_some(std::span<std::uint8_t> buffer,
                                       std::chrono::milliseconds timeout) noexcept;
+  /// One write() that never waits: the number of bytes the driver took (0 when its buffer is
+  /// full), or nullopt on a fault (last_error set).
+  [[nodiscard]] std::optional<std::size_t> write_some(std::span<const std::uint8_t> bytes) noexcept;
   /// Writes everything within `timeout`; false (last_error set) on a fault or timeout.
   [[nodiscard]] bool write_all(std::span<const std::uint8_t> bytes,
                                std::chrono::milliseconds timeout) noexcept;

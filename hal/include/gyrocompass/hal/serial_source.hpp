@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -12,13 +13,21 @@
 
 namespace gyrocompass::hal {
 
+/// Baud rates a KVH 1750 can be set to (=BAUD), slowest first; the default is the last.
+inline constexpr std::array<std::uint32_t, 8> kKvhBaudRates{9600,   19200,  38400,  57600,
+                                                            115200, 230400, 460800, 921600};
+inline constexpr std::uint32_t kDefaultBaud = 921600;
+
+/// "9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600".
+[[nodiscard]] std::string kvh_baud_rates_text();
+
 /// Everything a `serial://` URI sets (see docs/serial.md).
 struct SerialSourceOptions {
-  std::string path;             ///< device node, e.g. /dev/ttyUSB0
-  std::uint32_t baud = 921600;  ///< one of kKvhBaudRates
-  KvhDecoderConfig decoder;     ///< rate, rotfmt, rotunits, tempunits the device sends
-  bool setup = false;           ///< configure the device to `decoder` at open
-  bool query_bit = false;       ///< ?BIT at open
+  std::string path;                   ///< device node, e.g. /dev/ttyUSB0
+  std::uint32_t baud = kDefaultBaud;  ///< one of kKvhBaudRates
+  KvhDecoderConfig decoder;           ///< rate, rotfmt, rotunits, tempunits the device sends
+  bool setup = false;                 ///< configure the device to `decoder` at open
+  bool query_bit = false;             ///< ?BIT at open
   std::chrono::milliseconds reply_timeout{1000};  ///< per command reply [ms]
   LiveSourceOptions live;                         ///< clock, overtemp, stall/reopen/backoff
 };
@@ -31,8 +40,9 @@ struct SerialSourceOptions {
 [[nodiscard]] SerialSourceOptions serial_options_from_uri(const SourceUri& uri);
 
 /// Opens the port (and runs the setup), wraps it in a ReconnectingChannel (reopens do not repeat
-/// the setup) and a KvhStreamSource. Throws SourceError if the port cannot be opened or the
-/// setup fails.
+/// the setup) and a KvhStreamSource. Throws SourceError if `options.baud` is not one of
+/// kKvhBaudRates ("baud rate 4800 for serial port '/dev/ttyUSB0' is not one the KVH 1750
+/// supports; allowed: 9600, ..."), the port cannot be opened or the setup fails.
 [[nodiscard]] std::unique_ptr<ImuSource> open_serial_source(const SerialSourceOptions& options);
 
 }  // namespace gyrocompass::hal
