@@ -2,7 +2,8 @@
 # at configure time, cmake/GyrocompassLayers.cmake):
 #
 #   config/   gyrocompass::config     the YAML configuration schema, load_config, validate
-#   nmea/     gyrocompass::nmea       NMEA 0183 sentences, sinks and pacing (the OS only)
+#   nmea/     gyrocompass::nmea       NMEA 0183 sentences, sinks and pacing (the OS, and
+#                                     gyrocompass::hal's serial port)
 #   runtime/  gyrocompass::runtime    DDS-free pieces of the live loop (pacers, stamp clock,
 #                                     stop flag, console status, NMEA adapter, HAL->estimator)
 #   tools/    gyrocompass::tools      the offline jobs align | calibrate | allan | bearing, one

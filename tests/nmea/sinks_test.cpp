@@ -99,5 +99,58 @@ TEST(NmeaSerialSink, MissingDeviceThrows) {
   EXPECT_THROW(SerialSink("/dev/null", 4800), std::runtime_error);  // not a terminal
 }
 
+TEST(NmeaSerialSink, At4800BaudOnAPtyASentenceGoesThroughTheHalPort) {
+  // GIVEN the sink on a pty at 4800 baud, a rate the HAL port takes although the KVH 1750 lacks it
+  const Pty pty;
+  SerialSink sink(pty.name, 4800);
+  // THEN the line is the HAL port's: raw 8N1 at 4800 baud, no flow control
+  termios tio{};
+  ASSERT_EQ(::tcgetattr(pty.slave, &tio), 0);
+  EXPECT_EQ(::cfgetospeed(&tio), static_cast<speed_t>(B4800));
+  EXPECT_EQ(tio.c_cflag & CSIZE, static_cast<tcflag_t>(CS8));
+  EXPECT_EQ(tio.c_cflag & (CSTOPB | PARENB | CRTSCTS), 0U);
+  EXPECT_NE(tio.c_cflag & CLOCAL, 0U);
+  // AND a sentence arrives whole
+  ASSERT_TRUE(sink.write(hdt(271.25)));
+  EXPECT_EQ(pty.read_all(), hdt(271.25));
+  EXPECT_EQ(sink.written(), 1U);
+  EXPECT_EQ(sink.last_error(), "");
+}
+
+TEST(NmeaSerialSink, OpenErrorsNameThePort) {
+  try {
+    SerialSink sink("/dev/does-not-exist", 4800);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "NMEA serial: cannot open serial port '/dev/does-not-exist': No such file or "
+                 "directory");
+  }
+  try {
+    SerialSink sink("/dev/null", 4800);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "NMEA serial: cannot open serial port '/dev/null': not a terminal device");
+  }
+}
+
+TEST(NmeaSerialSink, AHungUpLineCountsDropsAndNamesThePort) {
+  // GIVEN a sink on a pty whose master side then goes away (as an unplugged adapter)
+  int master = -1;
+  int slave = -1;
+  std::array<char, 256> name{};
+  ASSERT_EQ(::openpty(&master, &slave, name.data(), nullptr, nullptr), 0);
+  SerialSink sink(name.data(), 9600);
+  ::close(master);
+  // WHEN a sentence is written THEN it is dropped and the error names the port
+  EXPECT_FALSE(sink.write(hdt(10.0)));
+  EXPECT_EQ(sink.dropped(), 1U);
+  EXPECT_EQ(sink.written(), 0U);
+  EXPECT_EQ(sink.last_error(),
+            "serial port '" + std::string(name.data()) + "': write: Input/output error");
+  ::close(slave);
+}
+
 }  // namespace
 }  // namespace gyrocompass::nmea

@@ -1,44 +1,29 @@
 #include "gyrocompass/nmea/sinks.hpp"
 
 #include <arpa/inet.h>
-#include <fcntl.h>
 #include <netdb.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
+#include "gyrocompass/hal/source_error.hpp"
+
 namespace gyrocompass::nmea {
-namespace {
-
-speed_t speed_of(std::uint32_t baud) {
-  switch (baud) {
-    case 4800:
-      return B4800;
-    case 9600:
-      return B9600;
-    case 19200:
-      return B19200;
-    case 38400:
-      return B38400;
-    case 57600:
-      return B57600;
-    case 115200:
-      return B115200;
-    default:
-      throw std::runtime_error("NMEA serial: unsupported baud rate " + std::to_string(baud));
-  }
-}
-
-}  // namespace
 
 void Sink::note_error(int errnum) noexcept {
   try {
     last_error_ = std::strerror(errnum);
+  } catch (...) {  // NOLINT(bugprone-empty-catch): an allocation failure keeps the old text
+  }
+}
+
+void Sink::note_error(const std::string& text) noexcept {
+  try {
+    last_error_ = text;
   } catch (...) {  // NOLINT(bugprone-empty-catch): an allocation failure keeps the old text
   }
 }
@@ -78,43 +63,33 @@ bool UdpSink::write(std::string_view sentence) noexcept {
   return ok;
 }
 
-SerialSink::SerialSink(const std::string& path, std::uint32_t baud) {
-  const speed_t speed = speed_of(baud);
-  fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);  // NOLINT
-  if (fd_ < 0) {
-    throw std::runtime_error("NMEA serial: cannot open " + path + ": " + std::strerror(errno));
-  }
-  termios tio{};
-  if (::tcgetattr(fd_, &tio) != 0) {
-    const int err = errno;
-    ::close(fd_);
-    throw std::runtime_error("NMEA serial: " + path + " is not a terminal: " + std::strerror(err));
-  }
-  ::cfmakeraw(&tio);
-  tio.c_cflag |= CLOCAL | CREAD;
-  tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
-  ::cfsetispeed(&tio, speed);
-  ::cfsetospeed(&tio, speed);
-  if (::tcsetattr(fd_, TCSANOW, &tio) != 0) {
-    const int err = errno;
-    ::close(fd_);
-    throw std::runtime_error("NMEA serial: cannot configure " + path + ": " + std::strerror(err));
+namespace {
+
+hal::SerialPort open_port(const std::string& path, std::uint32_t baud) {
+  try {
+    return hal::SerialPort(path, baud);
+  } catch (const hal::SourceError& e) {
+    throw std::runtime_error(std::string("NMEA serial: ") + e.what());
   }
 }
 
-SerialSink::~SerialSink() {
-  if (fd_ >= 0) ::close(fd_);
+}  // namespace
+
+SerialSink::SerialSink(const std::string& path, std::uint32_t baud)
+    : port_(open_port(path, baud)) {}
+
+std::optional<std::size_t> SerialSink::put(std::string_view bytes) noexcept {
+  const auto taken = port_.write_some(
+      {reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});  // NOLINT
+  if (!taken) note_error(port_.last_error());
+  return taken;
 }
 
 bool SerialSink::flush_pending() noexcept {
   while (!pending_.empty()) {
-    const ssize_t n = ::write(fd_, pending_.data(), pending_.size());
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      if (errno != EAGAIN && errno != EWOULDBLOCK) note_error(errno);
-      return false;
-    }
-    pending_.erase(0, static_cast<std::size_t>(n));
+    const auto n = put(pending_);
+    if (!n || *n == 0) return false;
+    pending_.erase(0, *n);
   }
   return true;
 }
@@ -124,18 +99,14 @@ bool SerialSink::write(std::string_view sentence) noexcept {
     count(false);
     return false;
   }
-  ssize_t n = 0;
-  do {
-    n = ::write(fd_, sentence.data(), sentence.size());
-  } while (n < 0 && errno == EINTR);
-  if (n < 0) {
-    if (errno != EAGAIN && errno != EWOULDBLOCK) note_error(errno);
+  const auto n = put(sentence);
+  if (!n || *n == 0) {  // a fault, or the driver's buffer is full: the sentence is dropped
     count(false);
     return false;
   }
-  if (static_cast<std::size_t>(n) < sentence.size()) {
+  if (*n < sentence.size()) {
     try {
-      pending_.assign(sentence.substr(static_cast<std::size_t>(n)));  // finished by the next call
+      pending_.assign(sentence.substr(*n));  // finished by the next call
     } catch (...) {  // NOLINT(bugprone-empty-catch): out of memory; the line gets a broken sentence
     }
   }

@@ -2,9 +2,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "gyrocompass/hal/serial_port.hpp"
 #include "gyrocompass/nmea/destination.hpp"
 
 namespace gyrocompass::nmea {
@@ -22,12 +24,14 @@ class Sink {
   virtual bool write(std::string_view sentence) noexcept = 0;
   [[nodiscard]] std::uint64_t written() const noexcept { return written_; }
   [[nodiscard]] std::uint64_t dropped() const noexcept { return dropped_; }
-  /// The most recent OS error text, empty if none.
+  /// The most recent OS error text, empty if none (the serial sink's names the port:
+  /// "serial port '/dev/ttyS1': write: Input/output error").
   [[nodiscard]] const std::string& last_error() const noexcept { return last_error_; }
 
  protected:
   void count(bool ok) noexcept { ok ? ++written_ : ++dropped_; }
   void note_error(int errnum) noexcept;
+  void note_error(const std::string& text) noexcept;
 
  private:
   std::uint64_t written_ = 0;
@@ -50,19 +54,23 @@ class UdpSink final : public Sink {
   std::uint16_t port_ = 0;     // network byte order
 };
 
-/// A serial port opened O_NONBLOCK, raw 8N1 at `baud`. A sentence the driver takes only in part
-/// is finished before the next one is accepted; while that rest is pending, new sentences are
-/// dropped, so the line never carries a broken sentence.
+/// A hal::SerialPort (O_NONBLOCK, raw 8N1 at `baud`) written with write_some(), which never
+/// waits. A sentence the driver takes only in part is finished before the next one is accepted;
+/// while that rest is pending, new sentences are dropped, so the line never carries a broken
+/// sentence.
 class SerialSink final : public Sink {
  public:
-  /// @throws std::runtime_error when the device cannot be opened or configured.
+  /// @throws std::runtime_error "NMEA serial: cannot open serial port '/dev/ttyS1': ..." when
+  /// the device cannot be opened or configured (any termios baud rate; parse_destination keeps
+  /// to NMEA's).
   SerialSink(const std::string& path, std::uint32_t baud);
-  ~SerialSink() override;
   bool write(std::string_view sentence) noexcept override;
 
  private:
+  /// Hands `bytes` to the port: the count it took now, or nullopt on a fault (noted).
+  std::optional<std::size_t> put(std::string_view bytes) noexcept;
   bool flush_pending() noexcept;
-  int fd_ = -1;
+  hal::SerialPort port_;
   std::string pending_;
 };
 
