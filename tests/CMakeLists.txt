@@ -25,7 +25,7 @@ function(gyrocompass_test_domain var name)
   set(${var} ${CMAKE_MATCH_1} PARENT_SCOPE)
 endfunction()
 
-foreach(dir hal estimator moving_base component acceptance calibration accuracy bench install nmea interop tether
+foreach(dir common hal estimator moving_base component acceptance calibration accuracy bench install nmea interop tether
     security replay faults soak fuzz aiding)
   add_subdirectory(${dir})
 endforeach()
