@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
+#include "gyrocompass/common/uri.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "text_util.hpp"
 
 namespace gyrocompass::hal {
 namespace {
-
-constexpr std::string_view kSeparator = "://";
 
 [[noreturn]] void reject(std::string_view uri, const std::string& what) {
   throw SourceError("invalid source URI '" + std::string(uri) + "': " + what +
@@ -44,17 +44,6 @@ std::string percent_decode(std::string_view uri, std::string_view text) {
   return out;
 }
 
-bool valid_scheme(std::string_view scheme) noexcept {
-  // RFC 3986: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." )
-  for (std::size_t i = 0; i < scheme.size(); ++i) {
-    const char c = detail::to_lower_ascii(scheme[i]);
-    const bool alpha = c >= 'a' && c <= 'z';
-    const bool other = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
-    if (!alpha && (i == 0 || !other)) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 const std::vector<std::string>& SourceUri::known_schemes() {
@@ -63,14 +52,15 @@ const std::vector<std::string>& SourceUri::known_schemes() {
 }
 
 SourceUri parse_source_uri(std::string_view uri) {
-  const auto separator = uri.find(kSeparator);
-  if (separator == std::string_view::npos) reject(uri, "missing '://'");
-  const std::string_view scheme = uri.substr(0, separator);
-  if (scheme.empty()) reject(uri, "empty scheme");
-  if (!valid_scheme(scheme)) reject(uri, "scheme '" + std::string(scheme) + "' is malformed");
+  common::UriParts parts;
+  try {
+    parts = common::split_uri(uri);
+  } catch (const common::UriError& e) {
+    reject(uri, e.reason());
+  }
 
   SourceUri out;
-  out.scheme = detail::lower_case(scheme);
+  out.scheme = std::move(parts.scheme);
   const auto& known = SourceUri::known_schemes();
   if (std::find(known.begin(), known.end(), out.scheme) == known.end()) {
     std::string list;
@@ -79,26 +69,11 @@ SourceUri parse_source_uri(std::string_view uri) {
                       "'; known schemes: " + list);
   }
 
-  const std::string_view rest = uri.substr(separator + kSeparator.size());
-  const auto question = rest.find('?');
-  out.path = percent_decode(uri, rest.substr(0, question));
-  if (question != std::string_view::npos) {
-    std::string_view query = rest.substr(question + 1);
-    while (!query.empty()) {
-      const auto amp = query.find('&');
-      const std::string_view item = query.substr(0, amp);
-      query = amp == std::string_view::npos ? std::string_view{} : query.substr(amp + 1);
-      if (item.empty()) reject(uri, "empty option (stray '&')");
-      const auto equals = item.find('=');
-      if (equals == std::string_view::npos) {
-        reject(uri, "option '" + std::string(item) + "' has no '=' (write key=value)");
-      }
-      if (equals == 0) reject(uri, "option '" + std::string(item) + "' has an empty key");
-      const std::string key = detail::lower_case(percent_decode(uri, item.substr(0, equals)));
-      if (out.options.count(key) != 0) reject(uri, "duplicate option '" + key + "'");
-      out.options.emplace(key, percent_decode(uri, item.substr(equals + 1)));
-      if (amp != std::string_view::npos && query.empty()) reject(uri, "empty option (stray '&')");
-    }
+  out.path = percent_decode(uri, parts.path);
+  for (const auto& option : parts.options) {
+    const std::string key = detail::lower_case(percent_decode(uri, option.key));
+    if (out.options.count(key) != 0) reject(uri, "duplicate option '" + key + "'");
+    out.options.emplace(key, percent_decode(uri, option.value));
   }
 
   if (out.scheme == "file" && out.path.empty()) {
