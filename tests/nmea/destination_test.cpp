@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 namespace gyrocompass::nmea {
 namespace {
@@ -35,6 +37,31 @@ TEST(NmeaDestination, RejectsWithAMessageNamingTheUri) {
           << e.what();
     }
   }
+}
+
+TEST(NmeaDestination, MessagesSayWhatIsWrong) {
+  const auto error_of = [](std::string_view uri) -> std::string {
+    try {
+      (void)parse_destination(uri);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const std::string allowed = " (allowed: udp://HOST:PORT or serial:///dev/ttyX?baud=4800)";
+  EXPECT_EQ(error_of("tcp://h:1"), "NMEA destination 'tcp://h:1': unknown scheme" + allowed);
+  EXPECT_EQ(error_of("/dev/ttyS0"), "NMEA destination '/dev/ttyS0': missing '://'" + allowed);
+  EXPECT_EQ(error_of("udp://h:1?ttl=2"),
+            "NMEA destination 'udp://h:1?ttl=2': udp:// takes no options" + allowed);
+  EXPECT_EQ(
+      error_of("serial:///dev/tty?parity=odd"),
+      "NMEA destination 'serial:///dev/tty?parity=odd': unknown option 'parity=odd'" + allowed);
+  EXPECT_EQ(error_of("serial:///dev/tty?baud"),
+            "NMEA destination 'serial:///dev/tty?baud': option 'baud' has no '=' (write "
+            "key=value)" +
+                allowed);
+  EXPECT_EQ(error_of("serial:///dev/tty?baud=4800&"),
+            "NMEA destination 'serial:///dev/tty?baud=4800&': empty option (stray '&')" + allowed);
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 #include <charconv>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
+
+#include "gyrocompass/common/uri.hpp"
 
 namespace gyrocompass::nmea {
 namespace {
@@ -26,11 +29,16 @@ bool parse_uint(std::string_view text, T& value) {
 }  // namespace
 
 Destination parse_destination(std::string_view uri) {
+  common::UriParts parts;
+  try {
+    parts = common::split_uri(uri);
+  } catch (const common::UriError& e) {
+    fail(uri, e.reason());
+  }
   Destination d;
-  constexpr std::string_view kUdp = "udp://";
-  constexpr std::string_view kSerial = "serial://";
-  if (uri.starts_with(kUdp)) {
-    const std::string_view rest = uri.substr(kUdp.size());
+  if (parts.scheme == "udp") {
+    if (parts.has_query) fail(uri, "udp:// takes no options");
+    const std::string_view rest = parts.path;
     const auto colon = rest.rfind(':');
     if (colon == std::string_view::npos || colon == 0) fail(uri, "needs HOST:PORT");
     std::uint32_t port = 0;
@@ -42,25 +50,16 @@ Destination parse_destination(std::string_view uri) {
     d.port = static_cast<std::uint16_t>(port);
     return d;
   }
-  if (uri.starts_with(kSerial)) {
-    std::string_view rest = uri.substr(kSerial.size());
-    const auto query = rest.find('?');
-    std::string_view options;
-    if (query != std::string_view::npos) {
-      options = rest.substr(query + 1);
-      rest = rest.substr(0, query);
-    }
-    if (rest.empty() || rest.front() != '/') fail(uri, "needs an absolute device path");
+  if (parts.scheme == "serial") {
+    if (parts.path.empty() || parts.path.front() != '/') fail(uri, "needs an absolute device path");
     d.kind = Destination::Kind::kSerial;
-    d.path = std::string(rest);
-    while (!options.empty()) {
-      const auto amp = options.find('&');
-      const std::string_view option = options.substr(0, amp);
-      options = amp == std::string_view::npos ? std::string_view{} : options.substr(amp + 1);
-      constexpr std::string_view kBaud = "baud=";
-      if (!option.starts_with(kBaud)) fail(uri, "unknown option '" + std::string(option) + "'");
+    d.path = std::move(parts.path);
+    for (const auto& option : parts.options) {
+      if (option.key != "baud") {
+        fail(uri, "unknown option '" + option.key + "=" + option.value + "'");
+      }
       std::uint32_t baud = 0;
-      bool known = parse_uint(option.substr(kBaud.size()), baud);
+      bool known = parse_uint(option.value, baud);
       known = known && std::find(kBauds.begin(), kBauds.end(), baud) != kBauds.end();
       if (!known) fail(uri, "baud must be 4800, 9600, 19200, 38400, 57600 or 115200");
       d.baud = baud;
