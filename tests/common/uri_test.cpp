@@ -58,24 +58,17 @@ TEST(SplitUri, EmptyPathEmptyQueryEmptyValueAndDuplicateKeysAreTheCallersToJudge
 }
 
 TEST(SplitUri, MalformedUrisNameTheUriAndWhatIsWrong) {
-  struct Case {
-    const char* uri;
-    const char* reason;
-  };
-  const Case cases[] = {
-      {"", "missing '://'"},
-      {"/dev/ttyS0", "missing '://'"},
-      {"file:/data/run.kvh", "missing '://'"},
-      {"://x", "empty scheme"},
-      {"1file://x", "scheme '1file' is malformed"},
-      {"fi le://x", "scheme 'fi le' is malformed"},
-      {"sim://?heading", "option 'heading' has no '=' (write key=value)"},
-      {"sim://?=45", "option '=45' has an empty key"},
-      {"sim://?a=1&&b=2", "empty option (stray '&')"},
-      {"sim://?a=1&", "empty option (stray '&')"},
-      {"sim://?&a=1", "empty option (stray '&')"},
-  };
-  for (const auto& c : cases) EXPECT_EQ(reason_of(c.uri), c.reason) << c.uri;
+  EXPECT_EQ(reason_of(""), "missing '://'");
+  EXPECT_EQ(reason_of("udp:127.0.0.1:10110"), "missing '://'");
+  EXPECT_EQ(reason_of("serial:/dev/ttyS0"), "missing '://'");
+  EXPECT_EQ(reason_of("://h:1"), "empty scheme");
+  EXPECT_EQ(reason_of("-udp://h:1"), "scheme '-udp' is malformed");
+  EXPECT_EQ(reason_of("se/rial:///dev/tty"), "scheme 'se/rial' is malformed");
+  EXPECT_EQ(reason_of("serial:///dev/tty?baud"), "option 'baud' has no '=' (write key=value)");
+  EXPECT_EQ(reason_of("serial:///dev/tty?=4800"), "option '=4800' has an empty key");
+  EXPECT_EQ(reason_of("can://can0?id=1&&mapping=seq"), "empty option (stray '&')");
+  EXPECT_EQ(reason_of("can://can0?id=1&"), "empty option (stray '&')");
+  EXPECT_EQ(reason_of("can://can0?&id=1"), "empty option (stray '&')");
 }
 
 TEST(SplitUri, UriErrorIsAnInvalidArgument) {

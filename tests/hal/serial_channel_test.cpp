@@ -20,6 +20,19 @@ std::unique_ptr<ImuSource> open_serial(const std::string& uri) {
   return open_serial_source(serial_options_from_uri(parse_source_uri(uri)));
 }
 
+// A pty to open the port on: a fake device behind a symlink that sends one frame.
+struct OneFrameTty {
+  static test::FakeKvhDevice::Options one_frame() {
+    test::FakeKvhDevice::Options options;
+    options.frame_limit = 1;
+    return options;
+  }
+  [[nodiscard]] std::string path() const { return (dir / "tty").string(); }
+
+  test::TempDir dir;
+  test::FakeKvhDevice device{dir / "tty", one_frame()};
+};
+
 TEST(SerialChannel, A1kHzStreamArrivesThroughAPty) {
   // GIVEN a fake KVH 1750 streaming at 1 kHz on a pty behind a symlink
   test::TempDir dir;
@@ -86,13 +99,10 @@ TEST(SerialPort, BaudRatesTermiosCannotSetAreRejected) {
 
 TEST(SerialPort, OpensRatesOutsideTheKvhListForOtherDevices) {
   // 4800 baud (NMEA 0183) is no KVH 1750 rate; the port itself takes any termios rate.
-  test::TempDir dir;
-  test::FakeKvhDevice::Options options;
-  options.frame_limit = 1;
-  test::FakeKvhDevice device(dir / "tty", options);
-  SerialPort port((dir / "tty").string(), 4800);
+  const OneFrameTty tty;
+  SerialPort port(tty.path(), 4800);
   EXPECT_EQ(port.baud(), 4800u);
-  EXPECT_EQ(port.describe(), "serial '" + (dir / "tty").string() +
+  EXPECT_EQ(port.describe(), "serial '" + tty.path() +
                                  "' 4800 baud 8N1, low latency unsupported (Inappropriate ioctl "
                                  "for device)");
 }
@@ -116,12 +126,9 @@ TEST(SerialSource, BaudRatesOutsideTheDeviceListAreRejected) {
 }
 
 TEST(SerialPort, EveryDeviceBaudRateConfigures) {
-  test::TempDir dir;
-  test::FakeKvhDevice::Options options;
-  options.frame_limit = 1;
-  test::FakeKvhDevice device(dir / "tty", options);
+  const OneFrameTty tty;
   for (const auto baud : kKvhBaudRates) {
-    SerialPort port((dir / "tty").string(), baud);
+    SerialPort port(tty.path(), baud);
     EXPECT_EQ(port.baud(), baud);
     EXPECT_FALSE(port.low_latency());
     EXPECT_EQ(port.low_latency_text(), "low latency unsupported (Inappropriate ioctl for device)");
