@@ -15,6 +15,7 @@ TEST(NmeaDestination, Udp) {
   EXPECT_EQ(d.host, "127.0.0.1");
   EXPECT_EQ(d.port, 10110);
   EXPECT_EQ(to_string(d), "udp://127.0.0.1:10110");
+  EXPECT_EQ(parse_destination("UDP://127.0.0.1:10110").port, 10110);  // schemes ignore case
 }
 
 TEST(NmeaDestination, SerialWithAndWithoutBaud) {

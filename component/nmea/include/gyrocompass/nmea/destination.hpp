@@ -10,6 +10,7 @@ namespace gyrocompass::nmea {
 ///   udp://HOST:PORT                      one datagram per sentence (HOST: name or IPv4 address)
 ///   serial:///dev/ttyX[?baud=4800]       raw 8N1; baud 4800 (NMEA 0183 default), 9600, 19200,
 ///                                        38400, 57600 or 115200
+/// split by common::split_uri (the scheme in any case; udp:// takes no query).
 struct Destination {
   enum class Kind : std::uint8_t { kUdp, kSerial };
   Kind kind = Kind::kUdp;
