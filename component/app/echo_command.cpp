@@ -196,7 +196,7 @@ int EchoCommand::execute() {
   using namespace gyrocompass::component;
   const EchoLimits limits{count_, timeout_s_, max_age_ms_};
   const EchoOutput output{.fields = fields_, .table = format_ == "table"};
-  if (tether_) select_dds_profile("tether");
+  if (tether_) select_dds_profile(config::DdsProfile::kTether);
   if (!security_file_.empty()) {
     // The same security.* keys and the same CYCLONEDDS_URI fragment as `run`.
     const config::Config security_config = config::load_config(security_file_);

@@ -35,7 +35,7 @@ MonitorCommand::MonitorCommand(CLI::App& parent) {
 }
 
 int MonitorCommand::execute() {
-  if (tether_) component::select_dds_profile("tether");
+  if (tether_) component::select_dds_profile(config::DdsProfile::kTether);
   runtime::StopFlag stop;
   const runtime::SignalStopper stopper(stop);
   const component::MonitorOptions options{.domain_id = domain_id_,

@@ -29,7 +29,7 @@ RunCommand::RunCommand(CLI::App& parent) {
 
 int RunCommand::execute() {
   config::Config config = overrides_.build();
-  if (tether_) config.dds_profile = "tether";
+  if (tether_) config.dds_profile = config::DdsProfile::kTether;
   if (component::apply_tether_rates(config)) {
     spdlog::info("tether profile: Heading {} Hz, Attitude {} Hz, Health {} Hz (docs/tether.md)",
                  config.heading_rate_hz, config.attitude_rate_hz, config.health_rate_hz);

@@ -33,8 +33,7 @@ PublisherSettings publisher_settings(const config::Config& c) {
   return {.domain_id = c.domain_id,
           .navigation = {.publish_rate_hz = c.heading_rate_hz,
                          .attitude_rate_hz = c.attitude_rate_hz,
-                         .ownership = c.ownership == "exclusive" ? Ownership::kExclusive
-                                                                 : Ownership::kShared,
+                         .ownership = c.ownership,
                          .ownership_strength = c.ownership_strength},
           .imu_samples = c.imu_rate_hz > 0.0,
           .navigation_rate_hz = c.navigation_rate_hz};
@@ -86,7 +85,8 @@ Component::Component(const config::Config& config, std::unique_ptr<hal::ImuSourc
   inputs_ =
       std::make_unique<InputController>(publisher_.participant(), config_, aligner_, stamp_clock_);
   spdlog::info("DDS profile {}; Heading/Attitude ownership {} (strength {}); ImuSample {}",
-               config_.dds_profile, config_.ownership, config_.ownership_strength,
+               config::to_string(config_.dds_profile), config::to_string(config_.ownership),
+               config_.ownership_strength,
                imu_pacer_
                    ? fmt::format("{} Hz in partition {}", config_.imu_rate_hz, kOnboardPartition)
                    : std::string("off"));

@@ -46,29 +46,42 @@ std::string tether_profile_fragment() {
   return compact;
 }
 
-std::string cyclonedds_uri_for(std::string_view profile, std::string_view current) {
-  if (profile == "default") return std::string(current);
-  if (profile == "tether") {
-    std::string uri = tether_profile_fragment();
-    if (!current.empty()) {
-      uri += ',';
-      uri += current;
-    }
-    return uri;
-  }
+namespace {
+
+config::DdsProfile profile_named(std::string_view profile) {
+  if (const auto known = config::parse_dds_profile(profile)) return *known;
   throw std::invalid_argument("DDS profile \"" + std::string(profile) +
                               "\" unknown, allowed: default, tether");
 }
 
-void select_dds_profile(std::string_view profile) {
+}  // namespace
+
+std::string cyclonedds_uri_for(config::DdsProfile profile, std::string_view current) {
+  if (profile != config::DdsProfile::kTether) return std::string(current);
+  std::string uri = tether_profile_fragment();
+  if (!current.empty()) {
+    uri += ',';
+    uri += current;
+  }
+  return uri;
+}
+
+std::string cyclonedds_uri_for(std::string_view profile, std::string_view current) {
+  return cyclonedds_uri_for(profile_named(profile), current);
+}
+
+void select_dds_profile(config::DdsProfile profile) {
+  if (profile == config::DdsProfile::kDefault) return;
   const char* current = std::getenv("CYCLONEDDS_URI");
   const std::string uri = cyclonedds_uri_for(profile, current == nullptr ? "" : current);
-  if (profile == "default") return;
   if (::setenv("CYCLONEDDS_URI", uri.c_str(), 1) != 0) {
-    throw std::runtime_error(std::string("setting CYCLONEDDS_URI for the ") + std::string(profile) +
+    throw std::runtime_error(std::string("setting CYCLONEDDS_URI for the ") +
+                             std::string(config::to_string(profile)) +
                              " profile: " + std::strerror(errno));
   }
 }
+
+void select_dds_profile(std::string_view profile) { select_dds_profile(profile_named(profile)); }
 
 std::string run_sizing_fragment() {
   return "<CycloneDDS><Domain Id=\"any\"><Internal><MaxSampleSize>" +
@@ -97,7 +110,7 @@ void select_run_sizing() {
 }
 
 bool apply_tether_rates(config::Config& config) noexcept {
-  if (config.dds_profile != "tether") return false;
+  if (config.dds_profile != config::DdsProfile::kTether) return false;
   const config::Config defaults;
   bool changed = false;
   if (config.attitude_rate_hz == defaults.attitude_rate_hz) {

@@ -107,7 +107,7 @@ TEST(NmeaOutputConfig, GivenUdpThenSentencesArriveAtTheDestination) {
   const config::NmeaConfig c{.enabled = true,
                              .destination = "udp://127.0.0.1:" + std::to_string(rx.port()),
                              .rate_hz = 2.0,
-                             .when_not_aligned = "silent"};
+                             .when_not_aligned = config::NmeaNotAligned::kSilent};
   const auto out = make_nmea_output(c);
   ASSERT_NE(out, nullptr);
   EXPECT_EQ(out->options().when_not_aligned, nmea::NotAligned::kSilent);

@@ -25,8 +25,8 @@ std::string error_of(const std::string& yaml) {
 
 TEST(DdsConfigKeys, DefaultsAreTheInteroperableOnes) {
   const Config c;
-  EXPECT_EQ(c.dds_profile, "default");
-  EXPECT_EQ(c.ownership, "shared");
+  EXPECT_EQ(c.dds_profile, config::DdsProfile::kDefault);
+  EXPECT_EQ(c.ownership, config::Ownership::kShared);
   EXPECT_EQ(c.ownership_strength, 0);
   EXPECT_EQ(c.imu_rate_hz, 0.0);
 }
@@ -36,8 +36,8 @@ TEST(DdsConfigKeys, GivenAFileWithTheKeysThenTheyAreSet) {
       "dds:\n  profile: tether\n  ownership: exclusive\n  ownership_strength: 20\n"
       "publish:\n  imu_rate_hz: 100\n",
       "site.yaml");
-  EXPECT_EQ(c.dds_profile, "tether");
-  EXPECT_EQ(c.ownership, "exclusive");
+  EXPECT_EQ(c.dds_profile, config::DdsProfile::kTether);
+  EXPECT_EQ(c.ownership, config::Ownership::kExclusive);
   EXPECT_EQ(c.ownership_strength, 20);
   EXPECT_EQ(c.imu_rate_hz, 100.0);
   // AND they survive the YAML writer
@@ -60,7 +60,7 @@ TEST(DdsConfigKeys, GivenAnUnknownChoiceThenTheErrorListsTheAllowedOnes) {
 TEST(DdsConfigKeys, CommandLineOverridesUseTheSameChecks) {
   Config c;
   config::apply_override(c, "dds.ownership=exclusive");
-  EXPECT_EQ(c.ownership, "exclusive");
+  EXPECT_EQ(c.ownership, config::Ownership::kExclusive);
   try {
     config::apply_override(c, "dds.profile=fast");
     FAIL() << "no exception";

@@ -56,7 +56,7 @@ TEST(TetherProfile, UnknownProfileIsRefusedByName) {
 
 TEST(TetherRates, TheTetherSetSlowsAttitudeHealthAndNavigationLeftAtTheirDefaults) {
   config::Config config;
-  config.dds_profile = "tether";
+  config.dds_profile = config::DdsProfile::kTether;
   EXPECT_TRUE(apply_tether_rates(config));
   EXPECT_DOUBLE_EQ(config.attitude_rate_hz, kTetherAttitudeRateHz);
   EXPECT_DOUBLE_EQ(config.health_rate_hz, kTetherHealthRateHz);
@@ -67,7 +67,7 @@ TEST(TetherRates, TheTetherSetSlowsAttitudeHealthAndNavigationLeftAtTheirDefault
 
 TEST(TetherRates, RatesSetByTheUserAndOtherProfilesAreKept) {
   config::Config config;
-  config.dds_profile = "tether";
+  config.dds_profile = config::DdsProfile::kTether;
   config.attitude_rate_hz = 5.0;
   config.health_rate_hz = 0.5;
   config.navigation_rate_hz = 2.0;

@@ -4,7 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string_view>
 #include <system_error>
+#include <type_traits>
 
 #include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
@@ -63,12 +66,37 @@ constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false};
   .get_vector = [](const Config& c) -> Eigen::Vector3d { return (member); }, \
   .set_vector = [](Config& c, const Eigen::Vector3d& v) { (member) = v; }
 
+// The words of the enumerated keys (choices.hpp), indexed by the enum's value.
 constexpr std::array<std::string_view, 2> kDdsProfiles = {"default", "tether"};
 constexpr std::array<std::string_view, 2> kBooleans = {"false", "true"};
 constexpr std::array<std::string_view, 2> kNmeaNotAligned = {"invalid", "silent"};
 constexpr std::array<std::string_view, 5> kNmeaSentences = {"hdt", "ths", "phtro", "pgyro", "rot"};
 constexpr std::array<std::string_view, 2> kOwnershipKinds = {"shared", "exclusive"};
 constexpr std::array<std::string_view, 2> kAlignmentMethods = {"triad", "filter"};
+
+template <typename Enum, std::size_t N>
+std::string_view word_of(const std::array<std::string_view, N>& words, Enum value) noexcept {
+  const auto i = static_cast<std::size_t>(value);
+  return i < N ? words[i] : std::string_view{"?"};
+}
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> value_of(const std::array<std::string_view, N>& words,
+                             std::string_view text) noexcept {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (words[i] == text) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
+}
+
+// Accessor pair of an enumerated key: `member` of `c` and its words. The choices were checked
+// before set_string, so the parse cannot fail there.
+#define GC_CHOICE(member, words)                                                             \
+  .choices = (words),                                                                        \
+  .get_string = [](const Config& c) { return std::string(word_of((words), (member))); },     \
+  .set_string = [](Config& c, const std::string& v) {                                        \
+    (member) = value_of<std::remove_cvref_t<decltype(member)>>((words), v).value_or(member); \
+  }
 
 // THE schema. Order = order in files and docs; keep the keys of a section together.
 const std::array kEntries = {
@@ -273,17 +301,13 @@ const std::array kEntries = {
           .bounds = closed(1, 16),
           .description = "transport profile: default (CYCLONEDDS_URI as given) or tether (the "
                          "shipped tether profile ahead of CYCLONEDDS_URI, docs/tether.md)",
-          .choices = kDdsProfiles,
-          .get_string = [](const Config& c) { return c.dds_profile; },
-          .set_string = [](Config& c, const std::string& v) { c.dds_profile = v; }},
+          GC_CHOICE(c.dds_profile, kDdsProfiles)},
     Entry{.key = "dds.ownership",
           .kind = Kind::kString,
           .bounds = closed(1, 16),
           .description = "Heading/Attitude ownership: shared, or exclusive for redundant "
                          "gyrocompasses (readers must ask for the same, docs/qos.md)",
-          .choices = kOwnershipKinds,
-          .get_string = [](const Config& c) { return c.ownership; },
-          .set_string = [](Config& c, const std::string& v) { c.ownership = v; }},
+          GC_CHOICE(c.ownership, kOwnershipKinds)},
     Entry{.key = "dds.ownership_strength",
           .kind = Kind::kInteger,
           .bounds = closed(0, 2147483647),
@@ -317,9 +341,7 @@ const std::array kEntries = {
           .bounds = closed(1, 16),
           .description = "before ALIGNED: invalid sends HDT with an empty heading, silent leaves "
                          "HDT (and PHTRO without attitude) out",
-          .choices = kNmeaNotAligned,
-          .get_string = [](const Config& c) { return c.nmea.when_not_aligned; },
-          .set_string = [](Config& c, const std::string& v) { c.nmea.when_not_aligned = v; }},
+          GC_CHOICE(c.nmea.when_not_aligned, kNmeaNotAligned)},
     Entry{.key = "nmea.talker",
           .kind = Kind::kString,
           .bounds = closed(2, 2),
@@ -411,6 +433,7 @@ const std::array kEntries = {
 
 #undef GC_NUMBER
 #undef GC_VECTOR
+#undef GC_CHOICE
 
 const std::array kSections = {
     Section{"position", "where the IMU is"},
@@ -734,3 +757,27 @@ std::optional<std::string> check_string(const Entry& e, const std::string& s) {
 }
 
 }  // namespace gyrocompass::config::detail
+
+namespace gyrocompass::config {
+
+std::string_view to_string(DdsProfile profile) noexcept {
+  return detail::word_of(detail::kDdsProfiles, profile);
+}
+std::string_view to_string(Ownership ownership) noexcept {
+  return detail::word_of(detail::kOwnershipKinds, ownership);
+}
+std::string_view to_string(NmeaNotAligned policy) noexcept {
+  return detail::word_of(detail::kNmeaNotAligned, policy);
+}
+
+std::optional<DdsProfile> parse_dds_profile(std::string_view text) noexcept {
+  return detail::value_of<DdsProfile>(detail::kDdsProfiles, text);
+}
+std::optional<Ownership> parse_ownership(std::string_view text) noexcept {
+  return detail::value_of<Ownership>(detail::kOwnershipKinds, text);
+}
+std::optional<NmeaNotAligned> parse_nmea_not_aligned(std::string_view text) noexcept {
+  return detail::value_of<NmeaNotAligned>(detail::kNmeaNotAligned, text);
+}
+
+}  // namespace gyrocompass::config

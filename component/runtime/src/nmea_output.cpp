@@ -21,7 +21,9 @@ std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config,
   nmea::Destination destination;
   std::string names;
   try {
-    options.when_not_aligned = nmea::parse_not_aligned(config.when_not_aligned);
+    options.when_not_aligned = config.when_not_aligned == config::NmeaNotAligned::kSilent
+                                   ? nmea::NotAligned::kSilent
+                                   : nmea::NotAligned::kInvalid;
     options.sentences.clear();
     for (const std::string& name : config.sentences) {
       options.sentences.push_back(nmea::parse_sentence_kind(name));

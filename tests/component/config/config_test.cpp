@@ -13,9 +13,11 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gyrocompass/config/schema.hpp"
@@ -741,6 +743,39 @@ TEST(ConfigSchema, GivenAValueJustOutsideEachNumericRangeThenRefusedNamingTheKey
           << k.key;
     }
   }
+}
+
+TEST(ConfigChoices, GivenEachEnumeratedValueThenItsWordIsTheSchemasAndReadsBack) {
+  // GIVEN every value of the enumerated keys WHEN set from its word and written again THEN the
+  // word is parsed back to the value and to_yaml writes the same word
+  const auto written = [](const std::string& key, std::string_view word) {
+    Config c;
+    set_key(c, key, std::string(word), "test");
+    return to_yaml(c);
+  };
+  const auto line = [](const std::string& leaf, std::string_view word) {
+    return "  " + leaf + ": \"" + std::string(word) + "\"\n";
+  };
+  for (const DdsProfile p : {DdsProfile::kDefault, DdsProfile::kTether}) {
+    EXPECT_EQ(parse_dds_profile(to_string(p)), p);
+    EXPECT_THAT(written("dds.profile", to_string(p)), HasSubstr(line("profile", to_string(p))));
+  }
+  for (const Ownership o : {Ownership::kShared, Ownership::kExclusive}) {
+    EXPECT_EQ(parse_ownership(to_string(o)), o);
+    EXPECT_THAT(written("dds.ownership", to_string(o)), HasSubstr(line("ownership", to_string(o))));
+  }
+  for (const NmeaNotAligned n : {NmeaNotAligned::kInvalid, NmeaNotAligned::kSilent}) {
+    EXPECT_EQ(parse_nmea_not_aligned(to_string(n)), n);
+    EXPECT_THAT(written("nmea.when_not_aligned", to_string(n)),
+                HasSubstr(line("when_not_aligned", to_string(n))));
+  }
+  // AND the words are the YAML ones; nothing else parses
+  EXPECT_EQ(to_string(DdsProfile::kTether), "tether");
+  EXPECT_EQ(to_string(Ownership::kExclusive), "exclusive");
+  EXPECT_EQ(to_string(NmeaNotAligned::kSilent), "silent");
+  EXPECT_FALSE(parse_dds_profile("Tether").has_value());
+  EXPECT_FALSE(parse_ownership("").has_value());
+  EXPECT_FALSE(parse_nmea_not_aligned("quiet").has_value());
 }
 
 }  // namespace

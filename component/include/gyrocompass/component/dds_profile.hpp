@@ -15,14 +15,18 @@ namespace gyrocompass::component {
 [[nodiscard]] std::string tether_profile_fragment();
 
 /// The CYCLONEDDS_URI value for `profile` given the current value `current` (may be empty):
-/// "default" -> `current`; "tether" -> the tether fragment followed by `current`, so that
+/// default -> `current`; tether -> the tether fragment followed by `current`, so that
 /// settings in `current` override the profile's.
+[[nodiscard]] std::string cyclonedds_uri_for(config::DdsProfile profile, std::string_view current);
+/// The same for the profile's name ("default", "tether").
 /// @throws std::invalid_argument naming the profile and the allowed ones.
 [[nodiscard]] std::string cyclonedds_uri_for(std::string_view profile, std::string_view current);
 
 /// Sets CYCLONEDDS_URI for `profile` (config dds.profile). Must run before the first participant
 /// of the process is created: Cyclone reads the variable once, when the domain is made.
-/// @throws std::invalid_argument for an unknown profile, std::runtime_error if setenv fails.
+/// @throws std::runtime_error if setenv fails.
+void select_dds_profile(config::DdsProfile profile);
+/// The same for the profile's name. @throws std::invalid_argument for an unknown profile.
 void select_dds_profile(std::string_view profile);
 
 /// Cyclone DDS sizing of `gyrocompass run` as one CYCLONEDDS_URI element:
@@ -57,7 +61,7 @@ inline constexpr double kTetherHealthRateHz = 0.2;
 /// Navigation (velocity and position while DVL-aided, ~300 B a sample) at 1 Hz: 2.4 kbit/s.
 inline constexpr double kTetherNavigationRateHz = 1.0;
 
-/// With dds.profile "tether": Attitude at kTetherAttitudeRateHz where publish.attitude_rate_hz
+/// With dds.profile tether: Attitude at kTetherAttitudeRateHz where publish.attitude_rate_hz
 /// is still its default (0 = with every Heading), Health at kTetherHealthRateHz where
 /// publish.health_rate_hz is still its default (1 Hz), Navigation at kTetherNavigationRateHz
 /// where publish.navigation_rate_hz is still its default (10 Hz). Rates set to anything else

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "gyrocompass/component/dds/qos.hpp"
+#include "gyrocompass/config/choices.hpp"
 
 namespace gyrocompass::component {
 
@@ -11,11 +12,9 @@ namespace gyrocompass::component {
 // Writers never block (reliability max_blocking_time 0): a write that cannot be queued fails and
 // is counted in Health instead of stalling the sample loop.
 
-/// OWNERSHIP of Heading and Attitude (config dds.ownership). Readers must use the same kind.
-enum class Ownership : std::uint8_t {
-  kShared,     ///< every writer of an instance is delivered (DDS default, what ROS 2 uses)
-  kExclusive,  ///< redundant gyrocompasses: readers get the strongest live writer only
-};
+/// OWNERSHIP of Heading and Attitude: the config's dds.ownership, used as it is (kShared,
+/// kExclusive). Readers must use the same kind.
+using Ownership = config::Ownership;
 
 /// What the Heading/Attitude QoS is derived from.
 struct NavigationQosSettings {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrocompass/config/choices.hpp"
 #include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/estimator/alignment/filter_aligner.hpp"
 #include "gyrocompass/estimator/alignment/static_aligner.hpp"
@@ -27,12 +28,13 @@ struct NmeaConfig {
   /// udp://HOST:PORT or serial:///dev/ttyX[?baud=4800] (nmea::parse_destination)
   std::string destination = "udp://127.0.0.1:10110";
   double rate_hz = 1.0;  ///< sentence groups per second of device time, (0, 100]
-  std::string when_not_aligned = "invalid";  ///< "invalid" (empty HDT field) | "silent" (no HDT)
+  NmeaNotAligned when_not_aligned = NmeaNotAligned::kInvalid;  ///< invalid (empty HDT) | silent
   /// Talker id of HDT and THS: two upper-case letters ("HE" gyro north seeking, "IN" integrated
   /// navigation, "HC", "GP", ...); gpsd 3.22 drops $HE (docs/nmea.md).
   std::string talker = "HE";
   /// The sentences of one group, in the order sent; each of "hdt", "ths", "phtro", "pgyro",
-  /// "rot", 1..5 of them without repeats.
+  /// "rot", 1..5 of them without repeats. Kept as text: the schema checks each item at load and
+  /// the runtime turns them into nmea::SentenceKind, an enum this library cannot link.
   std::vector<std::string> sentences = {"hdt", "phtro", "pgyro"};
 };
 
@@ -103,12 +105,12 @@ struct Config {
   std::uint32_t domain_id = 0;  ///< DDS domain, [0, 232]
   NmeaConfig nmea;              ///< NMEA 0183 output (off by default)
   // DDS tether profile, ownership and the raw stream (docs/qos.md, docs/tether.md).
-  /// Transport profile: "default" (CYCLONEDDS_URI as given) or "tether" (the shipped tether
+  /// Transport profile: default (CYCLONEDDS_URI as given) or tether (the shipped tether
   /// profile, packaging/cyclonedds-tether.xml, ahead of CYCLONEDDS_URI).
-  std::string dds_profile = "default";
-  std::string ownership = "shared";     ///< Heading/Attitude OWNERSHIP: "shared" or "exclusive"
-  std::int32_t ownership_strength = 0;  ///< EXCLUSIVE: the strongest live writer wins, >= 0
-  double imu_rate_hz = 0.0;             ///< ImuSample rate [Hz], [0, 1000]; 0 = not published
+  DdsProfile dds_profile = DdsProfile::kDefault;
+  Ownership ownership = Ownership::kShared;  ///< Heading/Attitude OWNERSHIP: shared or exclusive
+  std::int32_t ownership_strength = 0;       ///< EXCLUSIVE: the strongest live writer wins, >= 0
+  double imu_rate_hz = 0.0;                  ///< ImuSample rate [Hz], [0, 1000]; 0 = not published
   /// Attitude rate [Hz], [0, 100]: 0 = with every Heading (default); else on its own
   /// device-time grid and on every state change. 1 on a 100 kbit/s tether (docs/tether.md).
   double attitude_rate_hz = 0.0;

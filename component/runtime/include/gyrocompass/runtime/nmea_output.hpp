@@ -11,8 +11,8 @@ namespace gyrocompass::runtime {
 /// The NMEA 0183 output configured by `nmea.*` (docs/nmea.md), or nullptr when nmea.enabled is
 /// false. Opens the destination (resolves the UDP host, opens the serial port) once.
 /// `simulator`: the IMU source is the simulator (THS mode S instead of A).
-/// @throws config::ConfigError naming nmea.destination, nmea.when_not_aligned, nmea.talker or
-///         nmea.sentences and what is allowed; std::runtime_error when the destination cannot
+/// @throws config::ConfigError naming nmea.destination, nmea.talker or nmea.sentences and
+///         what is allowed; std::runtime_error when the destination cannot
 ///         be opened.
 [[nodiscard]] std::unique_ptr<nmea::Output> make_nmea_output(const config::NmeaConfig& config,
                                                              bool simulator = false);
