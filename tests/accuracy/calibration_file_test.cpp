@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "gyrocompass/config/schema.hpp"
 #include "temp_dir.hpp"
 
 namespace gyrocompass::tools {
@@ -96,6 +97,13 @@ TEST(CalibrationFile, BadFilesNameTheKeyAndLine) {
                        "[-0.01, 0.01] (line 2"),
             std::string::npos)
       << range;
+  // The biases replace bias.gyro_rad_s and bias.accel_m_s2: the config's bounds, not a copy.
+  const std::string accel =
+      error_of("calibration:\n  gyro_bias_rad_s: [0, 0, 0]\n  accel_bias_m_s2: [0, 0, -1.5]\n");
+  EXPECT_NE(accel.find("calibration.accel_bias_m_s2[2] = -1.5: out of range, allowed " +
+                       config::bounds_text(config::key_bounds("bias.accel_m_s2"))),
+            std::string::npos)
+      << accel;
   EXPECT_NE(error_of("calibration:\n  gyro_bias_rad_s: [0, 0]\n  accel_bias_m_s2: [0, 0, 0]\n")
                 .find("expected a list of 3 numbers"),
             std::string::npos);

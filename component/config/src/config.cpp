@@ -192,7 +192,7 @@ std::string render(const YAML::Node& n) {
 /// "a number in [-89, 89] deg" (for a vector: the range of one element).
 std::string a_number(const Entry& e) {
   return std::string(e.kind == Kind::kInteger ? "an integer" : "a number") + " in " +
-         detail::bounds_text(e.bounds) + (e.unit.empty() ? "" : " " + std::string(e.unit));
+         bounds_text(e.bounds) + (e.unit.empty() ? "" : " " + std::string(e.unit));
 }
 
 std::string expected(const Entry& e) {

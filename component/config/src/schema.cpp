@@ -3,6 +3,7 @@
 
 #include "gyrocompass/config/schema.hpp"
 
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -85,6 +86,16 @@ std::vector<KeyInfo> schema() {
                            .description = std::string(e.description)});
   }
   return keys;
+}
+
+Bounds key_bounds(std::string_view key) {
+  const Entry* e = detail::find_entry(key);
+  if (e == nullptr || (e->kind != detail::Kind::kNumber && e->kind != detail::Kind::kInteger &&
+                       e->kind != detail::Kind::kVector3)) {
+    throw std::invalid_argument("config::key_bounds: '" + std::string(key) +
+                                "' is not a number or vector key of the schema");
+  }
+  return e->bounds;
 }
 
 std::string schema_markdown() {

@@ -506,11 +506,6 @@ std::string add_point(std::string s) {
 
 }  // namespace
 
-std::string bounds_text(const Bounds& b) {
-  return std::string(b.min_open ? "(" : "[") + format_number(b.min) + ", " + format_number(b.max) +
-         (b.max_open ? ")" : "]");
-}
-
 std::span<const Entry> entries() { return kEntries; }
 std::span<const Section> sections() { return kSections; }
 
@@ -685,13 +680,7 @@ std::string value_display(const Entry& e, const Config& config) {
 }
 
 std::optional<std::string> check_number(const Entry& e, double x) {
-  const Bounds& b = e.bounds;
-  const bool above_min = b.min_open ? x > b.min : x >= b.min;
-  const bool below_max = b.max_open ? x < b.max : x <= b.max;
-  if (above_min && below_max) return std::nullopt;  // false for NaN
-  std::string allowed = bounds_text(b);
-  if (!e.unit.empty()) allowed += " " + std::string(e.unit);
-  return "out of range, allowed " + allowed;
+  return check_bounds(e.bounds, x, e.unit);
 }
 
 std::vector<std::string> split_list(std::string_view joined) {
@@ -759,6 +748,20 @@ std::optional<std::string> check_string(const Entry& e, const std::string& s) {
 }  // namespace gyrocompass::config::detail
 
 namespace gyrocompass::config {
+
+std::string bounds_text(const Bounds& bounds) {
+  return std::string(bounds.min_open ? "(" : "[") + detail::format_number(bounds.min) + ", " +
+         detail::format_number(bounds.max) + (bounds.max_open ? ")" : "]");
+}
+
+std::optional<std::string> check_bounds(const Bounds& bounds, double x, std::string_view unit) {
+  const bool above_min = bounds.min_open ? x > bounds.min : x >= bounds.min;
+  const bool below_max = bounds.max_open ? x < bounds.max : x <= bounds.max;
+  if (above_min && below_max) return std::nullopt;  // false for NaN
+  std::string allowed = bounds_text(bounds);
+  if (!unit.empty()) allowed += " " + std::string(unit);
+  return "out of range, allowed " + allowed;
+}
 
 std::string_view to_string(DdsProfile profile) noexcept {
   return detail::word_of(detail::kDdsProfiles, profile);

@@ -12,20 +12,13 @@
 #include <vector>
 
 #include "gyrocompass/config/config.hpp"
+#include "gyrocompass/config/schema.hpp"
 
 namespace gyrocompass::config::detail {
 
 /// kStringList: a YAML list of strings, each one of `choices`, its length within `bounds`, no
 /// repeats; the accessors are get_string/set_string with the items joined by ",".
 enum class Kind : std::uint8_t { kString, kNumber, kInteger, kVector3, kStringList };
-
-/// Allowed interval of a number, an integer, each element of a vector, or a string's length.
-struct Bounds {
-  double min = 0.0;
-  double max = 0.0;
-  bool min_open = false;  ///< (min, ...: min itself not allowed
-  bool max_open = false;  ///< ..., max): max itself not allowed
-};
 
 struct Entry {
   std::string_view key = {};  ///< dotted YAML path
@@ -70,8 +63,6 @@ struct Section {
 /// Why the items of a kStringList value are not allowed, or nullopt.
 [[nodiscard]] std::optional<std::string> check_list(const Entry& e,
                                                     const std::vector<std::string>& items);
-/// "[-89, 89]", "(0, 10]" (interval only, no unit).
-[[nodiscard]] std::string bounds_text(const Bounds& b);
 /// "[-89, 89]", "(0, 10]", "each in [-1, 1]", "1..64 chars of [A-Za-z0-9_.-]"; with
 /// `with_unit`, the unit follows ("[-89, 89] deg"); a constraint on another key is appended
 /// (", <= alignment.window_s").
@@ -92,7 +83,7 @@ struct Section {
 [[nodiscard]] std::string value_display(const Entry& e, const Config& config);
 
 /// Checks of one value against its entry; nullopt if allowed, else the reason
-/// ("out of range, allowed [-89, 89] deg").
+/// ("out of range, allowed [-89, 89] deg": check_bounds() with the entry's unit).
 [[nodiscard]] std::optional<std::string> check_number(const Entry& e, double x);
 [[nodiscard]] std::optional<std::string> check_string(const Entry& e, const std::string& s);
 

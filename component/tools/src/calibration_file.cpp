@@ -12,13 +12,19 @@
 #include <sstream>
 
 #include "gyrocompass/common/atomic_file.hpp"
+#include "gyrocompass/config/schema.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
 
 namespace gyrocompass::tools {
 namespace {
 
-constexpr double kMaxGyroBiasRadS = 0.01;  // as the config key bias.gyro_rad_s
-constexpr double kMaxAccelBiasM_S2 = 1.0;  // as the config key bias.accel_m_s2
+// The biases replace the config's bias.* keys (apply_calibration), so they are checked against
+// those keys' bounds by the config's schema; the other bounds belong to this file alone.
+constexpr config::Bounds symmetric(double limit) { return {.min = -limit, .max = limit}; }
+constexpr config::Bounds kLatitudeBounds = symmetric(90.0);
+constexpr config::Bounds kGyroBiasStdBounds = symmetric(1.0);
+constexpr config::Bounds kAccelBiasStdBounds = symmetric(10.0);
+constexpr config::Bounds kAccelMatrixBounds = symmetric(2.0);
 
 std::string number(double x) {
   char text[40];
@@ -86,20 +92,19 @@ double read_number(const std::string& origin, const std::string& key, const YAML
 }
 
 Eigen::Vector3d read_vector(const std::string& origin, const std::string& key,
-                            const YAML::Node& node, double limit) {
+                            const YAML::Node& node, const config::Bounds& bounds) {
   if (!node.IsSequence() || node.size() != 3) {
     fail(origin, "calibration." + key + ": expected a list of 3 numbers [x, y, z]", &node);
   }
   Eigen::Vector3d v;
   for (std::size_t i = 0; i < 3; ++i) {
-    v[static_cast<Eigen::Index>(i)] = read_number(origin, key, node[i]);
-    if (std::abs(v[static_cast<Eigen::Index>(i)]) > limit) {
+    const double x = read_number(origin, key, node[i]);
+    if (const auto why = config::check_bounds(bounds, x)) {
       fail(origin,
-           "calibration." + key + "[" + std::to_string(i) +
-               "] = " + number(v[static_cast<Eigen::Index>(i)]) + ": out of range, allowed [" +
-               number(-limit) + ", " + number(limit) + "]",
+           "calibration." + key + "[" + std::to_string(i) + "] = " + number(x) + ": " + *why,
            &node);
     }
+    v[static_cast<Eigen::Index>(i)] = x;
   }
   return v;
 }
@@ -241,8 +246,8 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
   text("source", f.source);
   text("created_utc", f.created_utc);
   num("latitude_deg", f.latitude_deg);
-  if (std::abs(f.latitude_deg) > 90.0) {
-    fail(origin, "calibration.latitude_deg = " + number(f.latitude_deg) + ": allowed [-90, 90]");
+  if (const auto why = config::check_bounds(kLatitudeBounds, f.latitude_deg)) {
+    fail(origin, "calibration.latitude_deg = " + number(f.latitude_deg) + ": " + *why);
   }
   num("height_m", f.height_m);
   if (c["poses"]) {
@@ -252,17 +257,17 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
     }
     f.poses = static_cast<std::uint32_t>(poses);
   }
-  f.gyro_bias_rad_s =
-      read_vector(origin, "gyro_bias_rad_s", c["gyro_bias_rad_s"], kMaxGyroBiasRadS);
-  f.accel_bias_m_s2 =
-      read_vector(origin, "accel_bias_m_s2", c["accel_bias_m_s2"], kMaxAccelBiasM_S2);
+  f.gyro_bias_rad_s = read_vector(origin, "gyro_bias_rad_s", c["gyro_bias_rad_s"],
+                                  config::key_bounds("bias.gyro_rad_s"));
+  f.accel_bias_m_s2 = read_vector(origin, "accel_bias_m_s2", c["accel_bias_m_s2"],
+                                  config::key_bounds("bias.accel_m_s2"));
   if (c["gyro_bias_std_rad_s"]) {
     f.gyro_bias_std_rad_s =
-        read_vector(origin, "gyro_bias_std_rad_s", c["gyro_bias_std_rad_s"], 1.0);
+        read_vector(origin, "gyro_bias_std_rad_s", c["gyro_bias_std_rad_s"], kGyroBiasStdBounds);
   }
   if (c["accel_bias_std_m_s2"]) {
     f.accel_bias_std_m_s2 =
-        read_vector(origin, "accel_bias_std_m_s2", c["accel_bias_std_m_s2"], 10.0);
+        read_vector(origin, "accel_bias_std_m_s2", c["accel_bias_std_m_s2"], kAccelBiasStdBounds);
   }
   if (const YAML::Node m = c["accel_matrix"]) {
     if (!m.IsSequence() || m.size() != 3) {
@@ -270,7 +275,7 @@ CalibrationFile parse_calibration(const std::string& yaml_text, const std::strin
     }
     for (std::size_t i = 0; i < 3; ++i) {
       f.accel_matrix.row(static_cast<Eigen::Index>(i)) =
-          read_vector(origin, "accel_matrix", m[i], 2.0).transpose();
+          read_vector(origin, "accel_matrix", m[i], kAccelMatrixBounds).transpose();
     }
   }
   num("gyro_residual_rms_rad_s", f.gyro_residual_rms_rad_s);

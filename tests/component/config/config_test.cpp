@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -776,6 +777,21 @@ TEST(ConfigChoices, GivenEachEnumeratedValueThenItsWordIsTheSchemasAndReadsBack)
   EXPECT_FALSE(parse_dds_profile("Tether").has_value());
   EXPECT_FALSE(parse_ownership("").has_value());
   EXPECT_FALSE(parse_nmea_not_aligned("quiet").has_value());
+}
+
+TEST(ConfigSchema, GivenAKeyThenItsBoundsCheckOtherFilesAsTheConfigDoes) {
+  // GIVEN the bounds of the bias keys (what the calibration file checks its biases against)
+  const Bounds gyro = key_bounds("bias.gyro_rad_s");
+  EXPECT_EQ(bounds_text(gyro), "[-0.01, 0.01]");
+  EXPECT_EQ(bounds_text(key_bounds("alignment.gravity_tolerance")), "(0, 1]");
+  // THEN a value is judged and explained as a configuration value is, with or without the unit
+  EXPECT_FALSE(check_bounds(gyro, 0.01).has_value());
+  EXPECT_EQ(check_bounds(gyro, 0.5).value_or(""), "out of range, allowed [-0.01, 0.01]");
+  EXPECT_EQ(check_bounds(gyro, std::nan(""), "rad/s").value_or(""),
+            "out of range, allowed [-0.01, 0.01] rad/s");
+  // AND a key that is not a number or a vector has no bounds to give
+  EXPECT_THROW((void)key_bounds("bias.calibration_file"), std::invalid_argument);
+  EXPECT_THROW((void)key_bounds("bias.gyro"), std::invalid_argument);
 }
 
 }  // namespace

@@ -21,9 +21,9 @@ struct CalibrationFile {
   double latitude_deg = 0.0;                    ///< of the campaign [deg]
   double height_m = 0.0;                        ///< [m]
   std::uint32_t poses = 0;                      ///< static poses used
-  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();      ///< [rad/s], |.| <= 0.01
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();      ///< [rad/s], as bias.gyro_rad_s
   Eigen::Vector3d gyro_bias_std_rad_s = Eigen::Vector3d::Zero();  ///< 1-sigma [rad/s]
-  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();      ///< [m/s^2], |.| <= 1
+  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();      ///< [m/s^2], as bias.accel_m_s2
   Eigen::Vector3d accel_bias_std_m_s2 = Eigen::Vector3d::Zero();  ///< 1-sigma [m/s^2]
   /// corrected accel = accel_matrix * (raw - accel_bias_m_s2); identity for the bias model.
   Eigen::Matrix3d accel_matrix = Eigen::Matrix3d::Identity();
@@ -52,8 +52,9 @@ class CalibrationFileError : public std::runtime_error {
 [[nodiscard]] std::string to_yaml(const CalibrationFile& file);
 
 /// Parses YAML text (`origin` names it in messages). Required: gyro_bias_rad_s and
-/// accel_bias_m_s2; other keys optional; unknown keys, wrong types and out-of-range values throw
-/// CalibrationFileError.
+/// accel_bias_m_s2, each element within the bounds of the config key it replaces
+/// (bias.gyro_rad_s, bias.accel_m_s2: config::key_bounds()); other keys optional; unknown keys,
+/// wrong types and out-of-range values throw CalibrationFileError.
 [[nodiscard]] CalibrationFile parse_calibration(const std::string& yaml_text,
                                                 const std::string& origin);
 /// Reads and parses a file. @throws CalibrationFileError (also when it cannot be read).
