@@ -4,7 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string_view>
 #include <system_error>
+#include <type_traits>
 
 #include "gyrocompass/estimator/alignment/aligner.hpp"
 #include "gyrocompass/estimator/noise_model.hpp"
@@ -63,12 +66,37 @@ constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false};
   .get_vector = [](const Config& c) -> Eigen::Vector3d { return (member); }, \
   .set_vector = [](Config& c, const Eigen::Vector3d& v) { (member) = v; }
 
+// The words of the enumerated keys (choices.hpp), indexed by the enum's value.
 constexpr std::array<std::string_view, 2> kDdsProfiles = {"default", "tether"};
 constexpr std::array<std::string_view, 2> kBooleans = {"false", "true"};
 constexpr std::array<std::string_view, 2> kNmeaNotAligned = {"invalid", "silent"};
 constexpr std::array<std::string_view, 5> kNmeaSentences = {"hdt", "ths", "phtro", "pgyro", "rot"};
 constexpr std::array<std::string_view, 2> kOwnershipKinds = {"shared", "exclusive"};
 constexpr std::array<std::string_view, 2> kAlignmentMethods = {"triad", "filter"};
+
+template <typename Enum, std::size_t N>
+std::string_view word_of(const std::array<std::string_view, N>& words, Enum value) noexcept {
+  const auto i = static_cast<std::size_t>(value);
+  return i < N ? words[i] : std::string_view{"?"};
+}
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> value_of(const std::array<std::string_view, N>& words,
+                             std::string_view text) noexcept {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (words[i] == text) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
+}
+
+// Accessor pair of an enumerated key: `member` of `c` and its words. The choices were checked
+// before set_string, so the parse cannot fail there.
+#define GC_CHOICE(member, words)                                                             \
+  .choices = (words),                                                                        \
+  .get_string = [](const Config& c) { return std::string(word_of((words), (member))); },     \
+  .set_string = [](Config& c, const std::string& v) {                                        \
+    (member) = value_of<std::remove_cvref_t<decltype(member)>>((words), v).value_or(member); \
+  }
 
 // THE schema. Order = order in files and docs; keep the keys of a section together.
 const std::array kEntries = {
@@ -273,17 +301,13 @@ const std::array kEntries = {
           .bounds = closed(1, 16),
           .description = "transport profile: default (CYCLONEDDS_URI as given) or tether (the "
                          "shipped tether profile ahead of CYCLONEDDS_URI, docs/tether.md)",
-          .choices = kDdsProfiles,
-          .get_string = [](const Config& c) { return c.dds_profile; },
-          .set_string = [](Config& c, const std::string& v) { c.dds_profile = v; }},
+          GC_CHOICE(c.dds_profile, kDdsProfiles)},
     Entry{.key = "dds.ownership",
           .kind = Kind::kString,
           .bounds = closed(1, 16),
           .description = "Heading/Attitude ownership: shared, or exclusive for redundant "
                          "gyrocompasses (readers must ask for the same, docs/qos.md)",
-          .choices = kOwnershipKinds,
-          .get_string = [](const Config& c) { return c.ownership; },
-          .set_string = [](Config& c, const std::string& v) { c.ownership = v; }},
+          GC_CHOICE(c.ownership, kOwnershipKinds)},
     Entry{.key = "dds.ownership_strength",
           .kind = Kind::kInteger,
           .bounds = closed(0, 2147483647),
@@ -317,9 +341,7 @@ const std::array kEntries = {
           .bounds = closed(1, 16),
           .description = "before ALIGNED: invalid sends HDT with an empty heading, silent leaves "
                          "HDT (and PHTRO without attitude) out",
-          .choices = kNmeaNotAligned,
-          .get_string = [](const Config& c) { return c.nmea.when_not_aligned; },
-          .set_string = [](Config& c, const std::string& v) { c.nmea.when_not_aligned = v; }},
+          GC_CHOICE(c.nmea.when_not_aligned, kNmeaNotAligned)},
     Entry{.key = "nmea.talker",
           .kind = Kind::kString,
           .bounds = closed(2, 2),
@@ -411,6 +433,7 @@ const std::array kEntries = {
 
 #undef GC_NUMBER
 #undef GC_VECTOR
+#undef GC_CHOICE
 
 const std::array kSections = {
     Section{"position", "where the IMU is"},
@@ -482,11 +505,6 @@ std::string add_point(std::string s) {
 }
 
 }  // namespace
-
-std::string bounds_text(const Bounds& b) {
-  return std::string(b.min_open ? "(" : "[") + format_number(b.min) + ", " + format_number(b.max) +
-         (b.max_open ? ")" : "]");
-}
 
 std::span<const Entry> entries() { return kEntries; }
 std::span<const Section> sections() { return kSections; }
@@ -662,13 +680,7 @@ std::string value_display(const Entry& e, const Config& config) {
 }
 
 std::optional<std::string> check_number(const Entry& e, double x) {
-  const Bounds& b = e.bounds;
-  const bool above_min = b.min_open ? x > b.min : x >= b.min;
-  const bool below_max = b.max_open ? x < b.max : x <= b.max;
-  if (above_min && below_max) return std::nullopt;  // false for NaN
-  std::string allowed = bounds_text(b);
-  if (!e.unit.empty()) allowed += " " + std::string(e.unit);
-  return "out of range, allowed " + allowed;
+  return check_bounds(e.bounds, x, e.unit);
 }
 
 std::vector<std::string> split_list(std::string_view joined) {
@@ -734,3 +746,41 @@ std::optional<std::string> check_string(const Entry& e, const std::string& s) {
 }
 
 }  // namespace gyrocompass::config::detail
+
+namespace gyrocompass::config {
+
+std::string bounds_text(const Bounds& bounds) {
+  return std::string(bounds.min_open ? "(" : "[") + detail::format_number(bounds.min) + ", " +
+         detail::format_number(bounds.max) + (bounds.max_open ? ")" : "]");
+}
+
+std::optional<std::string> check_bounds(const Bounds& bounds, double x, std::string_view unit) {
+  const bool above_min = bounds.min_open ? x > bounds.min : x >= bounds.min;
+  const bool below_max = bounds.max_open ? x < bounds.max : x <= bounds.max;
+  if (above_min && below_max) return std::nullopt;  // false for NaN
+  std::string allowed = bounds_text(bounds);
+  if (!unit.empty()) allowed += " " + std::string(unit);
+  return "out of range, allowed " + allowed;
+}
+
+std::string_view to_string(DdsProfile profile) noexcept {
+  return detail::word_of(detail::kDdsProfiles, profile);
+}
+std::string_view to_string(Ownership ownership) noexcept {
+  return detail::word_of(detail::kOwnershipKinds, ownership);
+}
+std::string_view to_string(NmeaNotAligned policy) noexcept {
+  return detail::word_of(detail::kNmeaNotAligned, policy);
+}
+
+std::optional<DdsProfile> parse_dds_profile(std::string_view text) noexcept {
+  return detail::value_of<DdsProfile>(detail::kDdsProfiles, text);
+}
+std::optional<Ownership> parse_ownership(std::string_view text) noexcept {
+  return detail::value_of<Ownership>(detail::kOwnershipKinds, text);
+}
+std::optional<NmeaNotAligned> parse_nmea_not_aligned(std::string_view text) noexcept {
+  return detail::value_of<NmeaNotAligned>(detail::kNmeaNotAligned, text);
+}
+
+}  // namespace gyrocompass::config
