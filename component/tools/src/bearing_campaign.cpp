@@ -119,12 +119,6 @@ std::string safe_name(const std::string& name) {
   return out.empty() ? std::string("landmark") : out;
 }
 
-double wrap_two_pi(double a) {
-  double w = std::fmod(a, 2 * std::numbers::pi);
-  if (w < 0) w += 2 * std::numbers::pi;
-  return w;
-}
-
 }  // namespace
 
 std::vector<CampaignRow> read_campaign_csv(const std::string& path) {
@@ -316,7 +310,7 @@ SimulatedCampaign simulate_campaign(const std::string& spec_path, const std::str
       // Heading such that the tube (not body x) points at the landmark: Rz(h) turns azimuths.
       const Eigen::Matrix3d level = hal::sim::attitude_from_euler_deg(0.0, c.pitch_deg, c.roll_deg);
       const Eigen::Vector3d p0 = level * tube_b;
-      c.heading_deg = wrap_two_pi(azimuth - std::atan2(p0.y(), p0.x())) / kDeg;
+      c.heading_deg = common::wrap_two_pi(azimuth - std::atan2(p0.y(), p0.x())) / kDeg;
       if (c.heading_deg > 360.0) c.heading_deg -= 360.0;
       c.arw_deg_sqrt_h = sim.arw_deg_sqrt_h;
       c.accel_noise_mg_sqrt_hz = sim.accel_noise_mg_sqrt_hz;

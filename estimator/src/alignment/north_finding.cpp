@@ -7,19 +7,13 @@
 #include <stdexcept>
 
 #include "gyrocompass/common/text.hpp"
+#include "gyrocompass/common/units.hpp"
 
 namespace gyrocompass::estimator {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using common::kDegPerRad;
 constexpr std::size_t kPromptCapacity = 96;
-
-double wrap_deg(double d) noexcept {
-  d = std::fmod(d, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
-}
 
 }  // namespace
 
@@ -123,10 +117,11 @@ void NorthFindingGuide::update(BaseMotion motion, double heading_rad, double t_s
       }
     }
   } else {
-    const double turned_deg = wrap_deg((heading_rad - turn_start_heading_rad_) * kDegPerRad);
+    const double turned_deg =
+        common::wrap_180_deg((heading_rad - turn_start_heading_rad_) * kDegPerRad);
     const double asked_deg = prompt_.turn_deg;
     // A 180 deg turn may be measured as -180: compare the wrapped difference.
-    const double off_deg = std::abs(wrap_deg(turned_deg - asked_deg));
+    const double off_deg = std::abs(common::wrap_180_deg(turned_deg - asked_deg));
     if (off_deg <= plan_.turn_tolerance_deg && motion == BaseMotion::kStill) {
       holding_ = true;
       held_s_ = 0.0;

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::estimator {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Below this |cos(pitch)| the ZYX decomposition is gimbal-locked: only heading -/+ roll is
 // observable (a rounding of 1e-16 in R moves heading alone by 1e-16 / cos(pitch)), so the
 // rotation about the vertical is reported as heading and roll is 0.
@@ -15,18 +16,6 @@ constexpr double kGimbalLockCosPitch = 1.0e-10;
 // |down x earth-rate direction| below this: the two vectors are parallel (pole) and east is
 // undefined.
 constexpr double kMinCrossNorm = 1.0e-9;
-
-double wrap_two_pi(double angle_rad) noexcept {
-  double wrapped = std::fmod(angle_rad, kTwoPi);
-  if (wrapped < 0.0) {
-    wrapped += kTwoPi;
-  }
-  // -1e-17 + 2*pi rounds to 2*pi, which is outside [0, 2*pi).
-  if (wrapped >= kTwoPi) {
-    wrapped = 0.0;
-  }
-  return wrapped;
-}
 
 bool all_finite(const Eigen::Vector3d& v) noexcept { return v.allFinite(); }
 
@@ -69,7 +58,7 @@ Attitude attitude_from_rotation(const Eigen::Matrix3d& R_nb) noexcept {
     att.roll_rad = 0.0;
   }
   att.pitch_rad = pitch;
-  att.heading_rad = wrap_two_pi(heading);
+  att.heading_rad = common::wrap_two_pi(heading);
   return att;
 }
 

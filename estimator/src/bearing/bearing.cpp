@@ -13,19 +13,9 @@ namespace gyrocompass::estimator {
 namespace {
 
 using common::kRadPerDeg;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double wrap_two_pi(double a) noexcept {
-  double w = std::fmod(a, kTwoPi);
-  if (w < 0.0) w += kTwoPi;
-  return w >= kTwoPi ? 0.0 : w;
-}
-
-double wrap_pi(double a) noexcept {
-  double w = std::remainder(a, kTwoPi);
-  if (w <= -std::numbers::pi) w += kTwoPi;
-  return w;
-}
+using common::wrap_pi;
+using common::wrap_two_pi;
 
 void check_point(const char* which, const GeodeticPoint& p) {
   if (!(p.latitude_deg >= -90.0 && p.latitude_deg <= 90.0) ||

@@ -22,6 +22,30 @@ inline constexpr double kStandardGravity_m_s2 = 9.80665;
 /// (rates are in (0, kMaxImuRate_hz]).
 inline constexpr double kMaxImuRate_hz = 10000.0;
 
+/// An angle [rad] (any value) in [0, 2 pi): headings and azimuths.
+[[nodiscard]] inline double wrap_two_pi(double angle_rad) noexcept {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  double wrapped = std::fmod(angle_rad, kTwoPi);
+  if (wrapped < 0.0) wrapped += kTwoPi;
+  return wrapped >= kTwoPi ? 0.0 : wrapped;  // -tiny + 2 pi rounds to 2 pi
+}
+
+/// An angle [rad] (any value) in (-pi, pi]: differences of headings.
+[[nodiscard]] inline double wrap_pi(double angle_rad) noexcept {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  double wrapped = std::remainder(angle_rad, kTwoPi);
+  if (wrapped <= -std::numbers::pi) wrapped += kTwoPi;
+  return wrapped;
+}
+
+/// An angle [deg] (any value) in (-180, 180]: differences of headings in degrees.
+[[nodiscard]] inline double wrap_180_deg(double angle_deg) noexcept {
+  double wrapped = std::fmod(angle_deg, 360.0);
+  if (wrapped > 180.0) wrapped -= 360.0;
+  if (wrapped <= -180.0) wrapped += 360.0;
+  return wrapped;
+}
+
 /// A heading [rad] (any value) as degrees in [0, 360): the one wrap from radians to the
 /// published and printed heading.
 [[nodiscard]] inline double heading_rad_to_deg(double heading_rad) noexcept {
