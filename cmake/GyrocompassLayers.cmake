@@ -22,11 +22,6 @@ function(gyrocompass_check_links target)
   set_property(GLOBAL APPEND PROPERTY GYROCOMPASS_CHECKED_LIBRARIES ${target})
 endfunction()
 
-# The name hal/sim and hal/sources use (kept so that they read as before).
-function(gyrocompass_hal_check_links target)
-  gyrocompass_check_links(${target} ${ARGN})
-endfunction()
-
 # gyrocompass_check_every_library(<dir>...): every gyrocompass_* library defined in <dir> (and
 # below) went through gyrocompass_check_links().
 function(gyrocompass_check_every_library)

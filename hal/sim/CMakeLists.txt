@@ -34,6 +34,6 @@ target_link_libraries(gyrocompass_hal_sim
           yaml-cpp)
 set_target_properties(gyrocompass_hal_sim PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME hal_sim)
 gyrocompass_warnings(gyrocompass_hal_sim)
-gyrocompass_hal_check_links(gyrocompass_hal_sim
+gyrocompass_check_links(gyrocompass_hal_sim
   gyrocompass::hal Eigen3::Eigen GeographicLib::GeographicLib
   yaml-cpp "$<LINK_ONLY:GeographicLib::GeographicLib>" "$<LINK_ONLY:yaml-cpp>")

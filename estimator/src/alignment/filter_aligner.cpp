@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "gyrocompass/common/range.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/estimator/alignment/heading_uncertainty.hpp"
 #include "gyrocompass/estimator/alignment/triad.hpp"
 
@@ -17,7 +18,7 @@ namespace {
 using S = ErrorState;
 using Matrix3x15 = ErrorStateFilter::Matrix3x15;
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr double kNsPerS = 1e9;
 // Chi-square, 3 degrees of freedom and 1, 0.1 % false alarm.
 constexpr double kGate3Dof = 16.27;

@@ -8,13 +8,14 @@
 #include <numbers>
 #include <utility>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/sim/local_earth.hpp"
 #include "setting_check.hpp"
 
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr std::uint64_t kDvlStream = 0xD7;
 
 void check(const std::string& field, double value, const NumberRange& range) {

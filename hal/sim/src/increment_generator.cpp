@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/sim/local_earth.hpp"
 #include "gyrocompass/hal/sim/sim_config.hpp"
 #include "gyrocompass/hal/source_error.hpp"
@@ -16,7 +17,7 @@
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr double kSecondsPerHour = 3600.0;
 constexpr double kSqrtSecondsPerHour = 60.0;
 constexpr double kG0PerMilliG = 1e-3 * kStandardGravity_m_s2;

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 
 void radii(double lat_rad, double& meridian_m, double& normal_m) {
   const double a = GeographicLib::Constants::WGS84_a<double>();

@@ -6,10 +6,12 @@
 #include <limits>
 #include <numbers>
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 
 }  // namespace
 

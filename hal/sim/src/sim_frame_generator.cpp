@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/imu_sample.hpp"
 #include "gyrocompass/hal/sim/sim_truth.hpp"
 #include "gyrocompass/hal/standard_gravity.hpp"
@@ -10,7 +11,7 @@
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr double kSqrtSecondsPerHour = 60.0;  // sqrt(3600 s/h)
 constexpr double kG0PerMilliG = 1e-3 * kStandardGravity_m_s2;
 constexpr std::uint64_t kSequenceModulus = 128;

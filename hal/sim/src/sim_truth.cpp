@@ -5,12 +5,13 @@
 #include <GeographicLib/NormalGravity.hpp>
 #include <numbers>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/standard_gravity.hpp"
 
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr double kSecondsPerHour = 3600.0;
 constexpr double kG0PerMilliG = 1e-3 * kStandardGravity_m_s2;  // [m/s^2 per mg]
 

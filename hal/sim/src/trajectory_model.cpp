@@ -7,10 +7,12 @@
 #include <numbers>
 #include <utility>
 
+#include "gyrocompass/common/units.hpp"
+
 namespace gyrocompass::hal::sim {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+using common::kRadPerDeg;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMaxSurgeCell_s = 0.25;
 constexpr double kMinSurgeCell_s = 1e-3;

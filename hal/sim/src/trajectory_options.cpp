@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
@@ -75,7 +76,7 @@ void apply_trajectory_options(const std::map<std::string, std::string>& options,
     // x(t) along the base heading: north = x cos(h), east = x sin(h); a negative projection
     // is the same sinusoid half a period later.
     const Oscillation surge = oscillation("surge", *v);
-    const double h = heading_deg * std::numbers::pi / 180.0;
+    const double h = heading_deg * common::kRadPerDeg;
     const auto project = [&](double c) {
       Oscillation o = surge;
       o.amplitude_m = surge.amplitude_m * std::abs(c);

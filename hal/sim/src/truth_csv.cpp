@@ -7,13 +7,14 @@
 #include <string_view>
 
 #include "gyrocompass/common/atomic_file.hpp"
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 
 namespace gyrocompass::hal::sim {
 
 void write_truth_csv(const std::string& path, const TrajectoryModel& model, double duration_s,
                      double rate_hz) {
-  if (!(rate_hz > 0.0 && rate_hz <= 10000.0)) {
+  if (!(rate_hz > 0.0 && rate_hz <= common::kMaxImuRate_hz)) {
     throw SourceError("write_truth_csv: rate " + std::to_string(rate_hz) +
                       " Hz is not in (0, 10000] Hz");
   }

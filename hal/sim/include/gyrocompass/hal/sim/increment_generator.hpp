@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/sim/trajectory_model.hpp"
 
@@ -12,7 +13,7 @@ namespace gyrocompass::hal::sim {
 
 inline constexpr NumberRange kGyroQuantumRange{0.0, 0.01, false, false, "rad"};
 inline constexpr NumberRange kAccelQuantumRange{0.0, 1.0, false, false, "m/s"};
-inline constexpr NumberRange kIncrementRateRange{0.0, 10000.0, true, false, "Hz"};
+inline constexpr NumberRange kIncrementRateRange{0.0, common::kMaxImuRate_hz, true, false, "Hz"};
 
 /// Sensor errors added to the exact increments.
 struct ImuErrorModel {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gyrocompass/common/units.hpp"
 #include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/playback_speed.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
@@ -26,7 +27,7 @@ inline constexpr NumberRange kAccelBiasRange{-1000.0, 1000.0, false, false, "mg"
 inline constexpr NumberRange kColouredNoiseRange{0.0, 100.0, false, false, ""};
 inline constexpr NumberRange kCorrelationTimeRange{1.0, 1e6, false, false, "s"};
 inline constexpr NumberRange kDurationRange{0.0, 1e7, false, false, "s (0 = unlimited)"};
-inline constexpr NumberRange kRateRange{0.0, 10000.0, true, false, "Hz"};
+inline constexpr NumberRange kRateRange{0.0, common::kMaxImuRate_hz, true, false, "Hz"};
 inline constexpr NumberRange kTemperatureRange{-40.0, 85.0, false, false, "degC"};
 inline constexpr NumberRange kHoldRange{0.0, 1e6, true, false, "s"};
 inline constexpr NumberRange kTransitionRange{0.0, 3600.0, false, false, "s"};
