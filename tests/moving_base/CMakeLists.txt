@@ -7,6 +7,7 @@ gyrocompass_warnings(gyrocompass_moving_base_report)
 
 gyrocompass_add_gtest(gyrocompass_moving_base_tests
   SOURCES strapdown_test.cpp filter_aligner_test.cpp north_finding_test.cpp navigation_test.cpp
+    realised_floor_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/estimator/alloc_counter.cpp
   LIBS gyrocompass::estimator gyrocompass::hal_sim
   LABELS "estimator;moving_base")
