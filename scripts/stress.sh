@@ -45,6 +45,7 @@ echo "stress: $runs run(s) of labels /$labels/${regex:+ tests /$regex/} in $buil
   "beside 2 busy loops (pids ${busy[*]})"
 
 ctest_args=(--test-dir "$build_dir" -L "$labels" -j"$jobs" --timeout 600 --no-tests=error
+  --output-on-failure
   --test-output-size-passed 65536)
 [ -n "$regex" ] && ctest_args+=(-R "$regex")
 start=$SECONDS
