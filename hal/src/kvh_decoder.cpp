@@ -71,8 +71,7 @@ KvhDecoder::KvhDecoder(KvhDecoderConfig config) noexcept
 }
 
 void KvhDecoder::update_scales() noexcept {
-  const double units =
-      config_.rotation_units == RotationUnits::kDeg ? common::kRadPerDeg : 1.0;
+  const double units = config_.rotation_units == RotationUnits::kDeg ? common::kRadPerDeg : 1.0;
   gyro_scale_ = (config_.rotation == RotationFormat::kDelta ? config_.rate_hz : 1.0) * units;
 }
 
