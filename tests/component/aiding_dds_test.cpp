@@ -7,14 +7,12 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <numbers>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "gyrocompass/component/component.hpp"
@@ -29,33 +27,17 @@
 #include "gyrocompass/hal/sim/sim_source.hpp"
 #include "gyrocompass/runtime/stamp_clock.hpp"
 #include "support/dds_test_config.hpp"
+#include "support/repeating_thread.hpp"
+#include "support/running_component.hpp"
 
 namespace gyrocompass::component {
 namespace {
 
 using namespace std::chrono_literals;
-
-/// The component on its own thread, stopped and joined at the end of the scope.
-class RunningComponent {
- public:
-  RunningComponent(const config::Config& config, const hal::sim::SimConfig& sim)
-      : component_(config, hal::sim::make_sim_source(sim),
-                   std::make_unique<runtime::ConsoleStatus>(false)),
-        thread_([this] { summary_ = component_.run(); }) {}
-  ~RunningComponent() { join(); }
-  RunningComponent(const RunningComponent&) = delete;
-  RunningComponent& operator=(const RunningComponent&) = delete;
-  void join() {
-    component_.stop();
-    if (thread_.joinable()) thread_.join();
-  }
-  [[nodiscard]] const RunSummary& summary() const { return summary_; }
-
- private:
-  Component component_;
-  RunSummary summary_;
-  std::thread thread_;
-};
+// The component on a thread, the static IMU at 49 deg N (in real time here: the stamps of a sender
+// on the wall clock then land on its device time line): support/running_component.hpp.
+using test::RunningComponent;
+using test::static_sim;
 
 config::Config filter_config_for(std::uint32_t domain, const std::string& sensor_id) {
   config::Config config;
@@ -65,17 +47,6 @@ config::Config filter_config_for(std::uint32_t domain, const std::string& sensor
   config.alignment_method = estimator::AlignmentMethod::kFilter;
   config.alignment.window_s = 10.0;
   return config;
-}
-
-/// A static IMU at 49 deg N played in real time: the stamps of a sender on the wall clock then
-/// land on its device time line.
-hal::sim::SimConfig static_sim(double duration_s) {
-  hal::sim::SimConfig sim;
-  sim.heading_deg = 30.0;
-  sim.lat_deg = 49.0;
-  sim.duration_s = duration_s;
-  sim.speed = hal::PlaybackSpeed{true, 1.0};
-  return sim;
 }
 
 gyrocompass_Time now_stamp() { return to_idl_time(runtime::wall_clock_ns()); }
@@ -101,26 +72,11 @@ struct Peer {
         velocity_topic(participant, kVelocityTopic),
         depth_topic(participant, kDepthTopic),
         health(participant, health_topic, status_reader_qos(100000)),
-        velocity_writer(participant, velocity_topic, writer_qos()),
-        depth_writer(participant, depth_topic, writer_qos()) {}
-
-  static dds::Qos writer_qos() {
-    dds::Qos qos;
-    qos.reliable(100ms).keep_last(8).volatile_durability();
-    return qos;
-  }
+        velocity_writer(participant, velocity_topic, test::peer_writer_qos(8)),
+        depth_writer(participant, depth_topic, test::peer_writer_qos(8)) {}
 
   bool inputs_matched(std::chrono::milliseconds timeout) const {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < until) {
-      dds_publication_matched_status_t v{};
-      dds_publication_matched_status_t d{};
-      dds_get_publication_matched_status(velocity_writer.handle(), &v);
-      dds_get_publication_matched_status(depth_writer.handle(), &d);
-      if (v.current_count > 0 && d.current_count > 0) return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
+    return test::publications_matched({velocity_writer.handle(), depth_writer.handle()}, timeout);
   }
 
   void send_velocity(const std::string& target, const Eigen::Vector3d& v_m_s, double sigma_m_s,
@@ -151,26 +107,21 @@ struct Peer {
   /// Takes Health samples of `id` until `until_ok` holds for one (or the timeout).
   bool health_until(const std::string& id, std::chrono::milliseconds timeout,
                     const std::function<bool(const HealthSeen&)>& until_ok, HealthSeen& last) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    bool ok = false;
-    while (!ok && std::chrono::steady_clock::now() < until) {
-      if (!health.wait(100ms)) continue;
-      health.take([&](const gyrocompass_Health& s, const dds_sample_info_t&) {
-        if (id != s.sensor_id || ok) return;
-        last = HealthSeen{.samples_total = s.samples_total,
-                          .velocities_accepted = s.velocities_accepted,
-                          .velocities_rejected = s.velocities_rejected,
-                          .velocities_used = s.velocities_used,
-                          .velocities_invalid = s.velocities_invalid,
-                          .depths_accepted = s.depths_accepted,
-                          .depths_rejected = s.depths_rejected,
-                          .depths_used = s.depths_used,
-                          .positions_rejected = s.positions_rejected,
-                          .last_input_rejection = s.last_input_rejection};
-        ok = until_ok(last);
-      });
-    }
-    return ok;
+    return test::take_until(health, timeout,
+                            [&](const gyrocompass_Health& s, const dds_sample_info_t&) {
+                              if (id != s.sensor_id) return false;
+                              last = HealthSeen{.samples_total = s.samples_total,
+                                                .velocities_accepted = s.velocities_accepted,
+                                                .velocities_rejected = s.velocities_rejected,
+                                                .velocities_used = s.velocities_used,
+                                                .velocities_invalid = s.velocities_invalid,
+                                                .depths_accepted = s.depths_accepted,
+                                                .depths_rejected = s.depths_rejected,
+                                                .depths_used = s.depths_used,
+                                                .positions_rejected = s.positions_rejected,
+                                                .last_input_rejection = s.last_input_rejection};
+                              return until_ok(last);
+                            });
   }
 
   dds::Participant participant;
@@ -357,22 +308,10 @@ TEST_F(AidingDds, GivenDvlAndDepthAidingThenNavigationArrivesAt10HzAndTheOdometr
   HealthSeen started;
   ASSERT_TRUE(peer.health_until(
       id, 60s, [](const HealthSeen& s) { return s.samples_total > 0; }, started));
-  std::atomic<bool> stop_pinging{false};
-  std::thread pinger([&] {
-    while (!stop_pinging.load()) {
-      peer.send_velocity(id, Eigen::Vector3d::Zero(), 0.01);
-      peer.send_depth(id, 50.0, 0.05);
-      std::this_thread::sleep_for(200ms);
-    }
+  test::RepeatingThread pinger(200ms, [&] {
+    peer.send_velocity(id, Eigen::Vector3d::Zero(), 0.01);
+    peer.send_depth(id, 50.0, 0.05);
   });
-  struct StopPinger {
-    std::atomic<bool>& stop;
-    std::thread& thread;
-    ~StopPinger() {
-      stop = true;
-      if (thread.joinable()) thread.join();
-    }
-  } stop_pinger{stop_pinging, pinger};
 
   // WHEN the filter runs aided: collect 30 consecutive aided Navigation samples
   std::vector<NavigationSeen> seen;

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -29,6 +28,7 @@
 #include "gyrocompass/hal/sim/sim_source.hpp"
 #include "gyrocompass/hal/standard_gravity.hpp"
 #include "support/dds_test_config.hpp"
+#include "support/running_component.hpp"
 
 namespace gyrocompass::component {
 namespace {
@@ -45,42 +45,9 @@ constexpr std::uint32_t kInputsDomain = gyrocompass::test::domains::kInputs;
 constexpr std::uint32_t kCampaignDomain = gyrocompass::test::domains::kInputsCampaign;
 constexpr std::uint32_t kNorthFindingDomain = gyrocompass::test::domains::kInputsNorthFinding;
 
-/// The component on its own thread, stopped and joined at the end of the scope.
-class RunningComponent {
- public:
-  RunningComponent(const config::Config& config, const hal::sim::SimConfig& sim,
-                   const std::function<void(Component&)>& before_run = {})
-      : component_(config, hal::sim::make_sim_source(sim),
-                   std::make_unique<runtime::ConsoleStatus>(false)) {
-    if (before_run) before_run(component_);
-    thread_ = std::thread([this] {
-      summary_ = component_.run();
-      done_ = true;
-    });
-  }
-  ~RunningComponent() { join(); }
-  RunningComponent(const RunningComponent&) = delete;
-  RunningComponent& operator=(const RunningComponent&) = delete;
-  void join() {
-    component_.stop();
-    if (thread_.joinable()) thread_.join();
-  }
-  /// Waits for the end of the source (at most `timeout`), then joins.
-  bool wait_end(std::chrono::seconds timeout) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (!done_ && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(50ms);
-    const bool ended = done_;
-    join();
-    return ended;
-  }
-  [[nodiscard]] const RunSummary& summary() const { return summary_; }
-
- private:
-  Component component_;
-  std::thread thread_;
-  std::atomic<bool> done_{false};
-  RunSummary summary_;
-};
+// The component on a thread and the static IMU at 49 deg N: support/running_component.hpp.
+using test::RunningComponent;
+using test::static_sim;
 
 config::Config test_config(std::uint32_t domain, const std::string& sensor_id) {
   config::Config config;
@@ -91,15 +58,6 @@ config::Config test_config(std::uint32_t domain, const std::string& sensor_id) {
   // tests select it.
   config.alignment_method = estimator::AlignmentMethod::kTriad;
   return config;
-}
-
-hal::sim::SimConfig static_sim(double duration_s, double speed) {
-  hal::sim::SimConfig sim;
-  sim.heading_deg = 30.0;
-  sim.lat_deg = 49.0;
-  sim.duration_s = duration_s;
-  sim.speed = hal::PlaybackSpeed{true, speed};
-  return sim;
 }
 
 /// Plain copies of what the tests look at (the samples' strings belong to the loan).
@@ -141,27 +99,12 @@ struct Peer {
         calibration(participant, calibration_topic, status_reader_qos(16)),
         health(participant, health_topic, status_reader_qos(100000)),
         heading(participant, heading_topic, latest_value_reader_qos(100000)),
-        command_writer(participant, command_topic, writer_qos(16)),
-        position_writer(participant, position_topic, writer_qos(1)) {}
-
-  static dds::Qos writer_qos(int depth) {
-    dds::Qos qos;
-    qos.reliable(100ms).keep_last(depth).volatile_durability();
-    return qos;
-  }
+        command_writer(participant, command_topic, test::peer_writer_qos(16)),
+        position_writer(participant, position_topic, test::peer_writer_qos(1)) {}
 
   /// Waits until both input writers matched the component's readers.
   bool inputs_matched(std::chrono::milliseconds timeout) const {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < until) {
-      dds_publication_matched_status_t c{};
-      dds_publication_matched_status_t p{};
-      dds_get_publication_matched_status(command_writer.handle(), &c);
-      dds_get_publication_matched_status(position_writer.handle(), &p);
-      if (c.current_count > 0 && p.current_count > 0) return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
+    return test::publications_matched({command_writer.handle(), position_writer.handle()}, timeout);
   }
 
   void send_command(const std::string& target, const char* kind, double lat = 0.0, double lon = 0.0,
@@ -203,24 +146,23 @@ struct Peer {
   std::optional<CalibrationSeen> calibration_where(
       const std::string& id, std::chrono::milliseconds timeout,
       const std::function<bool(const CalibrationSeen&)>& until_ok = {}) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
     std::optional<CalibrationSeen> found;
-    while (!found && std::chrono::steady_clock::now() < until) {
-      if (!calibration.wait(100ms)) continue;
-      calibration.take([&](const gyrocompass_Calibration& s, const dds_sample_info_t&) {
-        if (id != s.sensor_id || found) return;
-        CalibrationSeen c;
-        for (std::size_t i = 0; i < 3; ++i) {
-          c.gyro_bias_rad_s[i] = s.gyro_bias_rad_s[i];
-          c.accel_bias_m_s2[i] = s.accel_bias_m_s2[i];
-          c.gyro_bias_std_rad_s[i] = s.gyro_bias_std_rad_s[i];
-        }
-        c.method = s.method;
-        c.poses = s.poses;
-        c.stamp_sec = s.stamp.sec;
-        if (!until_ok || until_ok(c)) found = c;
-      });
-    }
+    test::take_until(calibration, timeout,
+                     [&](const gyrocompass_Calibration& s, const dds_sample_info_t&) {
+                       if (id != s.sensor_id) return false;
+                       CalibrationSeen c;
+                       for (std::size_t i = 0; i < 3; ++i) {
+                         c.gyro_bias_rad_s[i] = s.gyro_bias_rad_s[i];
+                         c.accel_bias_m_s2[i] = s.accel_bias_m_s2[i];
+                         c.gyro_bias_std_rad_s[i] = s.gyro_bias_std_rad_s[i];
+                       }
+                       c.method = s.method;
+                       c.poses = s.poses;
+                       c.stamp_sec = s.stamp.sec;
+                       if (until_ok && !until_ok(c)) return false;
+                       found = c;
+                       return true;
+                     });
     return found;
   }
 
@@ -228,32 +170,27 @@ struct Peer {
   bool health_until(const std::string& id, std::chrono::milliseconds timeout,
                     const std::function<bool(const HealthSeen&)>& until_ok,
                     HealthSeen* last = nullptr, std::set<std::string>* prompts = nullptr) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    bool ok = false;
-    while (!ok && std::chrono::steady_clock::now() < until) {
-      if (!health.wait(100ms)) continue;
-      health.take([&](const gyrocompass_Health& s, const dds_sample_info_t&) {
-        if (id != s.sensor_id || ok) return;
-        HealthSeen h{.commands_accepted = s.commands_accepted,
-                     .commands_rejected = s.commands_rejected,
-                     .positions_accepted = s.positions_accepted,
-                     .positions_rejected = s.positions_rejected,
-                     .last_input_rejection = s.last_input_rejection,
-                     .position_latitude_deg = s.position_latitude_deg,
-                     .position_height_m = s.position_height_m,
-                     .campaign_state = s.campaign_state,
-                     .poses_collected = s.poses_collected,
-                     .poses_required = s.poses_required,
-                     .campaign_prompt = s.campaign_prompt,
-                     .alignment_method = s.alignment_method,
-                     .north_finding = s.north_finding,
-                     .north_finding_progress = s.north_finding_progress};
-        if (prompts != nullptr) prompts->insert(h.campaign_prompt);
-        if (last != nullptr) *last = h;
-        ok = until_ok(h);
-      });
-    }
-    return ok;
+    return test::take_until(health, timeout,
+                            [&](const gyrocompass_Health& s, const dds_sample_info_t&) {
+                              if (id != s.sensor_id) return false;
+                              HealthSeen h{.commands_accepted = s.commands_accepted,
+                                           .commands_rejected = s.commands_rejected,
+                                           .positions_accepted = s.positions_accepted,
+                                           .positions_rejected = s.positions_rejected,
+                                           .last_input_rejection = s.last_input_rejection,
+                                           .position_latitude_deg = s.position_latitude_deg,
+                                           .position_height_m = s.position_height_m,
+                                           .campaign_state = s.campaign_state,
+                                           .poses_collected = s.poses_collected,
+                                           .poses_required = s.poses_required,
+                                           .campaign_prompt = s.campaign_prompt,
+                                           .alignment_method = s.alignment_method,
+                                           .north_finding = s.north_finding,
+                                           .north_finding_progress = s.north_finding_progress};
+                              if (prompts != nullptr) prompts->insert(h.campaign_prompt);
+                              if (last != nullptr) *last = h;
+                              return until_ok(h);
+                            });
   }
 
   dds::Participant participant;
