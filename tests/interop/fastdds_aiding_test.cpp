@@ -12,9 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <map>
-#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,6 +25,7 @@
 #include "ros2_messagesPubSubTypes.h"
 #include "support/child_process.hpp"
 #include "support/dds_test_config.hpp"
+#include "support/repeating_thread.hpp"
 
 namespace gyrocompass {
 namespace {
@@ -108,16 +107,7 @@ struct AidingNode {
   /// Health of `id` until `ok` holds for one (kept in `last`), the child ends or the timeout.
   template <typename Ok>
   bool health_until(test::ChildProcess& child, const std::string& id, Health& last, Ok&& ok) {
-    return test::poll_until(child, kTimeout, [&] {
-      std::vector<Health> got;
-      health_reader.drain(got, 100ms);
-      for (const Health& h : got) {
-        if (h.sensor_id() != id) continue;
-        last = h;
-        if (ok(h)) return true;
-      }
-      return false;
-    });
+    return test::drain_until(child, kTimeout, health_reader, id, last, std::forward<Ok>(ok));
   }
 
   bool inputs_matched(test::ChildProcess& child) {
@@ -132,13 +122,6 @@ class FastDdsAiding : public ::testing::Test {
  protected:
   void SetUp() override { test::use_loopback_dds_config(); }
 };
-
-void expect_stopped_cleanly(test::ChildProcess& child) {
-  child.send_signal(SIGINT);
-  const std::optional<int> code = child.wait_for(30s);
-  ASSERT_TRUE(code.has_value()) << "gyrocompass run did not stop on SIGINT";
-  EXPECT_EQ(*code, 0) << child.stderr_text();
-}
 
 TEST_F(FastDdsAiding, VelocityAndDepthFromFastDdsAreAcceptedOrRejectedAsHealthShows) {
   // GIVEN gyrocompass running the filter, and a Fast DDS node whose writers it matched
@@ -195,7 +178,7 @@ TEST_F(FastDdsAiding, VelocityAndDepthFromFastDdsAreAcceptedOrRejectedAsHealthSh
             "Depth rejected: depth_m = 13000: out of range, allowed [-100, 12000] m");
   EXPECT_EQ(h.velocities_accepted(), 2U);
   EXPECT_EQ(h.depths_accepted(), 1U);
-  expect_stopped_cleanly(child);
+  test::expect_stopped_cleanly(child);
 }
 
 bool all_finite(const auto& values) {
@@ -265,23 +248,11 @@ TEST_F(FastDdsAiding, FastDdsReadsNavigationThatTurnsAidedAndItsOdometryMirror) 
 
   // AND then the node pings a still DVL (zero velocity) and a depth sensor at 50 m, 5 Hz
   const std::int64_t pings_from_ns = wall_ns();
-  std::atomic<bool> stop{false};
   std::atomic<int> write_failures{0};
-  std::thread pinger([&] {
-    while (!stop.load()) {
-      if (!node.send_velocity(id, 0.0, 0.0, 0.0, 0.01)) ++write_failures;
-      if (!node.send_depth(id, 50.0, 0.05)) ++write_failures;
-      std::this_thread::sleep_for(200ms);
-    }
+  test::RepeatingThread pinger(200ms, [&] {
+    if (!node.send_velocity(id, 0.0, 0.0, 0.0, 0.01)) ++write_failures;
+    if (!node.send_depth(id, 50.0, 0.05)) ++write_failures;
   });
-  struct StopPinger {
-    std::atomic<bool>& stop;
-    std::thread& thread;
-    ~StopPinger() {
-      stop = true;
-      if (thread.joinable()) thread.join();
-    }
-  } stop_pinger{stop, pinger};
 
   // THEN Navigation turns velocity- and depth-aided: collect 20 consecutive aided samples
   std::size_t first_aided = 0;
@@ -378,10 +349,9 @@ TEST_F(FastDdsAiding, FastDdsReadsNavigationThatTurnsAidedAndItsOdometryMirror) 
   EXPECT_EQ(h.velocities_rejected(), 0U) << h.last_input_rejection();
   EXPECT_EQ(h.depths_rejected(), 0U) << h.last_input_rejection();
   EXPECT_GT(h.velocities_accepted(), 0U);
-  stop = true;
-  pinger.join();
+  pinger.stop();
   EXPECT_EQ(write_failures.load(), 0);
-  expect_stopped_cleanly(child);
+  test::expect_stopped_cleanly(child);
 }
 
 }  // namespace

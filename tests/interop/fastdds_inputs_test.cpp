@@ -8,9 +8,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <numbers>
-#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -70,31 +68,13 @@ class FastDdsInputs : public ::testing::Test {
   /// timeout passes.
   template <typename Ok>
   bool health_until(test::ChildProcess& child, Health& last, Ok&& ok) {
-    return test::poll_until(child, kTimeout, [&] {
-      std::vector<Health> got;
-      health_reader.drain(got, 100ms);
-      for (const Health& h : got) {
-        if (h.sensor_id() != id) continue;
-        last = h;
-        if (ok(h)) return true;
-      }
-      return false;
-    });
+    return test::drain_until(child, kTimeout, health_reader, id, last, std::forward<Ok>(ok));
   }
 
   /// Heading of our sensor_id until `ok` holds for one (kept in `last`).
   template <typename Ok>
   bool heading_until(test::ChildProcess& child, Heading& last, Ok&& ok) {
-    return test::poll_until(child, kTimeout, [&] {
-      std::vector<Heading> got;
-      heading_reader.drain(got, 100ms);
-      for (const Heading& h : got) {
-        if (h.sensor_id() != id) continue;
-        last = h;
-        if (ok(h)) return true;
-      }
-      return false;
-    });
+    return test::drain_until(child, kTimeout, heading_reader, id, last, std::forward<Ok>(ok));
   }
 
   void send_position(const std::string& target, double lat_deg, double lon_deg, double h_m) {
@@ -242,10 +222,7 @@ TEST_F(FastDdsInputs, PositionAndCommandsFromFastDdsAreCarriedOutAsHealthAndHead
   EXPECT_EQ(h.positions_accepted(), 1U);  // the position for someone-else was never counted
 
   // AND gyrocompass stops cleanly on SIGINT
-  child.send_signal(SIGINT);
-  const std::optional<int> code = child.wait_for(30s);
-  ASSERT_TRUE(code.has_value()) << "gyrocompass run did not stop on SIGINT";
-  EXPECT_EQ(*code, 0) << child.stderr_text();
+  test::expect_stopped_cleanly(child);
 }
 
 }  // namespace
