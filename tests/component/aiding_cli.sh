@@ -7,6 +7,8 @@
 # sanitizer report in any of them fails the test. Waits on conditions only (up to 90 s each).
 # Usage: aiding_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DDS_DOMAIN
 set -euo pipefail
+# stop_child: SIGTERM, wait, the exit status must be 0
+source "$(dirname "${BASH_SOURCE[0]}")/support/cli_children.sh"
 bin=$1
 export CYCLONEDDS_URI="file://$2"
 domain=${3:?usage: aiding_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DDS_DOMAIN}
@@ -103,14 +105,6 @@ grep -q "first Velocity (from cli dvl): the filter is DVL-aided" "$work/run.err"
 grep -q "first Depth (from cli pressure): the filter is depth-aided" "$work/run.err" ||
   fail "no first-Depth log line"
 
-kill -TERM "$echo_pid" 2>/dev/null || true
-echo_rc=0
-wait "$echo_pid" || echo_rc=$?
-echo_pid=
-[ "$echo_rc" -eq 0 ] || fail "gyrocompass echo exited $echo_rc"
-kill -TERM "$run_pid" 2>/dev/null || true
-run_rc=0
-wait "$run_pid" || run_rc=$?
-run_pid=
-[ "$run_rc" -eq 0 ] || fail "gyrocompass run exited $run_rc"
+stop_child echo_pid "gyrocompass echo"
+stop_child run_pid "gyrocompass run"
 echo "aiding cli ok"

@@ -6,6 +6,8 @@
 # SIGTERM: 0), so a sanitizer report in any of them fails the test.
 # Usage: inputs_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DDS_DOMAIN
 set -euo pipefail
+# stop_child: SIGTERM, wait, the exit status must be 0
+source "$(dirname "${BASH_SOURCE[0]}")/support/cli_children.sh"
 bin=$1
 export CYCLONEDDS_URI="file://$2"
 domain=${3:?usage: inputs_cli.sh GYROCOMPASS_BINARY CYCLONEDDS_XML DDS_DOMAIN}
@@ -55,9 +57,5 @@ grep -q '"gyro_bias_rad_s":\[1e-06,0.0,0.0\]' "$work/cal.json" ||
   grep -q '"gyro_bias_rad_s":\[1e-06,0,0\]' "$work/cal.json" || fail "biases: $(cat "$work/cal.json")"
 # The component itself: stopped by SIGTERM, it must exit 0 (a sanitizer report or a crash
 # would not).
-kill -TERM "$run_pid" 2>/dev/null || true
-run_rc=0
-wait "$run_pid" || run_rc=$?
-run_pid=
-[ "$run_rc" -eq 0 ] || fail "gyrocompass run exited $run_rc"
+stop_child run_pid "gyrocompass run"
 echo "inputs cli ok"
