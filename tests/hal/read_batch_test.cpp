@@ -13,6 +13,7 @@
 #include "gyrocompass/hal/csv_file_source.hpp"
 #include "gyrocompass/hal/file_channel.hpp"
 #include "gyrocompass/hal/kvh_stream_source.hpp"
+#include "scripted_channel.hpp"
 #include "temp_dir.hpp"
 
 namespace gyrocompass::hal {
@@ -20,27 +21,7 @@ namespace {
 
 using std::chrono::milliseconds;
 
-/// A channel that hands out a scripted list of reads (data, timeouts, errors), then ends.
-class ScriptedChannel final : public ByteChannel {
- public:
-  struct Step {
-    ChannelStatus status;
-    std::vector<std::uint8_t> bytes;
-  };
-  explicit ScriptedChannel(std::vector<Step> steps) : steps_(std::move(steps)) {}
-  ChannelRead read_some(std::span<std::uint8_t> buffer, milliseconds) noexcept override {
-    if (next_ >= steps_.size()) return {ChannelStatus::kEnd, 0};
-    const Step& step = steps_[next_++];
-    std::copy(step.bytes.begin(), step.bytes.end(), buffer.begin());
-    return {step.status, step.bytes.size()};
-  }
-  std::string last_error() const override { return "scripted failure"; }
-  std::string describe() const override { return "scripted"; }
-
- private:
-  std::vector<Step> steps_;
-  std::size_t next_ = 0;
-};
+using test::ScriptedChannel;  // scripted_channel.hpp: plays a fixed list of reads
 
 /// A corrupted stream: frames with gaps, garbage, flipped bits and a cut end.
 std::vector<std::uint8_t> corrupted_stream(int frames, std::uint32_t seed) {
