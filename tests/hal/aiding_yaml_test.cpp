@@ -8,6 +8,7 @@
 
 #include "gyrocompass/hal/sim/trajectory_options.hpp"
 #include "gyrocompass/hal/source_error.hpp"
+#include "source_error_text.hpp"
 #include "temp_dir.hpp"
 
 namespace gyrocompass::hal::sim {
@@ -19,14 +20,7 @@ std::string write(const test::TempDir& dir, const char* name, std::string_view t
   return path.string();
 }
 
-std::string error_of(const auto& load) {
-  try {
-    load();
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;  // source_error_text.hpp: the SourceError text f() throws
 
 TEST(AidingYaml, ReadsTravelAndSensorSections) {
   test::TempDir dir;

@@ -8,19 +8,12 @@
 #include "gyrocompass/hal/rotation_units.hpp"
 #include "gyrocompass/hal/source_error.hpp"
 #include "gyrocompass/hal/temperature_units.hpp"
+#include "source_error_text.hpp"
 
 namespace gyrocompass::hal {
 namespace {
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;  // source_error_text.hpp: the SourceError text f() throws
 
 TEST(RotationUnits, ParseAndName) {
   EXPECT_EQ(parse_rotation_units("RAD"), RotationUnits::kRad);

@@ -9,21 +9,14 @@
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
 #include "gyrocompass/hal/source_error.hpp"
+#include "source_error_text.hpp"
 
 namespace gyrocompass::hal {
 namespace {
 
 constexpr NumberRange kRate{0.0, 10000.0, true, false, "Hz"};
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;  // source_error_text.hpp: the SourceError text f() throws
 
 TEST(OptionValues, RangeText) {
   EXPECT_EQ(to_string(kRate), "(0, 10000] Hz");

@@ -5,17 +5,14 @@
 #include <string>
 
 #include "gyrocompass/hal/source_error.hpp"
+#include "source_error_text.hpp"
 
 namespace gyrocompass::hal::sim {
 namespace {
 
+/// The SourceError text of sim_config_from_options(options) ("(no error)" when it accepts them).
 std::string error_of(const std::map<std::string, std::string>& options) {
-  try {
-    (void)sim_config_from_options(options);
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_of([&] { (void)sim_config_from_options(options); });
 }
 
 TEST(SimOptions, EmptyOptionsGiveTheDocumentedDefaults) {

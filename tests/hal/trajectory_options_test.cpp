@@ -10,18 +10,15 @@
 #include "gyrocompass/hal/sim/sim_frame_generator.hpp"
 #include "gyrocompass/hal/sim/sim_options.hpp"
 #include "gyrocompass/hal/source_error.hpp"
+#include "source_error_text.hpp"
 #include "temp_dir.hpp"
 
 namespace gyrocompass::hal::sim {
 namespace {
 
+/// The SourceError text of sim_config_from_options(options) ("(no error)" when it accepts them).
 std::string error_of(const std::map<std::string, std::string>& options) {
-  try {
-    (void)sim_config_from_options(options);
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_of([&] { (void)sim_config_from_options(options); });
 }
 
 TEST(TrajectoryOptions, CommonCasesFillTheTrajectory) {
