@@ -56,6 +56,22 @@ ReconnectOptions fast_options() {
   return options;
 }
 
+/// fast_options() with a reopen backoff from `min` to `max`.
+ReconnectOptions backoff_options(milliseconds min, milliseconds max) {
+  ReconnectOptions options = fast_options();
+  options.backoff_min = min;
+  options.backoff_max = max;
+  return options;
+}
+
+/// A device that never comes back: every reopen counts in `attempts` and fails ("gone").
+ChannelFactory dead_device(std::atomic<int>& attempts) {
+  return [&attempts]() -> std::unique_ptr<ByteChannel> {
+    ++attempts;
+    throw SourceError("gone");
+  };
+}
+
 long ms_since(Clock::time_point start) {
   return static_cast<long>(std::chrono::duration_cast<milliseconds>(Clock::now() - start).count());
 }
@@ -106,17 +122,10 @@ TEST(ReconnectingChannel, LostLinkIsReopenedWithExponentialBackoff) {
 }
 
 TEST(ReconnectingChannel, WaitingForTheNextAttemptNeverExceedsTheTimeout) {
-  ReconnectOptions options = fast_options();
-  options.backoff_min = milliseconds(2000);
-  options.backoff_max = milliseconds(2000);
   std::atomic<int> attempts{0};
-  ReconnectingChannel channel(
-      std::make_unique<FakeLink>(std::deque{ChannelStatus::kError}),
-      [&attempts]() -> std::unique_ptr<ByteChannel> {
-        ++attempts;
-        throw SourceError("gone");
-      },
-      options);
+  ReconnectingChannel channel(std::make_unique<FakeLink>(std::deque{ChannelStatus::kError}),
+                              dead_device(attempts),
+                              backoff_options(milliseconds(2000), milliseconds(2000)));
   std::array<std::uint8_t, 16> buffer{};
   EXPECT_EQ(channel.read_some(buffer, milliseconds(10)).status, ChannelStatus::kError);
   const auto start = Clock::now();
@@ -129,17 +138,10 @@ TEST(ReconnectingChannel, WaitingForTheNextAttemptNeverExceedsTheTimeout) {
 
 TEST(ReconnectingChannel, ADeadDeviceCostsFewAttemptsNotABusyLoop) {
   // GIVEN a device that never comes back, read in a loop like the component does for 1 s
-  ReconnectOptions options = fast_options();
-  options.backoff_min = milliseconds(50);
-  options.backoff_max = milliseconds(400);
   std::atomic<int> attempts{0};
-  ReconnectingChannel channel(
-      std::make_unique<FakeLink>(std::deque{ChannelStatus::kError}),
-      [&attempts]() -> std::unique_ptr<ByteChannel> {
-        ++attempts;
-        throw SourceError("gone");
-      },
-      options);
+  ReconnectingChannel channel(std::make_unique<FakeLink>(std::deque{ChannelStatus::kError}),
+                              dead_device(attempts),
+                              backoff_options(milliseconds(50), milliseconds(400)));
   std::array<std::uint8_t, 16> buffer{};
   int calls = 0;
   const auto start = Clock::now();
