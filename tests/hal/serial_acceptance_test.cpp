@@ -59,6 +59,18 @@ sim::SimConfig static_truth() {
   return truth;
 }
 
+/// The fake KVH's options of both runs: frames from `generator` at `rate_hz` (0: as fast as the
+/// pty takes them), every kCorruptEvery-th corrupted, held until the port is open (opening it
+/// flushes its input).
+test::FakeKvhDevice::Options device_options(sim::SimFrameGenerator& generator, double rate_hz) {
+  test::FakeKvhDevice::Options options;
+  options.rate_hz = rate_hz;
+  options.hold = true;
+  options.corrupt_every = kCorruptEvery;
+  options.frame_source = [&generator](std::uint64_t) { return generator.next(); };
+  return options;
+}
+
 class Reader {
  public:
   explicit Reader(ImuSource& source)
@@ -122,6 +134,14 @@ class Reader {
   std::int64_t last_t_ns_ = 0;
 };
 
+/// Reads until `good` samples were decoded in all (at most `limit`); then true when the device
+/// has sent `sent` frames (waiting up to 1 s for them).
+bool read_until_decoded(Reader& reader, const test::FakeKvhDevice& device, std::uint64_t good,
+                        std::uint64_t sent, milliseconds limit) {
+  reader.read([&] { return reader.samples_ >= good; }, limit);
+  return device.wait_for_frames(sent, milliseconds(1000));
+}
+
 void expect_heading_within_3_sigma(const Reader& reader) {
   const auto& solution = reader.aligner().solution();
   EXPECT_EQ(solution.state, estimator::AlignmentState::kAligned) << solution.fault_reason;
@@ -142,12 +162,8 @@ TEST(SerialAcceptance, RealTimeSixtySecondsAt1kHzWithCorruptionAndADisconnect) {
   constexpr std::uint64_t kCut = 30010;
   sim::SimFrameGenerator generator(static_truth());
   test::TempDir dir;
-  test::FakeKvhDevice::Options options;
-  options.rate_hz = 1000.0;
-  options.hold = true;  // the port flushes its input when it opens: start after that
-  options.corrupt_every = kCorruptEvery;
+  test::FakeKvhDevice::Options options = device_options(generator, 1000.0);
   options.frame_limit = kTotal;
-  options.frame_source = [&generator](std::uint64_t) { return generator.next(); };
   test::FakeKvhDevice device(dir / "ttyUSB0", options);
   auto source = open_serial_source(serial_options_from_uri(parse_source_uri(
       "serial://" + (dir / "ttyUSB0").string() + "?backoff_min_ms=20&backoff_max_ms=100")));
@@ -157,8 +173,7 @@ TEST(SerialAcceptance, RealTimeSixtySecondsAt1kHzWithCorruptionAndADisconnect) {
   device.go_silent_after(kCut);
   device.allow_frames(kTotal);
   const std::uint64_t good_before = kCut - corrupt_below(kCut);
-  reader.read([&] { return reader.samples_ >= good_before; }, milliseconds(45000));
-  ASSERT_TRUE(device.wait_for_frames(kCut, milliseconds(1000)));
+  ASSERT_TRUE(read_until_decoded(reader, device, good_before, kCut, milliseconds(45000)));
   // THEN every good frame sent so far was decoded
   EXPECT_EQ(device.frames_sent(), kCut);
   EXPECT_EQ(device.corrupted_sent(), corrupt_below(kCut));
@@ -237,12 +252,7 @@ TEST(SerialAcceptance, ReplayOfSixtySecondsWithCorruptionAndADisconnectIsAllAcco
   // GIVEN a simulated static KVH 1750 at 49 N, heading 123.4 deg, behind a pty
   sim::SimFrameGenerator generator(static_truth());
   test::TempDir dir;
-  test::FakeKvhDevice::Options options;
-  options.rate_hz = 0.0;  // as fast as the pty takes it
-  options.hold = true;    // the port flushes its input when it opens: start after that
-  options.corrupt_every = kCorruptEvery;
-  options.frame_source = [&generator](std::uint64_t) { return generator.next(); };
-  test::FakeKvhDevice device(dir / "ttyUSB0", options);
+  test::FakeKvhDevice device(dir / "ttyUSB0", device_options(generator, 0.0));
   auto source = open_serial_source(serial_options_from_uri(
       parse_source_uri("serial://" + (dir / "ttyUSB0").string() +
                        "?clock=nominal&backoff_min_ms=20&backoff_max_ms=100")));
@@ -252,8 +262,7 @@ TEST(SerialAcceptance, ReplayOfSixtySecondsWithCorruptionAndADisconnectIsAllAcco
   device.allow_frames(kFramesBefore);
   const std::uint64_t corrupt_before = kFramesBefore / kCorruptEvery;
   const std::uint64_t good_before = kFramesBefore - corrupt_before;
-  reader.read([&] { return reader.samples_ >= good_before; }, milliseconds(30000));
-  ASSERT_TRUE(device.wait_for_frames(kFramesBefore, milliseconds(1000)));
+  ASSERT_TRUE(read_until_decoded(reader, device, good_before, kFramesBefore, milliseconds(30000)));
   // THEN every good frame sent so far was decoded
   EXPECT_EQ(device.frames_sent(), kFramesBefore);
   EXPECT_EQ(device.corrupted_sent(), corrupt_before);
@@ -270,8 +279,7 @@ TEST(SerialAcceptance, ReplayOfSixtySecondsWithCorruptionAndADisconnectIsAllAcco
   device.allow_frames(kTotalFrames);
   const std::uint64_t corrupt_total = kTotalFrames / kCorruptEvery;
   const std::uint64_t good_total = kTotalFrames - corrupt_total;
-  reader.read([&] { return reader.samples_ >= good_total; }, milliseconds(30000));
-  ASSERT_TRUE(device.wait_for_frames(kTotalFrames, milliseconds(1000)));
+  ASSERT_TRUE(read_until_decoded(reader, device, good_total, kTotalFrames, milliseconds(30000)));
 
   // THEN every good frame after the reconnect was decoded too
   EXPECT_EQ(device.frames_sent(), kTotalFrames);
