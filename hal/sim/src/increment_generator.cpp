@@ -50,9 +50,10 @@ IncrementGenerator::IncrementGenerator(const Trajectory& trajectory, double lat_
   for (const double b : errors.accel_bias_mg) check("accel_bias_mg", b, kAccelBiasRange);
   check("gyro_quantum_rad", errors.gyro_quantum_rad, kGyroQuantumRange);
   check("accel_quantum_m_s", errors.accel_quantum_m_s, kAccelQuantumRange);
-  check("gyro_rrw_deg_h_sqrt_h", errors.gyro_rrw_deg_h_sqrt_h, kColouredNoiseRange);
-  check("gyro_bias_instability_deg_h", errors.gyro_bias_instability_deg_h, kColouredNoiseRange);
-  check("accel_bias_instability_mg", errors.accel_bias_instability_mg, kColouredNoiseRange);
+  check("gyro_rrw_deg_h_sqrt_h", errors.gyro_rrw_deg_h_sqrt_h, kGyroRrwRange);
+  check("gyro_bias_instability_deg_h", errors.gyro_bias_instability_deg_h,
+        kGyroBiasInstabilityRange);
+  check("accel_bias_instability_mg", errors.accel_bias_instability_mg, kAccelBiasInstabilityRange);
   check("bias_correlation_time_s", errors.bias_correlation_time_s, kCorrelationTimeRange);
 
   dt_s_ = 1.0 / rate_hz_;

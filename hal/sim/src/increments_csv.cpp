@@ -20,16 +20,8 @@ std::uint64_t write_increments_csv(const SimConfig& config, const std::filesyste
     throw SourceError("cannot write an unlimited simulation to '" + path.string() +
                       "': set a duration > 0");
   }
-  ImuErrorModel errors;
-  errors.arw_deg_sqrt_h = config.arw_deg_sqrt_h;
-  errors.accel_noise_mg_sqrt_hz = config.accel_noise_mg_sqrt_hz;
-  errors.gyro_bias_deg_h = config.gyro_bias_deg_h;
-  errors.accel_bias_mg = config.accel_bias_mg;
-  errors.gyro_quantum_rad = config.gyro_quantum_rad;
-  errors.accel_quantum_m_s = config.accel_quantum_m_s;
-  errors.seed = config.seed;
   IncrementGenerator generator(effective_trajectory(config), config.lat_deg, config.height_m,
-                               config.rate_hz, errors);
+                               config.rate_hz, imu_error_model(config));
   try {
     common::AtomicFile file(path);  // temporary file, fsync, rename: never a torn file
     file.write(std::string_view("t_s,dthx,dthy,dthz,dvx,dvy,dvz\n"));

@@ -49,7 +49,26 @@ void validate(const SimConfig& config) {
   }
   check("gyro_quantum_rad", config.gyro_quantum_rad, kGyroQuantumRange);
   check("accel_quantum_m_s", config.accel_quantum_m_s, kAccelQuantumRange);
+  check("gyro_rrw_deg_h_sqrt_h", config.gyro_rrw_deg_h_sqrt_h, kGyroRrwRange);
+  check("gyro_bias_instability_deg_h", config.gyro_bias_instability_deg_h,
+        kGyroBiasInstabilityRange);
+  check("accel_bias_instability_mg", config.accel_bias_instability_mg, kAccelBiasInstabilityRange);
+  check("bias_correlation_time_s", config.bias_correlation_time_s, kCorrelationTimeRange);
   validate(effective_trajectory(config));
+  if (!config.poses.empty() && has_coloured_noise(config)) {
+    std::string set;
+    const auto add = [&set](const char* field, double value) {
+      if (!(value > 0.0)) return;
+      set += (set.empty() ? "" : ", ") + std::string(field) + " = " + number(value);
+    };
+    add("gyro_rrw_deg_h_sqrt_h", config.gyro_rrw_deg_h_sqrt_h);
+    add("gyro_bias_instability_deg_h", config.gyro_bias_instability_deg_h);
+    add("accel_bias_instability_mg", config.accel_bias_instability_mg);
+    throw SourceError("invalid simulator settings: coloured noise (" + set +
+                      ") cannot be combined with poses: a multi-pose recording is drawn from the "
+                      "pose means with white noise only; set the coloured levels to 0 or "
+                      "simulate each pose as a recording of its own");
+  }
   if (!config.poses.empty() && uses_increments(config)) {
     throw SourceError(
         "invalid simulator settings: a moving trajectory (sway, maneuvers, translation) or a "
@@ -76,7 +95,28 @@ Trajectory effective_trajectory(const SimConfig& config) {
 
 bool uses_increments(const SimConfig& config) noexcept {
   return !config.trajectory.is_static() || config.gyro_quantum_rad > 0.0 ||
-         config.accel_quantum_m_s > 0.0;
+         config.accel_quantum_m_s > 0.0 || has_coloured_noise(config);
+}
+
+bool has_coloured_noise(const SimConfig& config) noexcept {
+  return config.gyro_rrw_deg_h_sqrt_h > 0.0 || config.gyro_bias_instability_deg_h > 0.0 ||
+         config.accel_bias_instability_mg > 0.0;
+}
+
+ImuErrorModel imu_error_model(const SimConfig& config) {
+  ImuErrorModel errors;
+  errors.arw_deg_sqrt_h = config.arw_deg_sqrt_h;
+  errors.accel_noise_mg_sqrt_hz = config.accel_noise_mg_sqrt_hz;
+  errors.gyro_bias_deg_h = config.gyro_bias_deg_h;
+  errors.accel_bias_mg = config.accel_bias_mg;
+  errors.gyro_quantum_rad = config.gyro_quantum_rad;
+  errors.accel_quantum_m_s = config.accel_quantum_m_s;
+  errors.seed = config.seed;
+  errors.gyro_rrw_deg_h_sqrt_h = config.gyro_rrw_deg_h_sqrt_h;
+  errors.gyro_bias_instability_deg_h = config.gyro_bias_instability_deg_h;
+  errors.accel_bias_instability_mg = config.accel_bias_instability_mg;
+  errors.bias_correlation_time_s = config.bias_correlation_time_s;
+  return errors;
 }
 
 double schedule_duration_s(const SimConfig& config) noexcept {

@@ -59,16 +59,8 @@ SimFrameGenerator::SimFrameGenerator(const SimConfig& config) : config_(config),
   frame_limit_ = sim::frame_limit(config_);
   rng_.seed(config_.seed);
   if (uses_increments(config_)) {
-    ImuErrorModel errors;
-    errors.arw_deg_sqrt_h = config_.arw_deg_sqrt_h;
-    errors.accel_noise_mg_sqrt_hz = config_.accel_noise_mg_sqrt_hz;
-    errors.gyro_bias_deg_h = config_.gyro_bias_deg_h;
-    errors.accel_bias_mg = config_.accel_bias_mg;
-    errors.gyro_quantum_rad = config_.gyro_quantum_rad;
-    errors.accel_quantum_m_s = config_.accel_quantum_m_s;
-    errors.seed = config_.seed;
     increments_.emplace(effective_trajectory(config_), config_.lat_deg, config_.height_m, rate_hz,
-                        errors);
+                        imu_error_model(config_));
   }
 }
 

@@ -8,6 +8,7 @@
 #include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/playback_speed.hpp"
 #include "gyrocompass/hal/rotation_format.hpp"
+#include "gyrocompass/hal/sim/increment_generator.hpp"
 #include "gyrocompass/hal/sim/sim_pose.hpp"
 #include "gyrocompass/hal/sim/trajectory.hpp"
 
@@ -26,6 +27,13 @@ inline constexpr NumberRange kAccelBiasRange{-1000.0, 1000.0, false, false, "mg"
 /// Coloured noise levels (rate random walk deg/h/sqrt(h), bias instabilities deg/h or mg).
 inline constexpr NumberRange kColouredNoiseRange{0.0, 100.0, false, false, ""};
 inline constexpr NumberRange kCorrelationTimeRange{1.0, 1e6, false, false, "s"};
+/// kColouredNoiseRange with the unit of each level, for messages.
+inline constexpr NumberRange kGyroRrwRange{kColouredNoiseRange.min, kColouredNoiseRange.max, false,
+                                           false, "deg/h/sqrt(h)"};
+inline constexpr NumberRange kGyroBiasInstabilityRange{
+    kColouredNoiseRange.min, kColouredNoiseRange.max, false, false, "deg/h"};
+inline constexpr NumberRange kAccelBiasInstabilityRange{
+    kColouredNoiseRange.min, kColouredNoiseRange.max, false, false, "mg"};
 inline constexpr NumberRange kDurationRange{0.0, 1e7, false, false, "s (0 = unlimited)"};
 inline constexpr NumberRange kRateRange{0.0, common::kMaxImuRate_hz, true, false, "Hz"};
 inline constexpr NumberRange kTemperatureRange{-40.0, 85.0, false, false, "degC"};
@@ -69,13 +77,27 @@ struct SimConfig {
   Trajectory trajectory;
   double gyro_quantum_rad = 0.0;   ///< delta-angle count [rad], [0, 0.01]; 0 = not quantised
   double accel_quantum_m_s = 0.0;  ///< delta-velocity count [m/s], [0, 1]; 0 = not quantised
+  /// Coloured noise as in ImuErrorModel (0 = none), per axis, independent; any level > 0 makes
+  /// the frames come from an IncrementGenerator. Not allowed together with poses.
+  double gyro_rrw_deg_h_sqrt_h = 0.0;        ///< gyro rate random walk [deg/h/sqrt(h)], [0, 100]
+  double gyro_bias_instability_deg_h = 0.0;  ///< Gauss-Markov gyro bias sigma [deg/h], [0, 100]
+  double accel_bias_instability_mg = 0.0;    ///< Gauss-Markov accel bias sigma [mg], [0, 100]
+  double bias_correlation_time_s = 300.0;    ///< of both Gauss-Markov biases [s], [1, 1e6]
 };
 
 /// config.trajectory with its base attitude taken from config.heading_deg/pitch_deg/roll_deg.
 [[nodiscard]] Trajectory effective_trajectory(const SimConfig& config);
 
-/// True when the frames come from an IncrementGenerator: a moving trajectory or a quantum > 0.
+/// True when the frames come from an IncrementGenerator: a moving trajectory, a quantum > 0 or
+/// a coloured noise level > 0.
 [[nodiscard]] bool uses_increments(const SimConfig& config) noexcept;
+
+/// True when a coloured noise level (rate random walk, a bias instability) is > 0.
+[[nodiscard]] bool has_coloured_noise(const SimConfig& config) noexcept;
+
+/// The sensor errors of `config` for an IncrementGenerator (noise, biases, quanta, coloured
+/// noise, seed).
+[[nodiscard]] ImuErrorModel imu_error_model(const SimConfig& config);
 
 /// Length of the recording [s]: duration_s for a single pose (0 = unlimited), else the sum of
 /// the holds and of the transitions after the first pose.

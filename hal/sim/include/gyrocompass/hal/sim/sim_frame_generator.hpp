@@ -21,8 +21,9 @@ namespace gyrocompass::hal::sim {
 /// Multi-pose configs (SimConfig::poses) follow a PoseSchedule: holds use precomputed means per
 /// pose; during a transition each frame evaluates the attitude and body rate at the middle of
 /// its sample period (gyro = R_nb^T omega_ie_n + omega_nb_b, accel = -R_nb^T g_n).
-/// Moving-base configs (uses_increments()) take each frame from an IncrementGenerator: gyro =
-/// dtheta (delta) or dtheta * rate_hz (rate), accel = dv * rate_hz in g.
+/// Moving-base, quantised or coloured-noise configs (uses_increments()) take each frame from an
+/// IncrementGenerator (errors from imu_error_model()): gyro = dtheta (delta) or dtheta * rate_hz
+/// (rate), accel = dv * rate_hz in g.
 class SimFrameGenerator {
  public:
   /// Throws SourceError if `config` is invalid (see validate()).
