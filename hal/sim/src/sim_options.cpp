@@ -14,10 +14,14 @@ namespace {
 constexpr std::array<std::string_view, 16> kStaticKeys{
     "heading",    "pitch", "roll",     "lat",  "height", "arw",   "accel_noise",  "gyro_bias",
     "accel_bias", "seed",  "duration", "rate", "rotfmt", "speed", "gyro_quantum", "accel_quantum"};
+// Coloured noise (ImuErrorModel's levels and correlation time).
+constexpr std::array<std::string_view, 4> kColouredKeys{"gyro_rrw", "gyro_bias_instability",
+                                                        "accel_bias_instability", "bias_tau"};
 
 const std::vector<std::string_view>& all_keys() {
   static const std::vector<std::string_view> keys = [] {
     std::vector<std::string_view> k(kStaticKeys.begin(), kStaticKeys.end());
+    k.insert(k.end(), kColouredKeys.begin(), kColouredKeys.end());
     for (const std::string_view key : trajectory_option_keys()) k.push_back(key);
     return k;
   }();
@@ -55,6 +59,10 @@ SimConfig sim_config_from_options(const std::map<std::string, std::string>& opti
   number("rate", config.rate_hz, kRateRange);
   number("gyro_quantum", config.gyro_quantum_rad, kGyroQuantumRange);
   number("accel_quantum", config.accel_quantum_m_s, kAccelQuantumRange);
+  number("gyro_rrw", config.gyro_rrw_deg_h_sqrt_h, kGyroRrwRange);
+  number("gyro_bias_instability", config.gyro_bias_instability_deg_h, kGyroBiasInstabilityRange);
+  number("accel_bias_instability", config.accel_bias_instability_mg, kAccelBiasInstabilityRange);
+  number("bias_tau", config.bias_correlation_time_s, kCorrelationTimeRange);
   apply_trajectory_options(options, config.heading_deg, config.trajectory);
   if (const auto it = options.find("gyro_bias"); it != options.end()) {
     config.gyro_bias_deg_h = parse_vector3_option("gyro_bias", it->second, kGyroBiasRange);

@@ -15,7 +15,9 @@ namespace gyrocompass::hal::sim {
 /// accel_noise [mg/sqrt(Hz)]; gyro_bias [deg/h] and accel_bias [mg] (one number for all axes
 /// or x,y,z); seed (integer); duration [s] (0 = unlimited); rate [Hz];
 /// rotfmt (delta|rate); speed (max|realtime|factor); gyro_quantum [rad] and accel_quantum
-/// [m/s] (increment counts, 0 = off); the moving-base keys of trajectory_option_keys()
+/// [m/s] (increment counts, 0 = off); coloured noise gyro_rrw [deg/h/sqrt(h)],
+/// gyro_bias_instability [deg/h], accel_bias_instability [mg] (0 = off, each [0, 100]) and
+/// bias_tau [s] ([1, 1e6], default 300); the moving-base keys of trajectory_option_keys()
 /// (sway_roll, sway_pitch, sway_yaw, heave, surge, lever_arm, turn, tilt) and trajectory=FILE
 /// (a YAML trajectory, see load_trajectory_yaml(); its base attitude is the default of
 /// heading/pitch/roll, and the other keys modify it).
