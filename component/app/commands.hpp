@@ -126,6 +126,10 @@ class SimulateCommand {
   bool increments_ = false;
   double gyro_quantum_rad_ = 0.0;
   double accel_quantum_m_s_ = 0.0;
+  double gyro_rrw_deg_h_sqrt_h_ = 0.0;  // coloured noise, defaults as in hal::sim::SimConfig
+  double gyro_bias_instability_deg_h_ = 0.0;
+  double accel_bias_instability_mg_ = 0.0;
+  double bias_correlation_time_s_ = 300.0;
 };
 
 }  // namespace gyrocompass::app

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "gyrocompass/hal/option_values.hpp"
 #include "gyrocompass/hal/recording_format.hpp"
 #include "gyrocompass/hal/sim/aiding_yaml.hpp"
 #include "gyrocompass/hal/sim/increments_csv.hpp"
@@ -29,6 +30,17 @@ std::array<double, 3> axes(const std::vector<double>& values, const char* flag) 
   throw std::invalid_argument(std::string(flag) +
                               " takes one value (all axes) or three (x,y,z), got " +
                               std::to_string(values.size()));
+}
+
+// A number inside `range`; the failure names the flag (CLI11 prefixes it), the range and unit.
+CLI::Validator in_range(const hal::NumberRange& range) {
+  return CLI::Validator(
+      [range](const std::string& text) -> std::string {
+        double value = 0.0;
+        if (CLI::detail::lexical_cast(text, value) && range.contains(value)) return {};
+        return "invalid value '" + text + "': expected a number in " + hal::to_string(range);
+      },
+      "");
 }
 
 }  // namespace
@@ -127,6 +139,30 @@ SimulateCommand::SimulateCommand(CLI::App& parent) {
       ->add_option("--accel-quantum-m-s", accel_quantum_m_s_,
                    "delta-velocity quantum [m/s], [0, 1]; 0 = not quantised")
       ->capture_default_str();
+  // Coloured noise (docs/simulator.md): any level > 0 draws the frames from the increment
+  // generator; not with --poses.
+  command_
+      ->add_option("--gyro-rrw", gyro_rrw_deg_h_sqrt_h_,
+                   "gyro rate random walk [deg/h/sqrt(h)], [0, 100]; 0 = none")
+      ->check(in_range(hal::sim::kGyroRrwRange))
+      ->capture_default_str();
+  command_
+      ->add_option("--gyro-bias-instability", gyro_bias_instability_deg_h_,
+                   "gyro bias instability, Gauss-Markov sigma per axis [deg/h], [0, 100]; "
+                   "0 = none")
+      ->check(in_range(hal::sim::kGyroBiasInstabilityRange))
+      ->capture_default_str();
+  command_
+      ->add_option("--accel-bias-instability", accel_bias_instability_mg_,
+                   "accelerometer bias instability, Gauss-Markov sigma per axis [mg], [0, 100]; "
+                   "0 = none")
+      ->check(in_range(hal::sim::kAccelBiasInstabilityRange))
+      ->capture_default_str();
+  command_
+      ->add_option("--bias-tau", bias_correlation_time_s_,
+                   "correlation time of both bias instabilities [s], [1, 1e6]")
+      ->check(in_range(hal::sim::kCorrelationTimeRange))
+      ->capture_default_str();
 }
 
 int SimulateCommand::execute() {
@@ -146,6 +182,10 @@ int SimulateCommand::execute() {
   if (!poses_.empty()) sim.poses = hal::sim::parse_pose_list(poses_, hold_s_, transition_s_);
   sim.gyro_quantum_rad = gyro_quantum_rad_;
   sim.accel_quantum_m_s = accel_quantum_m_s_;
+  sim.gyro_rrw_deg_h_sqrt_h = gyro_rrw_deg_h_sqrt_h_;
+  sim.gyro_bias_instability_deg_h = gyro_bias_instability_deg_h_;
+  sim.accel_bias_instability_mg = accel_bias_instability_mg_;
+  sim.bias_correlation_time_s = bias_correlation_time_s_;
   if (!trajectory_.empty()) {
     sim.trajectory = hal::sim::load_trajectory_yaml(trajectory_);
     if (command_->count("--heading") == 0) sim.heading_deg = sim.trajectory.heading_deg;

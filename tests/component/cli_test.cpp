@@ -216,6 +216,15 @@ TEST_F(CliTest, BadSimulatorOptionIsNamed) {
                         "pitch");
 }
 
+TEST_F(CliTest, ColouredNoiseFlagsAreCheckedByName) {
+  expect_one_line_error(
+      gyrocompass({"simulate", "--out", path("x.kvh"), "--gyro-bias-instability", "200"}), 2,
+      "--gyro-bias-instability: invalid value '200': expected a number in [0, 100] deg/h");
+  expect_one_line_error(
+      gyrocompass({"simulate", "--out", path("x.kvh"), "--poses", "level4", "--gyro-rrw", "1"}), 1,
+      "coloured noise (gyro_rrw_deg_h_sqrt_h = 1) cannot be combined with poses");
+}
+
 TEST_F(CliTest, EchoTopicIsCaseInsensitive) {
   const ProcessResult r =
       gyrocompass({"echo", "--topic", "hEaLtH", "--domain",
