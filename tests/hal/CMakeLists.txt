@@ -64,6 +64,7 @@ gyrocompass_add_gtest(gyrocompass_hal_sim_tests
     increment_generator_test.cpp
     navigation_trajectory_test.cpp
     sim_channel_test.cpp
+    sim_coloured_options_test.cpp
     sim_noise_test.cpp
     sim_options_test.cpp
     sim_source_test.cpp
