@@ -109,7 +109,8 @@ TEST(SimOptions, UnknownKeyListsAllowedKeys) {
   EXPECT_EQ(error_of({{"heading", "1"}, {"latitude", "49"}}),
             "unknown option 'latitude' for sim:// sources; allowed options: heading, pitch, roll, "
             "lat, height, arw, accel_noise, gyro_bias, accel_bias, seed, duration, rate, rotfmt, "
-            "speed, gyro_quantum, accel_quantum, sway_roll, sway_pitch, sway_yaw, heave, surge, "
+            "speed, gyro_quantum, accel_quantum, gyro_rrw, gyro_bias_instability, "
+            "accel_bias_instability, bias_tau, sway_roll, sway_pitch, sway_yaw, heave, surge, "
             "lever_arm, turn, tilt, trajectory, surge_speed, dive, current");
 }
 

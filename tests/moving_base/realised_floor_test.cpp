@@ -6,12 +6,12 @@
 // comes from the simulator's integral of the trajectory and GeographicLib's earth rate, never
 // from the estimator's uncertainty model.
 
-#include <GeographicLib/Constants.hpp>
 #include <gtest/gtest.h>
 
+#include <GeographicLib/Constants.hpp>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "scenarios.hpp"
@@ -101,9 +101,10 @@ TEST(RealisedFloor, TheTriadHeadingErrorIsTheOneTheDrawnNoiseImplies) {
 TEST(RealisedFloor, StillAlignmentsMeetTheFloorOfTheirOwnData) {
   const Errors& e = errors();
   const double floor_deg = rms(e.realised_deg);
-  std::printf("realised floor %.3f deg (formula 0.763), triad RMS %.3f, filter RMS %.3f, "
-              "triad sigma %.3f (%d seeds, 30 s)\n",
-              floor_deg, rms(e.triad_deg), rms(e.filter_deg), e.triad_sigma_deg, kSeeds);
+  std::printf(
+      "realised floor %.3f deg (formula 0.763), triad RMS %.3f, filter RMS %.3f, "
+      "triad sigma %.3f (%d seeds, 30 s)\n",
+      floor_deg, rms(e.triad_deg), rms(e.filter_deg), e.triad_sigma_deg, kSeeds);
   // The draw of 40 seeds is about 11 % from the formula's 0.763 deg either way (1 sigma).
   EXPECT_GT(floor_deg, 0.5);
   EXPECT_LT(floor_deg, 1.0);
